@@ -27,11 +27,10 @@
 //! ```
 
 use crate::pt;
+use edge_core::{Certificate, EdgeDiscrepancy, EngineError, FilterStats};
 use edisc::certjson::{EdgeJson, parse_certificate};
 use edisc::pointfile::{format_points, parse_points};
-use geom_predicates::{
-    Certificate, EdgeDiscrepancy, EngineError, FilterStats, Point, WELL_SCALED_MIN,
-};
+use geom_predicates::{Point, WELL_SCALED_MIN};
 use std::fmt;
 
 /// At most this many points are decoded: the O(N^3) `naive` oracle stays fast.

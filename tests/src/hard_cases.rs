@@ -539,7 +539,7 @@ pub fn hard_cases() -> Vec<HardCase> {
 #[derive(Clone, Debug)]
 pub struct Measured {
     /// The exact edge discrepancy (from `primal_sweep::sweep`).
-    pub exact: geom_predicates::Certificate,
+    pub exact: edge_core::Certificate,
     /// The float engine's answer.
     pub float: primal_sweep::FloatLine,
     /// `float.value - D`, computed exactly and then rounded (NaN if the float value is not
@@ -547,7 +547,7 @@ pub struct Measured {
     pub float_error: f64,
     /// The float engine's line and claims as a certificate (side left, `area` and `value` the
     /// exact values of its f64 area and value).
-    pub float_certificate: geom_predicates::Certificate,
+    pub float_certificate: edge_core::Certificate,
     /// What `edge_verify::verify` says about that certificate.
     pub float_verdict: Result<(), Vec<edge_verify::Mismatch>>,
     /// The true count on the float line's left side (with the line when the float engine
@@ -559,8 +559,8 @@ pub struct Measured {
 
 /// Runs the exact sweep and the float engine on a case and compares them.
 pub fn measure(points: &[Point]) -> Measured {
+    use edge_core::{Certificate, Side, count_left, line_discrepancy};
     use geom_predicates::exact::{rational, to_f64};
-    use geom_predicates::{Certificate, Side, count_left, line_discrepancy};
     let exact = primal_sweep::sweep(points)
         .expect("hard cases are not empty")
         .certificate;

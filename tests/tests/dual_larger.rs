@@ -4,8 +4,9 @@
 use dual_arrangement::{
     Arrangement, Options, SizeEstimate, edge_discrepancy, edge_discrepancy_with,
 };
+use edge_core::EngineError;
 use edisc_tests::pt;
-use geom_predicates::{EngineError, Point};
+use geom_predicates::Point;
 
 /// Uniform coordinates from the patterns crate's reproducible stream.
 fn stream(seed: u64) -> impl FnMut() -> f64 {

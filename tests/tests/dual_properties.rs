@@ -72,7 +72,7 @@ fn check(points: &[Point]) -> Result<(), TestCaseError> {
     );
     // The certificate re-checks from scratch.
     let cert = &dual.certificate;
-    let re = geom_predicates::line_discrepancy(points, cert.through[0], cert.through[1]).unwrap();
+    let re = edge_core::line_discrepancy(points, cert.through[0], cert.through[1]).unwrap();
     prop_assert_eq!(&re.value, &cert.value);
     Ok(())
 }

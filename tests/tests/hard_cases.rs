@@ -4,8 +4,8 @@
 //! The exact engines are `primal_sweep::sweep`, `primal_sweep::naive` (O(N^3), so only up to
 //! `NAIVE_MAX` points) and `dual_arrangement::edge_discrepancy`.
 
+use edge_core::EdgeDiscrepancy;
 use edisc_tests::hard_cases::{HardCase, NAIVE_MAX, hard_cases, measure, report_tables};
-use geom_predicates::EdgeDiscrepancy;
 use std::time::Instant;
 
 fn check_certificate(case: &HardCase, engine: &str, r: &EdgeDiscrepancy) {

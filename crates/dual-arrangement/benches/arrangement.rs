@@ -7,7 +7,8 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use dual_arrangement::{Arrangement, Options};
-use geom_predicates::{Point, line_discrepancy};
+use edge_core::line_discrepancy;
+use geom_predicates::Point;
 use std::hint::black_box;
 use std::time::Duration;
 

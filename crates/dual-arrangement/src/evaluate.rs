@@ -29,10 +29,8 @@
 //! `d` come from `geom-predicates`, exact where the float enclosure does not decide.
 
 use crate::arrangement::{Arrangement, KIND_MULTI, KIND_SIMPLE, SPECIAL_AT_VERTEX};
-use geom_predicates::{
-    BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, Point, SideCounts,
-    vertical_chord,
-};
+use edge_core::{BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, SideCounts};
+use geom_predicates::{Point, vertical_chord};
 
 impl Arrangement {
     /// The exact edge discrepancy of the arrangement's points, with its certificate.

@@ -26,7 +26,7 @@
 //! assert_eq!(arr.level_range(), (0, 4));
 //! let d = edge_discrepancy(&pts)?;
 //! assert_eq!(arr.edge_discrepancy()?.certificate.value, d.certificate.value);
-//! # Ok::<(), geom_predicates::EngineError>(())
+//! # Ok::<(), edge_core::EngineError>(())
 //! ```
 
 pub mod arrangement;
@@ -42,7 +42,8 @@ pub use memory::{FALLBACK_MEMORY_LIMIT, SizeEstimate, default_memory_limit, desc
 pub use query::{Counts, End, VertexKind};
 pub use validate::InvalidArrangement;
 
-use geom_predicates::{EdgeDiscrepancy, EngineError, Point};
+use edge_core::{EdgeDiscrepancy, EngineError};
+use geom_predicates::Point;
 
 /// How to build an arrangement.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -77,7 +78,8 @@ impl Arrangement {
     ///
     /// ```
     /// use dual_arrangement::{Arrangement, Options};
-    /// use geom_predicates::{EngineError, Point};
+    /// use geom_predicates::Point;
+    /// use edge_core::EngineError;
     /// let pts: Vec<Point> = (0..50).map(|i| Point::new(i as f64 / 50.0, 0.5).unwrap()).collect();
     /// let small = Options::with_memory_limit(1000);
     /// assert!(matches!(Arrangement::build(&pts, &small), Err(EngineError::MemoryLimit { .. })));

@@ -19,7 +19,8 @@
 use crate::arrangement::{
     FaceRec, HalfEdge, LineRec, MAX_HALF_EDGES, MAX_LINES, Special, VertexRec,
 };
-use geom_predicates::{EngineError, Point};
+use edge_core::EngineError;
+use geom_predicates::Point;
 use std::collections::{HashMap, HashSet};
 use std::mem::size_of;
 
@@ -153,7 +154,7 @@ fn parse_mem_total(meminfo: &str) -> Option<u64> {
 /// the primal sweep engine needs only O(N) memory.
 ///
 /// ```
-/// use geom_predicates::EngineError;
+/// use edge_core::EngineError;
 /// let msg = dual_arrangement::describe_error(&EngineError::MemoryLimit { needed: 3 << 30, limit: 1 << 30 });
 /// assert!(msg.contains("sweep"));
 /// ```

@@ -41,7 +41,8 @@ use crate::arrangement::{
     Arrangement, FRAME, KIND_LEFT, KIND_MULTI, KIND_RIGHT, KIND_SIMPLE, NONE, SPECIAL_AT_VERTEX,
 };
 use crate::handles::{EdgeId, FaceId, HalfEdgeId, LineId, VertexId};
-use geom_predicates::{Point, SideCounts};
+use edge_core::SideCounts;
+use geom_predicates::Point;
 
 /// Which end of a line a vertex at infinity is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

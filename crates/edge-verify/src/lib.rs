@@ -9,7 +9,8 @@
 //!
 //! ```
 //! use edge_verify::verify;
-//! use geom_predicates::{CandidateKind, Certificate, Point, Side};
+//! use geom_predicates::Point;
+//! use edge_core::{CandidateKind, Certificate, Side};
 //! use num_rational::BigRational;
 //! let p = |x, y| Point::new(x, y).unwrap();
 //! let pts = [p(0.2, 0.3), p(0.6, 0.9)];
@@ -27,7 +28,8 @@
 //! assert!(verify(&pts, &cert).is_ok());
 //! ```
 
-use geom_predicates::{Certificate, Point, Side};
+use edge_core::{Certificate, Side};
+use geom_predicates::Point;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
@@ -220,7 +222,7 @@ pub fn verify(points: &[Point], cert: &Certificate) -> Result<Recomputed, Vec<Mi
 #[cfg(test)]
 mod tests {
     use super::*;
-    use geom_predicates::CandidateKind;
+    use edge_core::CandidateKind;
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y).unwrap()

@@ -9,7 +9,8 @@
 //! Exact rationals are strings `"p/q"` in lowest terms (`"0/1"` for zero); coordinates are JSON
 //! numbers written so that they parse back to the same binary64 values.
 
-use geom_predicates::{CandidateKind, Certificate, EdgeDiscrepancy, Point, Side};
+use edge_core::{CandidateKind, Certificate, EdgeDiscrepancy, Side};
+use geom_predicates::Point;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use serde::{Deserialize, Serialize};

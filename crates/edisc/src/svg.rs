@@ -5,9 +5,10 @@
 //! points are on the line, and which corners lie on the counted side, are still exact.
 
 use crate::certjson::rational_string;
+use edge_core::{Certificate, Side};
 use geom_predicates::area::left_polygon_f64;
 use geom_predicates::exact::to_f64;
-use geom_predicates::{Certificate, Orientation, Point, Side, orient};
+use geom_predicates::{Orientation, Point, orient};
 use std::fmt::Write as _;
 
 const SIZE: f64 = 560.0;

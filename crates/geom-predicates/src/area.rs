@@ -19,8 +19,8 @@
 //! partial sums at most 10) add `40u`: the doubled area is within `200u + O(u^2)` and the area
 //! within `100u + O(u^2) < AREA_ERROR = 128u`.
 
+use crate::exact::U;
 use crate::exact::{to_common_scale, to_f64};
-use crate::slope::U;
 use crate::{Orientation, Point, orient};
 use num_bigint::BigInt;
 use num_rational::BigRational;

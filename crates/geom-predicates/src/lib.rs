@@ -1,28 +1,30 @@
 //! The exact kernel of edisc: predicates on binary64 points of the unit square, exact slopes
-//! and lines, the exact area of the square cut by a line, and the exact discrepancy of a line.
+//! and lines, the exact area of the square cut by a line, exact conversions between binary64
+//! and rationals, and the filtered running maximum every engine's decisions go through.
+//!
+//! It is the leaf of the workspace: it knows points, predicates and numbers, not engines. What
+//! engines share (the discrepancy of a line, candidates, certificates, results) is `edge-core`.
 //!
 //! Every combinatorial answer (a sign, a count, an order, a comparison of two discrepancies) is
 //! exact for the binary64 inputs. Floats are used only as filters whose error bounds are proven
-//! in the module docs ([`area`], [`slope`], [`discrepancy`]); when a bound does not decide, the
+//! in the module docs ([`area`], [`slope`], [`filtered_max`]); when a bound does not decide, the
 //! exact path (robust's adaptive orientation, `num-bigint` integers, `num-rational` rationals)
 //! does.
 //!
 //! ```
-//! use geom_predicates::{line_discrepancy, Point};
+//! use geom_predicates::{area_left_exact, orient, Orientation, Point};
+//! use num_rational::BigRational;
 //! let p = |x, y| Point::new(x, y).unwrap();
-//! let pts = [p(0.2, 0.3), p(0.7, 0.8)];
-//! let d = line_discrepancy(&pts, p(0.0, 0.5), p(1.0, 0.5)).unwrap();
-//! // Half the area above y = 1/2, one point of two above it: d = 0.
-//! assert_eq!(d.value, num_rational::BigRational::from_integer(0.into()));
+//! // The line y = 1/2, directed left to right: (0.2, 0.7) is on its left (above it) ...
+//! assert_eq!(orient(p(0.0, 0.5), p(1.0, 0.5), p(0.2, 0.7)), Orientation::CounterClockwise);
+//! // ... and half the square's area lies there.
+//! assert_eq!(area_left_exact(p(0.0, 0.5), p(1.0, 0.5)), BigRational::new(1.into(), 2.into()));
 //! ```
 
 pub mod area;
-pub mod best;
-pub mod candidate;
-pub mod certificate;
-pub mod discrepancy;
-pub mod engine;
+pub mod chords;
 pub mod exact;
+pub mod filtered_max;
 pub mod orient;
 pub mod point;
 pub mod slope;
@@ -31,11 +33,7 @@ pub use area::{
     AREA_ERROR, Enclosure, area_left_enclosure, area_left_enclosure_with_sides, area_left_exact,
     area_left_f64,
 };
-pub use best::{BestLine, Candidate, FilterStats};
-pub use candidate::{CandidateKind, special_chords, vertical_chord};
-pub use certificate::{Certificate, Side};
-pub use discrepancy::{D_ERROR, LineDiscrepancy, SideCounts, count_left, line_discrepancy};
-pub use engine::{EdgeDiscrepancy, EngineError};
+pub use chords::{special_chords, vertical_chord};
 pub use orient::{Orientation, orient};
 pub use point::{Point, PointError, WELL_SCALED_MIN};
 pub use slope::{DegenerateSegment, Line, Slope, compare_slopes};

@@ -2,6 +2,7 @@
 //! filter), the exact [`Slope`] of a segment and the exact [`Line`] in normal form.
 
 use crate::Point;
+use crate::exact::U;
 use crate::exact::{rational, to_common_scale};
 use num_bigint::BigInt;
 use num_integer::Integer;
@@ -21,9 +22,6 @@ impl fmt::Display for DegenerateSegment {
 }
 
 impl std::error::Error for DegenerateSegment {}
-
-/// Unit roundoff of binary64, `2^-53`.
-pub(crate) const U: f64 = f64::EPSILON / 2.0;
 
 /// Relative bound of the slope filter: the computed `dy1*dx2 - dy2*dx1` is within
 /// `(4u + 16u^2)(|dy1*dx2| + |dy2*dx1|)` of the exact value when nothing underflows (three

@@ -1,14 +1,36 @@
 //! Exact decisions about `d(L)`, filtered by the kernel's proven enclosures.
 //!
 //! Every "is this line at least the threshold" and every maximum is decided like
-//! [`geom_predicates::BestLine`] decides: by the f64 enclosure of `d` when it separates the two
+//! [`edge_core::BestLine`] decides: by the f64 enclosure of `d` when it separates the two
 //! values, otherwise by exact rationals ([`area_left_exact`] and [`d_exact`]).
 
 use crate::SearchStats;
-use geom_predicates::discrepancy::{d_enclosure_from_area, d_exact};
-use geom_predicates::exact::to_f64;
-use geom_predicates::{Enclosure, Point, SideCounts, area_left_exact};
+use edge_core::discrepancy::{d_enclosure_from_area, d_exact};
+use edge_core::{Candidate, CandidateKind, SideCounts};
+use geom_predicates::exact::{U, to_f64};
+use geom_predicates::filtered_max::FilteredMax;
+use geom_predicates::{Enclosure, Point, area_left_exact};
 use num_rational::BigRational;
+
+/// Margin added when a float sum `hi + k/N` (an enclosure's upper end plus one or two `1/N`
+/// terms) is compared with an enclosure's lower end, so that "provably below" is never
+/// claimed by rounding.
+///
+/// Proof: every quantity is below 3 in magnitude, so each of the at most three roundings
+/// (the quotient `k/N` and two additions) errs by at most `3 u < 3.4e-16`; the total is below
+/// `1.1e-15`, and `1e-14` covers it nine times over. The margin only ever keeps more lines
+/// (candidates, hot lines) than needed: it decides nothing by itself.
+pub(crate) const SUM_MARGIN: f64 = 1e-14;
+
+/// The off-line scan's margin: [`SUM_MARGIN`] on each side of the comparison with the running
+/// `max_lo` (itself a rounded lower end), so twice it: a dropped line has
+/// `d + 1/N < D - 1.9e-14` with the float sums within `1e-15` of exact.
+pub(crate) const SCAN_MARGIN: f64 = 2.0 * SUM_MARGIN;
+
+/// Half-width added to each term `A - k/N` of a hot line beyond its area enclosure's half-width:
+/// the rounding of `k / N` (`u/2`) and of the difference (`u` relative, terms below 2), `3u` in
+/// all; `16u` is allowed.
+pub(crate) const TERM_MARGIN: f64 = 16.0 * U;
 
 /// An exact rational with an f64 enclosure of it.
 #[derive(Clone, Debug, PartialEq)]
@@ -57,36 +79,19 @@ pub(crate) fn reaches(
     d_of(a, b, counts, n) >= t.value
 }
 
-/// The running exact maximum of `d` over lines with known area enclosures; the same rule as
-/// `BestLine` (replace only when provably or exactly strictly larger).
+/// The running exact maximum of `d` over lines with known area enclosures: `edge-core`'s
+/// candidate under the kernel's [`FilteredMax`] (replace only when provably or exactly strictly
+/// larger), with its exact evaluations counted in the search's statistics.
 #[derive(Clone, Debug)]
 pub(crate) struct MaxD {
-    n: usize,
-    best: Option<Held>,
-}
-
-#[derive(Clone, Debug)]
-struct Held {
-    a: Point,
-    b: Point,
-    counts: SideCounts,
-    enc: Enclosure,
-    exact: Option<BigRational>,
-}
-
-impl Held {
-    fn exact(&mut self, n: usize, stats: &mut SearchStats) -> &BigRational {
-        let (a, b, c) = (self.a, self.b, self.counts);
-        self.exact.get_or_insert_with(|| {
-            stats.exact_evaluations += 1;
-            d_of(a, b, c, n)
-        })
-    }
+    max: FilteredMax<Candidate>,
 }
 
 impl MaxD {
     pub fn new(n: usize) -> MaxD {
-        MaxD { n, best: None }
+        MaxD {
+            max: FilteredMax::new(n),
+        }
     }
 
     #[inline]
@@ -98,45 +103,30 @@ impl MaxD {
         counts: SideCounts,
         stats: &mut SearchStats,
     ) {
-        let enc = d_enclosure_from_area(area, counts, self.n);
-        let Some(cur) = self.best.as_mut() else {
-            self.best = Some(Held {
-                a,
-                b,
-                counts,
-                enc,
-                exact: None,
-            });
-            return;
-        };
-        if enc.hi < cur.enc.lo {
-            return;
-        }
-        let mut new = Held {
-            a,
-            b,
+        let enc = d_enclosure_from_area(area, counts, *self.max.context());
+        let before = self.max.exact_evaluations();
+        let cand = Candidate {
+            through: [a, b],
             counts,
-            enc,
-            exact: None,
+            kind: CandidateKind::PointPair,
         };
-        let replace = enc.lo > cur.enc.hi || {
-            let cur_d = cur.exact(self.n, stats).clone();
-            *new.exact(self.n, stats) > cur_d
-        };
-        if replace {
-            self.best = Some(new);
-        }
+        self.max.offer(cand, enc);
+        stats.exact_evaluations += self.max.exact_evaluations() - before;
     }
 
     /// The lower end of the enclosure of the maximum so far (`-inf` before any line): every
     /// line whose `d` is provably below it can be skipped.
     pub fn lo(&self) -> f64 {
-        self.best.as_ref().map_or(f64::NEG_INFINITY, |h| h.enc.lo)
+        self.max
+            .best_enclosure()
+            .map_or(f64::NEG_INFINITY, |e| e.lo)
     }
 
     /// The exact maximum; `None` if no line was considered.
     pub fn finish(self, stats: &mut SearchStats) -> Option<BigRational> {
-        let n = self.n;
-        self.best.map(|mut h| h.exact(n, stats).clone())
+        let before = self.max.exact_evaluations();
+        let (_, exact, total) = self.max.finish_counted()?;
+        stats.exact_evaluations += total - before;
+        Some(exact.value().clone())
     }
 }

@@ -16,14 +16,13 @@
 //! - else a term grew by `1/N`: the filtered exact test decides.
 
 use crate::SearchStats;
-use crate::exact::{Exact, reaches};
+use crate::exact::{Exact, TERM_MARGIN, reaches};
 use crate::table::Line;
-use geom_predicates::discrepancy::d_enclosure_from_area;
-use geom_predicates::{SideCounts, area_left_exact};
+use edge_core::SideCounts;
+use edge_core::discrepancy::d_enclosure_from_area;
+use geom_predicates::area_left_exact;
 use num_bigint::BigInt;
 use num_rational::BigRational;
-
-const U: f64 = f64::EPSILON / 2.0;
 
 /// One hot line.
 #[derive(Clone, Copy, Debug)]
@@ -64,9 +63,9 @@ impl HotList {
             .map(|(i, reference)| {
                 let l = &lines[i as usize];
                 // Each term within `half` of its float value: the area enclosure's half-width
-                // plus the rounding of `k / N` and of the difference (3u; 16u are allowed).
+                // plus `TERM_MARGIN` for the rounding of `k / N` and of the difference.
                 let mid = 0.5 * (l.area.lo + l.area.hi);
-                let half = 0.5 * (l.area.hi - l.area.lo) + 16.0 * U;
+                let half = 0.5 * (l.area.hi - l.area.lo) + TERM_MARGIN;
                 let x_hi = mid - reference.open as f64 / nf + half;
                 let y_hi = reference.closed as f64 / nf - mid + half;
                 let (mut open_at_max, mut closed_at_max) = (false, false);

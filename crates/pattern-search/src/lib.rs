@@ -16,7 +16,7 @@
 //! whole table (O(N^2)), and an accepted change updates the table in O(N^2) instead of the
 //! O(N^2 log N) of a sweep from scratch. Every "is it lower" is an exact comparison of
 //! rationals, filtered by the kernel's proven enclosures exactly as
-//! [`geom_predicates::BestLine`] does. The final pattern is re-evaluated from scratch by
+//! [`edge_core::BestLine`] does. The final pattern is re-evaluated from scratch by
 //! [`primal_sweep::sweep`], which yields the certificate and cross-checks the incremental value.
 //!
 //! Everything is reproducible from the seed ([`rng::SearchRng`]).
@@ -47,7 +47,8 @@ mod tests;
 pub use offline::OfflineSearch;
 pub use online::OnlineSearch;
 
-use geom_predicates::{EdgeDiscrepancy, Point};
+use edge_core::EdgeDiscrepancy;
+use geom_predicates::Point;
 use num_rational::BigRational;
 use rng::SearchRng;
 use std::fmt;

@@ -1,11 +1,11 @@
 //! The off-line search; the algorithm is documented on [`OfflineSearch`].
 
-use crate::exact::{Exact, MaxD, reaches};
+use crate::exact::{Exact, MaxD, SCAN_MARGIN, SUM_MARGIN, reaches};
 use crate::hot::HotList;
 use crate::pivot::others;
 use crate::table::{Line, LineTable};
 use crate::{SearchError, SearchStats};
-use geom_predicates::discrepancy::d_enclosure_from_area;
+use edge_core::discrepancy::d_enclosure_from_area;
 use geom_predicates::{Point, area_left_enclosure_with_sides};
 use num_rational::BigRational;
 use primal_sweep::PivotSweep;
@@ -168,7 +168,7 @@ impl OfflineSearch {
 /// One pass over the table after a change: the exact maximum `D` and the hot lines for it.
 ///
 /// While scanning, `max_lo` is the largest lower end of a `d` enclosure so far, a lower bound
-/// of the new `D`. A line is kept as a candidate when `d.hi + 1/N + 2e-14 >= max_lo` at its
+/// of the new `D`. A line is kept as a candidate when `d.hi + 1/N + SCAN_MARGIN >= max_lo` at its
 /// turn; `max_lo` only grows, so every line that can be the maximum or hot for the final `D`
 /// is kept (a dropped line has `d + 1/N < D - 1.9e-14`, the float sums being within `1e-15`).
 struct Scan {
@@ -194,13 +194,13 @@ impl Scan {
         if e.lo > self.max_lo {
             self.max_lo = e.lo;
         }
-        if e.hi + self.inv + 2e-14 >= self.max_lo {
+        if e.hi + self.inv + SCAN_MARGIN >= self.max_lo {
             self.cands.push((k, e.hi));
         }
     }
 
     /// The exact `D` (the maximum is among the candidates with `d.hi >= max_lo`) and the hot
-    /// list for it: the candidates with `d.hi + 1/N >= D.lo - 1e-14`.
+    /// list for it: the candidates with `d.hi + 1/N >= D.lo - SUM_MARGIN`.
     fn finish(self, lines: &[Line], hot: &mut HotList, stats: &mut SearchStats) -> Exact {
         let mut m = MaxD::new(self.n);
         for &(k, hi) in &self.cands {
@@ -210,7 +210,7 @@ impl Scan {
             }
         }
         let d = Exact::new(m.finish(stats).expect("the table is never empty"));
-        let cut = d.lo - 1e-14;
+        let cut = d.lo - SUM_MARGIN;
         let inv = self.inv;
         let hot_lines = self
             .cands

@@ -1,11 +1,11 @@
 //! The on-line search; the algorithm is documented on [`OnlineSearch`].
 
 use crate::SearchStats;
-use crate::exact::{Exact, MaxD, reaches};
+use crate::exact::{Exact, MaxD, SUM_MARGIN, reaches};
 use crate::hot::HotList;
 use crate::pivot::others;
 use crate::table::LineTable;
-use geom_predicates::discrepancy::d_enclosure_from_area;
+use edge_core::discrepancy::d_enclosure_from_area;
 use geom_predicates::{Point, area_left_enclosure_with_sides};
 use num_rational::BigRational;
 use primal_sweep::PivotSweep;
@@ -132,7 +132,7 @@ impl OnlineSearch {
         warm.clear();
         self.table.insert_last(&self.points, |i, l| {
             let e = d_enclosure_from_area(l.area, l.counts(), n1);
-            if e.hi + inv2 + 1e-14 >= t.lo {
+            if e.hi + inv2 + SUM_MARGIN >= t.lo {
                 warm.push((i, e.hi));
             }
         });
@@ -197,7 +197,7 @@ impl OnlineSearch {
                 ControlFlow::Continue(())
             });
         for &(i, hi) in &self.warm {
-            if hi + inv + 1e-14 < m.lo() {
+            if hi + inv + SUM_MARGIN < m.lo() {
                 break;
             }
             let l = &self.table.lines[i as usize];
@@ -213,8 +213,8 @@ impl OnlineSearch {
     fn rebuild_hot(&mut self, best: Point, t: &Exact) {
         let n1 = self.points.len() + 1;
         let inv = 1.0 / n1 as f64;
-        // `e.hi + inv` is below 2, so its rounding error is below 1e-15: the margin covers it.
-        let cut = t.lo - 1e-14;
+        // `e.hi + inv` is below 2, so its rounding error is below 1e-15: `SUM_MARGIN` covers it.
+        let cut = t.lo - SUM_MARGIN;
         let lines = &self.table.lines;
         let hot = self
             .warm

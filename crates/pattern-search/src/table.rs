@@ -28,9 +28,9 @@
 use crate::pivot::others;
 #[cfg(test)]
 use crate::{SearchStats, exact::MaxD};
+use edge_core::{SideCounts, count_left};
 use geom_predicates::{
-    Enclosure, Orientation, Point, SideCounts, area_left_enclosure, area_left_enclosure_with_sides,
-    count_left, orient,
+    Enclosure, Orientation, Point, area_left_enclosure, area_left_enclosure_with_sides, orient,
 };
 #[cfg(test)]
 use num_rational::BigRational;

@@ -3,9 +3,8 @@
 //! Each bound is the exact maximum of `d(L)` over the lines it is given, with a certificate that
 //! verifies; it is at most the edge discrepancy and reaches it when the lines include a worst one.
 
-use geom_predicates::{
-    BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, Point, count_left,
-};
+use edge_core::{BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, count_left};
+use geom_predicates::Point;
 
 /// The exact maximum of `d(L)` over the given lines (pairs of distinct points of the square),
 /// each counted directly, and the six lines through two corners (so that there is always a
@@ -49,6 +48,6 @@ mod tests {
     /// The bound's certificate is the exact `d` of one of the given lines.
     fn edge_verify_free_check(pts: &[Point], b: &EdgeDiscrepancy) -> bool {
         let [a, c] = b.certificate.through;
-        geom_predicates::line_discrepancy(pts, a, c).unwrap().value == b.certificate.value
+        edge_core::line_discrepancy(pts, a, c).unwrap().value == b.certificate.value
     }
 }

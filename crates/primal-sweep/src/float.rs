@@ -10,7 +10,8 @@
 //! line it chose; its count is the engine's own claim, which may be wrong.
 
 use crate::Multiset;
-use geom_predicates::{CandidateKind, EngineError, Point, special_chords};
+use edge_core::{CandidateKind, EngineError};
+use geom_predicates::{Point, special_chords};
 
 /// What the float engine returns: its value, the line it chose, and its own (unverified) claims.
 #[derive(Clone, Copy, Debug, PartialEq)]

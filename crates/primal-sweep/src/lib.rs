@@ -6,9 +6,9 @@
 //!   chord ends and its vertical are sorted by direction with exact predicates, and a line
 //!   turning about the pivot keeps the open and closed counts: O(N^2 log N) time, O(N) memory.
 //!
-//! Both return the exact maximum of `d(L)` with a [`Certificate`](geom_predicates::Certificate).
+//! Both return the exact maximum of `d(L)` with a [`Certificate`](edge_core::Certificate).
 //! The sweep is split by pivot ([`sweep_pivots`]): disjoint pivot ranges fed into separate
-//! [`BestLine`](geom_predicates::BestLine)s merge exactly into the whole answer.
+//! [`BestLine`](edge_core::BestLine)s merge exactly into the whole answer.
 //!
 //! ```
 //! use geom_predicates::Point;

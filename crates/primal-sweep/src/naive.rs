@@ -6,10 +6,8 @@
 //! point (O(N)) and evaluated through the kernel's filtered maximum. Nothing is shared with the
 //! sweep but the kernel.
 
-use geom_predicates::{
-    BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, Point, count_left,
-    special_chords, vertical_chord,
-};
+use edge_core::{BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, count_left};
+use geom_predicates::{Point, special_chords, vertical_chord};
 
 /// The edge discrepancy by brute force over all candidate lines. O(N^3) time, O(N) memory.
 pub fn naive(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {

@@ -6,7 +6,8 @@
 //! the same certificate, whatever the number of threads and however the chunks were scheduled.
 
 use crate::{Multiset, sweep_pivots};
-use geom_predicates::{BestLine, EdgeDiscrepancy, EngineError, Point};
+use edge_core::{BestLine, EdgeDiscrepancy, EngineError};
+use geom_predicates::Point;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 

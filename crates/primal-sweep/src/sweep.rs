@@ -32,14 +32,12 @@
 //! same turn, so every candidate line through the pivot is counted in O(1) after the sort.
 
 use crate::Multiset;
-use geom_predicates::{
-    BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, Orientation, Point,
-    SideCounts, orient, special_chords,
-};
+use edge_core::{BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, SideCounts};
+use geom_predicates::{Orientation, Point, orient, special_chords};
 use std::cmp::Ordering;
 use std::ops::ControlFlow;
 
-const U: f64 = f64::EPSILON / 2.0;
+use geom_predicates::exact::U;
 /// Keys closer than this may be out of exact order and are re-sorted exactly.
 const GAP: f64 = 16.0 * U;
 
@@ -396,7 +394,7 @@ mod tests {
 #[cfg(test)]
 mod pivot_tests {
     use super::*;
-    use geom_predicates::count_left;
+    use edge_core::count_left;
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y).unwrap()

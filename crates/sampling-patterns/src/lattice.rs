@@ -21,8 +21,8 @@
 //! N. M. Korobov, 1959; E. Hlawka, 1962 (Fibonacci lattices); M. Roberts, *The unreasonable
 //! effectiveness of quasirandom sequences*, 2018.
 
-use crate::exact::{pow2, ratio_to_f64};
 use crate::{PatternError, Point, pt};
+use geom_predicates::exact::{pow2, ratio_to_f64};
 
 /// The `k x k` regular grid of cell centres: point `r k + c` is
 /// `((2c + 1) / (2k), (2r + 1) / (2k))` for rows `r` and columns `c` in `0..k`, each

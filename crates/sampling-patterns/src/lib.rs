@@ -51,7 +51,6 @@ use std::fmt;
 
 pub use geom_predicates::Point;
 
-mod exact;
 pub mod lattice;
 pub mod lowdisc;
 pub mod random;

@@ -19,8 +19,8 @@
 //! SIAM Review 1968, and T. T. Warnock, 1972 (folded radical inverse); J. H. Halton, 1960;
 //! I. M. Sobol', 1967; Niederreiter 1992, ch. 4 (nets and (t,s)-sequences).
 
-use crate::exact::{pow2, ratio_to_f64};
 use crate::{Point, pt};
+use geom_predicates::exact::{pow2, ratio_to_f64};
 
 /// The base-2 radical inverse `phi_2(i) = sum_j a_j 2^-(j+1)`, the binary digits of `i`
 /// mirrored about the radix point (the van der Corput sequence).

@@ -15,8 +15,9 @@
 use super::Failure;
 use super::generate::{Pattern, PatternOptions, generate};
 use crate::plot::{Series, loglog_svg};
+use edge_core::BestLine;
+use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
-use geom_predicates::{BestLine, Point};
 use primal_sweep::Multiset;
 use sampling_patterns::rng::PatternRng;
 use std::fmt::Write as _;

@@ -2,8 +2,9 @@
 
 use super::Failure;
 use crate::certjson::{EdgeJson, rational_string};
+use edge_core::{Certificate, EdgeDiscrepancy, EngineError, FilterStats, Side};
+use geom_predicates::Point;
 use geom_predicates::exact::{rational, to_f64};
-use geom_predicates::{Certificate, EdgeDiscrepancy, EngineError, FilterStats, Point, Side};
 use std::fmt::Write as _;
 use std::io::IsTerminal;
 use std::time::Instant;

@@ -8,11 +8,13 @@
 //! Invariant: `best` is a candidate whose exact `d` is the maximum over every candidate offered
 //! so far (the first one offered among equal maxima, unless a merge says otherwise). A new
 //! candidate replaces it only when its enclosure lies strictly above the current one, or when the
-//! exact values say it is strictly larger.
+//! exact values say it is strictly larger: the rule of the kernel's
+//! [`FilteredMax`](geom_predicates::filtered_max::FilteredMax), which it is built on.
 
-use crate::area::{Enclosure, area_left_enclosure_with_sides, area_left_exact};
 use crate::discrepancy::{SideCounts, d_enclosure, d_enclosure_from_area, d_exact};
-use crate::{CandidateKind, Certificate, Orientation, Point, Side};
+use crate::{CandidateKind, Certificate, Side};
+use geom_predicates::filtered_max::{Contender, FilteredMax};
+use geom_predicates::{Orientation, Point, area_left_enclosure_with_sides, area_left_exact};
 use num_rational::BigRational;
 
 /// A candidate line and its counts on the left of `through[0] -> through[1]`.
@@ -35,67 +37,84 @@ pub struct FilterStats {
     pub exact_evaluations: u64,
 }
 
-impl FilterStats {
-    fn add(&mut self, other: FilterStats) {
-        self.candidates += other.candidates;
-        self.exact_evaluations += other.exact_evaluations;
+/// The exact evaluation of a candidate: its area, `d` and whether the closed count wins.
+#[derive(Clone, Debug)]
+pub struct ExactLine {
+    area: BigRational,
+    d: BigRational,
+    closed_wins: bool,
+}
+
+impl ExactLine {
+    /// The exact `d` of the line.
+    pub fn value(&self) -> &BigRational {
+        &self.d
+    }
+
+    /// The exact area strictly left of the line.
+    pub fn area(&self) -> &BigRational {
+        &self.area
+    }
+
+    /// Whether the closed count (points on the line included) gives the larger term.
+    pub fn closed_wins(&self) -> bool {
+        self.closed_wins
     }
 }
 
-#[derive(Clone, Debug)]
-struct Held {
-    cand: Candidate,
-    enclosure: Enclosure,
-    /// `(area, d, closed_wins)`, computed on demand.
-    exact: Option<(BigRational, BigRational, bool)>,
-}
+impl Contender for Candidate {
+    type Context = usize;
+    type Exact = ExactLine;
 
-impl Held {
-    fn exact(&mut self, n: usize, stats: &mut FilterStats) -> &(BigRational, BigRational, bool) {
-        let cand = self.cand;
-        self.exact.get_or_insert_with(|| {
-            stats.exact_evaluations += 1;
-            let area = area_left_exact(cand.through[0], cand.through[1]);
-            let (d, closed_wins) = d_exact(&area, cand.counts, n);
-            (area, d, closed_wins)
-        })
+    fn evaluate(&self, &n: &usize) -> ExactLine {
+        let area = area_left_exact(self.through[0], self.through[1]);
+        let (d, closed_wins) = d_exact(&area, self.counts, n);
+        ExactLine {
+            area,
+            d,
+            closed_wins,
+        }
+    }
+
+    fn value(exact: &ExactLine) -> &BigRational {
+        &exact.d
     }
 }
 
 /// The running maximum of `d(L)` for a pattern of `n` points.
 #[derive(Clone, Debug)]
 pub struct BestLine {
-    n: usize,
-    best: Option<Held>,
-    stats: FilterStats,
+    max: FilteredMax<Candidate>,
+    candidates: u64,
 }
 
 impl BestLine {
     /// An empty tracker for a pattern of `n >= 1` points.
     pub fn new(n: usize) -> BestLine {
         BestLine {
-            n: n.max(1),
-            best: None,
-            stats: FilterStats::default(),
+            max: FilteredMax::new(n.max(1)),
+            candidates: 0,
         }
+    }
+
+    fn n(&self) -> usize {
+        *self.max.context()
     }
 
     /// The filter statistics so far.
     pub fn stats(&self) -> FilterStats {
-        self.stats
+        FilterStats {
+            candidates: self.candidates,
+            exact_evaluations: self.max.exact_evaluations(),
+        }
     }
 
     /// Offers one candidate line.
     #[inline]
     pub fn offer(&mut self, cand: Candidate) {
-        self.stats.candidates += 1;
-        let enclosure = d_enclosure(cand.through[0], cand.through[1], cand.counts, self.n);
-        let held = Held {
-            cand,
-            enclosure,
-            exact: None,
-        };
-        self.consider(held);
+        self.candidates += 1;
+        let enclosure = d_enclosure(cand.through[0], cand.through[1], cand.counts, self.n());
+        self.max.offer(cand, enclosure);
     }
 
     /// Offers a candidate whose corner sides the caller already knows exactly:
@@ -106,38 +125,14 @@ impl BestLine {
     pub fn offer_with_corner_sides(&mut self, cand: Candidate, corner_sides: [Orientation; 4]) {
         debug_assert_eq!(
             corner_sides,
-            Point::CORNERS.map(|c| crate::orient(cand.through[0], cand.through[1], c)),
+            Point::CORNERS.map(|c| geom_predicates::orient(cand.through[0], cand.through[1], c)),
             "bug: wrong corner sides for {cand:?}"
         );
-        self.stats.candidates += 1;
+        self.candidates += 1;
         let [a, b] = cand.through;
         let area = area_left_enclosure_with_sides(a, b, corner_sides);
-        let enclosure = d_enclosure_from_area(area, cand.counts, self.n);
-        self.consider(Held {
-            cand,
-            enclosure,
-            exact: None,
-        });
-    }
-
-    fn consider(&mut self, mut new: Held) {
-        let Some(cur) = self.best.as_mut() else {
-            self.best = Some(new);
-            return;
-        };
-        if new.enclosure.hi < cur.enclosure.lo {
-            return;
-        }
-        let replace = if new.enclosure.lo > cur.enclosure.hi {
-            true
-        } else {
-            let n = self.n;
-            let cur_d = cur.exact(n, &mut self.stats).1.clone();
-            new.exact(n, &mut self.stats).1 > cur_d
-        };
-        if replace {
-            self.best = Some(new);
-        }
+        let enclosure = d_enclosure_from_area(area, cand.counts, self.n());
+        self.max.offer(cand, enclosure);
     }
 
     /// Folds in a tracker over other candidates of the same pattern. The result is what one
@@ -147,36 +142,39 @@ impl BestLine {
     /// If the trackers are for patterns of different sizes (a bug in the caller).
     pub fn merge(&mut self, other: BestLine) {
         assert_eq!(
-            self.n, other.n,
+            self.n(),
+            other.n(),
             "bug: merging trackers of different patterns"
         );
-        self.stats.add(other.stats);
-        if let Some(h) = other.best {
-            self.consider(h);
-        }
+        self.candidates += other.candidates;
+        self.max.merge(other.max);
     }
 
     /// The certificate of the best line, or `None` if no candidate was offered.
-    pub fn finish(mut self) -> Option<(Certificate, FilterStats)> {
-        let n = self.n;
-        let mut held = self.best.take()?;
-        let (area, value, closed_wins) = held.exact(n, &mut self.stats).clone();
-        let counts = held.cand.counts;
+    pub fn finish(self) -> Option<(Certificate, FilterStats)> {
+        let n = self.n();
+        let candidates = self.candidates;
+        let (cand, exact, exact_evaluations) = self.max.finish_counted()?;
+        let counts = cand.counts;
         let cert = Certificate {
             n,
-            through: held.cand.through,
+            through: cand.through,
             side: Side::Left,
-            count: if closed_wins {
+            count: if exact.closed_wins {
                 counts.closed
             } else {
                 counts.open
             },
-            counts_on_line: closed_wins,
-            area,
-            value,
-            kind: held.cand.kind,
+            counts_on_line: exact.closed_wins,
+            area: exact.area,
+            value: exact.d,
+            kind: cand.kind,
         };
-        Some((cert, self.stats))
+        let stats = FilterStats {
+            candidates,
+            exact_evaluations,
+        };
+        Some((cert, stats))
     }
 }
 

@@ -1,49 +1,7 @@
-//! The candidate lines of the edge discrepancy (notes, section 2) that are not simply "through
-//! two points": the special slopes of a point and the vertical lines.
+//! The chords that define the candidate lines of the edge discrepancy (notes, section 2) beyond
+//! "through two points": the special-slope chords a point bisects, and the vertical chords.
 
 use crate::Point;
-
-/// What made a line a candidate; reported in certificates.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum CandidateKind {
-    /// Through two distinct data points.
-    PointPair,
-    /// Through a data point and a corner of the square.
-    PointCorner,
-    /// Through two corners (an edge or a diagonal of the square).
-    CornerPair,
-    /// Through a data point with the chord inside the square bisected by it, the chord's ends on
-    /// the two sides that meet at a corner: where the clipped corner triangle's area is extremal.
-    SpecialSlope,
-    /// A vertical line `x = c` through a data point or an edge (not a point of the dual plane).
-    Vertical,
-}
-
-impl CandidateKind {
-    /// The stable lower-case name used in JSON output.
-    pub fn name(self) -> &'static str {
-        match self {
-            CandidateKind::PointPair => "point-pair",
-            CandidateKind::PointCorner => "point-corner",
-            CandidateKind::CornerPair => "corner-pair",
-            CandidateKind::SpecialSlope => "special-slope",
-            CandidateKind::Vertical => "vertical",
-        }
-    }
-
-    /// The inverse of [`CandidateKind::name`].
-    pub fn from_name(name: &str) -> Option<CandidateKind> {
-        [
-            CandidateKind::PointPair,
-            CandidateKind::PointCorner,
-            CandidateKind::CornerPair,
-            CandidateKind::SpecialSlope,
-            CandidateKind::Vertical,
-        ]
-        .into_iter()
-        .find(|k| k.name() == name)
-    }
-}
 
 /// The chords through `p` that `p` bisects, with both ends on the two sides meeting at a corner:
 /// at most four, one per corner. Each is returned as its two ends, which are exact binary64
@@ -140,19 +98,5 @@ mod tests {
         let c: Vec<_> = special_chords(p(1.0, 0.5)).collect();
         assert_eq!(c.len(), 2);
         assert!(c.iter().all(|(a, b)| a.x() == 1.0 && b.x() == 1.0));
-    }
-
-    #[test]
-    fn kind_names_round_trip() {
-        for k in [
-            CandidateKind::PointPair,
-            CandidateKind::PointCorner,
-            CandidateKind::CornerPair,
-            CandidateKind::SpecialSlope,
-            CandidateKind::Vertical,
-        ] {
-            assert_eq!(CandidateKind::from_name(k.name()), Some(k));
-        }
-        assert_eq!(CandidateKind::from_name("nope"), None);
     }
 }

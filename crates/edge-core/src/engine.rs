@@ -1,6 +1,7 @@
 //! What every edge-discrepancy engine returns, and the candidates no engine's main loop sees.
 
-use crate::{BestLine, Candidate, CandidateKind, Certificate, FilterStats, Point, count_left};
+use crate::{BestLine, Candidate, CandidateKind, Certificate, FilterStats, count_left};
+use geom_predicates::Point;
 use std::fmt;
 
 /// The result of an engine: the exact edge discrepancy, its certificate and the filter counts.

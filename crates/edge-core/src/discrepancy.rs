@@ -5,9 +5,11 @@
 //! `d(L) = max(A - C_open / N, C_closed / N - A)` (notes, section 1). The other side gives the
 //! same value.
 
-use crate::area::{AREA_ERROR, Enclosure, area_left_enclosure, area_left_exact};
-use crate::slope::{DegenerateSegment, U};
-use crate::{Orientation, Point, orient};
+use geom_predicates::exact::U;
+use geom_predicates::{
+    AREA_ERROR, DegenerateSegment, Enclosure, Orientation, Point, area_left_enclosure,
+    area_left_exact, orient,
+};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 
@@ -96,7 +98,8 @@ pub fn d_enclosure_from_area(e: Enclosure, counts: SideCounts, n: usize) -> Encl
 /// The exact discrepancy of the line through `a` and `b` for a point set of `N >= 1` points.
 ///
 /// ```
-/// use geom_predicates::{line_discrepancy, Point};
+/// use edge_core::line_discrepancy;
+/// use geom_predicates::Point;
 /// use num_rational::BigRational;
 /// let p = |x, y| Point::new(x, y).unwrap();
 /// let pts = [p(0.25, 0.25), p(0.75, 0.75)];
@@ -127,7 +130,7 @@ pub fn line_discrepancy(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::exact::to_f64;
+    use geom_predicates::exact::to_f64;
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y).unwrap()
