@@ -3,6 +3,7 @@
 //! runs.
 
 pub mod certjson;
+mod clip;
 pub mod cmd;
 pub mod plot;
 pub mod pointfile;

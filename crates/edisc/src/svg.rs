@@ -8,31 +8,29 @@ use crate::certjson::rational_string;
 use geom_predicates::area::left_polygon_f64;
 use geom_predicates::exact::to_f64;
 use geom_predicates::{Certificate, Orientation, Point, Side, orient};
-use std::fmt::Write as _;
+use plotters::prelude::*;
 
 const SIZE: f64 = 560.0;
 const MARGIN: f64 = 40.0;
+const LINE_RED: RGBColor = RGBColor(214, 39, 40);
+const SHADE: RGBColor = RGBColor(158, 202, 225);
+const COUNTED: RGBColor = RGBColor(8, 48, 107);
+const OTHER: RGBColor = RGBColor(150, 150, 150);
 
-fn sx(x: f64) -> f64 {
-    MARGIN + SIZE * x
+/// Pixel coordinates of a point of the square.
+fn px((x, y): (f64, f64)) -> (i32, i32) {
+    (
+        (MARGIN + SIZE * x).round() as i32,
+        (MARGIN + SIZE * (1.0 - y)).round() as i32,
+    )
 }
 
-fn sy(y: f64) -> f64 {
-    MARGIN + SIZE * (1.0 - y)
-}
-
-/// The part of the line through `a`, `b` inside the square (Liang-Barsky), for drawing.
+/// The part of the line through `a`, `b` inside the square, for drawing.
 fn chord(a: Point, b: Point) -> ((f64, f64), (f64, f64)) {
-    let (dx, dy) = (b.x() - a.x(), b.y() - a.y());
-    let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
-    for (d, lo, hi) in [(dx, -a.x(), 1.0 - a.x()), (dy, -a.y(), 1.0 - a.y())] {
-        if d != 0.0 {
-            let (u, v) = (lo / d, hi / d);
-            t0 = t0.max(u.min(v));
-            t1 = t1.min(u.max(v));
-        }
-    }
-    let at = |t: f64| (a.x() + t * dx, a.y() + t * dy);
+    let d = (b.x() - a.x(), b.y() - a.y());
+    // The line passes through `a`, a point of the square, so it meets the square.
+    let (t0, t1) = crate::clip::clip_to_unit_square(a.to_pair(), d).unwrap_or((0.0, 1.0));
+    let at = |t: f64| (a.x() + t * d.0, a.y() + t * d.1);
     (at(t0), at(t1))
 }
 
@@ -44,118 +42,108 @@ fn wrap(s: &str, width: usize) -> Vec<String> {
         .collect()
 }
 
-/// The picture of `points` with the certificate's line, as a standalone SVG document.
+/// The picture of `points` with the certificate's line, as a standalone SVG document (drawn
+/// with plotters' SVG backend, the same stack as the log-log plots).
 pub fn worst_line_svg(points: &[Point], cert: &Certificate, title: &str) -> String {
     let [a, b] = cert.through;
     let value = rational_string(&cert.value);
     let value_lines = wrap(&value, 86);
     let height = 2.0 * MARGIN + SIZE + 22.0 * (4 + value_lines.len()) as f64;
     let width = 2.0 * MARGIN + SIZE;
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="sans-serif">"#
-    );
-    let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
-    let side = match cert.side {
-        Side::Left => left_polygon_f64(a, b),
-        Side::Right => left_polygon_f64(b, a),
-    };
-    if side.len() >= 3 {
-        let pts: Vec<String> = side
-            .iter()
-            .map(|&(x, y)| format!("{:.3},{:.3}", sx(x), sy(y)))
-            .collect();
-        let _ = writeln!(
-            s,
-            r##"<polygon points="{}" fill="#9ecae1" fill-opacity="0.55" stroke="none"/>"##,
-            pts.join(" ")
-        );
-    }
-    let _ = writeln!(
-        s,
-        r#"<rect x="{MARGIN}" y="{MARGIN}" width="{SIZE}" height="{SIZE}" fill="none" stroke="black" stroke-width="1.5"/>"#
-    );
-    let ((x0, y0), (x1, y1)) = chord(a, b);
-    let _ = writeln!(
-        s,
-        r##"<line x1="{:.3}" y1="{:.3}" x2="{:.3}" y2="{:.3}" stroke="#d62728" stroke-width="2"/>"##,
-        sx(x0),
-        sy(y0),
-        sx(x1),
-        sy(y1)
-    );
     let want = match cert.side {
         Side::Left => Orientation::CounterClockwise,
         Side::Right => Orientation::Clockwise,
     };
-    let mut on_line = 0;
-    for &p in points {
-        let o = orient(a, b, p);
-        let (cx, cy) = (sx(p.x()), sy(p.y()));
-        if o == Orientation::Collinear {
-            on_line += 1;
-            let _ = writeln!(
-                s,
-                r##"<circle cx="{cx:.3}" cy="{cy:.3}" r="5" fill="{}" stroke="#d62728" stroke-width="2"/>"##,
-                if cert.counts_on_line {
-                    "#d62728"
-                } else {
-                    "white"
-                }
-            );
-        } else {
-            let fill = if o == want { "#08306b" } else { "#969696" };
-            let _ = writeln!(
-                s,
-                r#"<circle cx="{cx:.3}" cy="{cy:.3}" r="3" fill="{fill}"/>"#
-            );
+    let on_line = points
+        .iter()
+        .filter(|&&p| orient(a, b, p) == Orientation::Collinear)
+        .count();
+    let mut out = String::new();
+    {
+        let root =
+            SVGBackend::with_string(&mut out, (width as u32, height as u32)).into_drawing_area();
+        let ok = "drawing to a string cannot fail";
+        root.fill(&WHITE).expect(ok);
+        let side = match cert.side {
+            Side::Left => left_polygon_f64(a, b),
+            Side::Right => left_polygon_f64(b, a),
+        };
+        if side.len() >= 3 {
+            let poly: Vec<(i32, i32)> = side.iter().map(|&q| px(q)).collect();
+            root.draw(&Polygon::new(poly, SHADE.mix(0.55).filled()))
+                .expect(ok);
         }
-    }
-    let mut y = MARGIN + SIZE + 26.0;
-    let mut text = |s: &mut String, t: &str, size: u32| {
-        let _ = writeln!(
-            s,
-            r#"<text x="{MARGIN}" y="{y:.1}" font-size="{size}">{t}</text>"#
-        );
-        y += 22.0;
-    };
-    text(&mut s, &escape(title), 16);
-    text(
-        &mut s,
-        &format!(
-            "D = {:.9}: {} of {} points counted on the shaded side ({} the line)",
-            to_f64(&cert.value),
-            cert.count,
-            cert.n,
-            if cert.counts_on_line {
-                "with"
+        root.draw(&Rectangle::new(
+            [px((0.0, 1.0)), px((1.0, 0.0))],
+            BLACK.stroke_width(2),
+        ))
+        .expect(ok);
+        let (e, f) = chord(a, b);
+        root.draw(&PathElement::new(
+            vec![px(e), px(f)],
+            LINE_RED.stroke_width(2),
+        ))
+        .expect(ok);
+        for &p in points {
+            let o = orient(a, b, p);
+            let c = px(p.to_pair());
+            if o == Orientation::Collinear {
+                // Counted: a red disc; not counted: a red ring.
+                let style = if cert.counts_on_line {
+                    LINE_RED.filled()
+                } else {
+                    LINE_RED.stroke_width(2)
+                };
+                root.draw(&Circle::new(c, 5, style)).expect(ok);
             } else {
-                "without"
-            },
-        ),
-        13,
-    );
-    text(
-        &mut s,
-        &format!(
-            "{on_line} points on the line (red); shaded area {:.9}",
-            to_f64(&cert.area)
-        ),
-        13,
-    );
-    text(&mut s, "exact D =", 13);
-    for l in &value_lines {
-        text(&mut s, l, 11);
+                let fill = if o == want { COUNTED } else { OTHER };
+                root.draw(&Circle::new(c, 3, fill.filled())).expect(ok);
+            }
+        }
+        let mut y = MARGIN + SIZE + 12.0;
+        let mut text = |t: &str, size: u32| {
+            root.draw(&Text::new(
+                t.to_string(),
+                (MARGIN as i32, y as i32),
+                ("sans-serif", size).into_font(),
+            ))
+            .expect(ok);
+            y += 22.0;
+        };
+        text(title, 20);
+        text(
+            &format!(
+                "D = {:.9}: {} counted on the shaded side ({} the line)",
+                to_f64(&cert.value),
+                points_phrase(cert.count, cert.n),
+                if cert.counts_on_line {
+                    "with"
+                } else {
+                    "without"
+                },
+            ),
+            16,
+        );
+        text(
+            &format!(
+                "{} on the line (red); shaded area {:.9}",
+                crate::cmd::plural(on_line, "point"),
+                to_f64(&cert.area)
+            ),
+            16,
+        );
+        text("exact D =", 16);
+        for l in &value_lines {
+            text(l, 14);
+        }
+        root.present().expect(ok);
     }
-    s.push_str("</svg>\n");
-    s
+    out
 }
 
-fn escape(t: &str) -> String {
-    t.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+/// "k of n points", with the noun in the singular for one.
+fn points_phrase(k: usize, n: usize) -> String {
+    format!("{k} of {}", crate::cmd::plural(n, "point"))
 }
 
 #[cfg(test)]
@@ -177,7 +165,7 @@ mod tests {
         let svg = worst_line_svg(&pts, &r.certificate, "three points");
         assert!(svg.starts_with("<svg"));
         assert_eq!(svg.matches("<circle").count(), 3);
-        assert!(svg.contains("<line"));
+        assert!(svg.contains("<polyline") || svg.contains("<line"));
         assert!(svg.contains(&rational_string(&r.certificate.value)));
         assert!(svg.contains("three points"));
     }

@@ -63,16 +63,9 @@ pub fn random_line(rng: &mut PatternRng) -> (Point, Point) {
         // Points (0.5, 0.5) + r (c, s) + t (-s, c); clip t to the square.
         let (px, py) = (0.5 + r * c, 0.5 + r * s);
         let (dx, dy) = (-s, c);
-        let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
-        for (d, lo, hi) in [(dx, -px, 1.0 - px), (dy, -py, 1.0 - py)] {
-            if d.abs() > 1e-300 {
-                let (u, v) = (lo / d, hi / d);
-                t0 = t0.max(u.min(v));
-                t1 = t1.min(u.max(v));
-            } else if lo > 0.0 || hi < 0.0 {
-                t0 = f64::INFINITY;
-            }
-        }
+        let Some((t0, t1)) = crate::clip::clip_to_unit_square((px, py), (dx, dy)) else {
+            continue;
+        };
         if t0 >= t1 {
             continue;
         }

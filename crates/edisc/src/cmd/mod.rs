@@ -44,6 +44,15 @@ impl fmt::Display for Failure {
     }
 }
 
+/// `"1 point"`, `"3 points"`: a count with its noun, plural unless it is one.
+pub fn plural(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
 /// Reads a whole file, or standard input for `-`, as UTF-8 text.
 pub fn read_text(path: &Path) -> Result<String, Failure> {
     let mut bytes = Vec::new();

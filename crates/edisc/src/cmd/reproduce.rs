@@ -2,7 +2,7 @@
 //! printed values, and the scaling of the edge discrepancy with N for every pattern.
 //!
 //! Random patterns use seeds `seed, seed + 1, ...` for trials `0, 1, ...`, so every number is
-//! reproducible. Trials run on all cores (scoped threads pulling trial numbers from a counter);
+//! reproducible. Trials run on all cores (a rayon pool; results are collected in trial order), so
 //! the results do not depend on the number of threads.
 
 use super::Failure;
@@ -10,8 +10,8 @@ use super::generate::{Pattern, PatternOptions, generate};
 use crate::plot::{Reference, Series, loglog_svg};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
+use rayon::prelude::*;
 use std::fmt::Write as _;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 /// Which table to regenerate.
@@ -82,31 +82,16 @@ pub fn summarise(xs: &[f64]) -> Summary {
     }
 }
 
-/// `f(0), ..., f(count - 1)` on `threads` scoped threads, in order.
+/// `f(0), ..., f(count - 1)` on a rayon pool of `threads` threads (0 is taken as 1), in index
+/// order whatever the scheduling. A pool that cannot start runs the calls here, in order.
 pub fn par_map<T: Send>(count: usize, threads: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
-    let next = AtomicUsize::new(0);
-    let mut slots: Vec<Option<T>> = (0..count).map(|_| None).collect();
-    let results = std::sync::Mutex::new(&mut slots);
-    std::thread::scope(|s| {
-        for _ in 0..threads.max(1).min(count.max(1)) {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    if i >= count {
-                        break;
-                    }
-                    let v = f(i);
-                    results
-                        .lock()
-                        .expect("no worker panics while holding the lock")[i] = Some(v);
-                }
-            });
-        }
-    });
-    slots
-        .into_iter()
-        .map(|v| v.expect("every index was computed"))
-        .collect()
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.clamp(1, count.max(1)))
+        .build()
+    {
+        Ok(pool) => pool.install(|| (0..count).into_par_iter().map(&f).collect()),
+        Err(_) => (0..count).map(f).collect(),
+    }
 }
 
 const SIZES: [usize; 3] = [16, 256, 1600];
