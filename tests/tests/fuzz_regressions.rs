@@ -27,8 +27,8 @@ fn huge_value_certificate() -> String {
 fn certificate_with_a_value_outside_the_unit_interval_is_rejected() {
     let text = huge_value_certificate();
     let err = parse_certificate(&text).expect_err("a value of 10^400 is no discrepancy");
-    assert!(err.0.starts_with("value: "), "{err}");
-    assert!(err.0.ends_with("is outside [0, 1]"), "{err}");
+    assert!(err.to_string().starts_with("value: "), "{err}");
+    assert!(err.to_string().ends_with("is outside [0, 1]"), "{err}");
     // The fuzz oracle holds: a rejected input needs no round trip, and nothing panics.
     check_parsers(text.as_bytes()).unwrap();
     // A certificate inside the range still round-trips.

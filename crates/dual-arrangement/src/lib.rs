@@ -38,7 +38,9 @@ pub mod validate;
 
 pub use arrangement::Arrangement;
 pub use handles::{EdgeId, FaceId, HalfEdgeId, LineId, VertexId};
-pub use memory::{FALLBACK_MEMORY_LIMIT, SizeEstimate, default_memory_limit, describe_error};
+pub use memory::{
+    ADDRESSABLE_BYTES, FALLBACK_MEMORY_LIMIT, SizeEstimate, default_memory_limit, describe_error,
+};
 pub use query::{Counts, End, VertexKind};
 pub use validate::InvalidArrangement;
 

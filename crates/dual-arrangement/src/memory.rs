@@ -26,6 +26,11 @@ use std::mem::size_of;
 /// The memory limit used when none is given and `/proc/meminfo` cannot be read: 4 GiB.
 pub const FALLBACK_MEMORY_LIMIT: u64 = 4 << 30;
 
+/// The most bytes of half-edges the arrangement's `u32` handles can address (about 64 GiB):
+/// a larger memory limit cannot build a larger arrangement, so [`SizeEstimate::check`]
+/// reports this as the limit when an arrangement is too large for the handles.
+pub const ADDRESSABLE_BYTES: u64 = MAX_HALF_EDGES * size_of::<HalfEdge>() as u64;
+
 /// Upper bounds on the size of the arrangement of a point set, and the bytes it needs.
 ///
 /// ```
@@ -107,10 +112,9 @@ impl SizeEstimate {
     /// the limit lowered to what the handles can address.
     pub fn check(&self, limit: u64) -> Result<(), EngineError> {
         if self.half_edges > MAX_HALF_EDGES || self.lines > MAX_LINES {
-            let addressable = MAX_HALF_EDGES * size_of::<HalfEdge>() as u64;
             return Err(EngineError::MemoryLimit {
                 needed: self.bytes,
-                limit: limit.min(addressable),
+                limit: limit.min(ADDRESSABLE_BYTES),
             });
         }
         if self.bytes > limit {
@@ -123,18 +127,64 @@ impl SizeEstimate {
     }
 }
 
-/// Half of the machine's memory (`MemTotal` in `/proc/meminfo`), or
-/// [`FALLBACK_MEMORY_LIMIT`] where that file cannot be read.
+/// Half of the memory this process may use: the machine's (`MemTotal` in `/proc/meminfo`) or,
+/// when smaller, the cgroup v2 limit (`memory.max` of the process's cgroup); or
+/// [`FALLBACK_MEMORY_LIMIT`] where neither can be read.
 ///
 /// ```
 /// assert!(dual_arrangement::default_memory_limit() > 0);
 /// ```
 pub fn default_memory_limit() -> u64 {
-    std::fs::read_to_string("/proc/meminfo")
+    let total = std::fs::read_to_string("/proc/meminfo")
         .ok()
-        .and_then(|s| parse_mem_total(&s))
-        .map(|total| total / 2)
-        .unwrap_or(FALLBACK_MEMORY_LIMIT)
+        .and_then(|s| parse_mem_total(&s));
+    let cgroup = cgroup_memory_max();
+    match (total, cgroup) {
+        (Some(t), Some(c)) => t.min(c) / 2,
+        (Some(t), None) => t / 2,
+        (None, Some(c)) => c / 2,
+        (None, None) => FALLBACK_MEMORY_LIMIT,
+    }
+}
+
+/// The cgroup memory limit of this process in bytes, if one is set: cgroup v2's `memory.max`
+/// of the cgroup named on the `0::/path` line of `/proc/self/cgroup`, else cgroup v1's
+/// `memory.limit_in_bytes` of the `N:memory:/path` line (v1 writes a huge number for "none",
+/// which the minimum with `MemTotal` absorbs).
+fn cgroup_memory_max() -> Option<u64> {
+    let own = std::fs::read_to_string("/proc/self/cgroup").ok()?;
+    let read = |file: String| parse_memory_max(&std::fs::read_to_string(file).ok()?);
+    let v2 = own
+        .lines()
+        .find_map(|l| l.strip_prefix("0::"))
+        .and_then(|path| {
+            read(format!(
+                "/sys/fs/cgroup{}/memory.max",
+                path.trim_end_matches('/')
+            ))
+        });
+    v2.or_else(|| {
+        let path = own.lines().find_map(|l| {
+            let mut parts = l.splitn(3, ':');
+            let (_, controllers, path) = (parts.next()?, parts.next()?, parts.next()?);
+            controllers
+                .split(',')
+                .any(|c| c == "memory")
+                .then_some(path)
+        })?;
+        read(format!(
+            "/sys/fs/cgroup/memory{}/memory.limit_in_bytes",
+            path.trim_end_matches('/')
+        ))
+    })
+}
+
+/// The text of a cgroup `memory.max`: a byte count, or `max` for no limit.
+fn parse_memory_max(text: &str) -> Option<u64> {
+    match text.trim() {
+        "max" => None,
+        v => v.parse().ok(),
+    }
 }
 
 /// `MemTotal` in bytes from the text of `/proc/meminfo`.
@@ -159,6 +209,11 @@ fn parse_mem_total(meminfo: &str) -> Option<u64> {
 /// ```
 pub fn describe_error(err: &EngineError) -> String {
     match err {
+        EngineError::MemoryLimit { limit, .. } if *limit == ADDRESSABLE_BYTES => format!(
+            "{err}: the dual arrangement's 32-bit handles address at most {} MiB, whatever the \
+             memory limit; the sweep engine computes the same value in O(N) memory",
+            ADDRESSABLE_BYTES >> 20
+        ),
         EngineError::MemoryLimit { .. } => format!(
             "{err}: the dual arrangement needs O(N^2) memory; the sweep engine computes the same \
              value in O(N) memory (or raise the memory limit)"
@@ -182,6 +237,22 @@ mod tests {
         assert_eq!((e.lines, e.vertices, e.edges, e.faces), (4, 4, 12, 9));
         // A corner as data adds no line.
         assert_eq!(SizeEstimate::for_points(&[p(1.0, 1.0)]).lines, 4);
+    }
+
+    #[test]
+    fn cgroup_memory_max_is_bytes_or_max() {
+        assert_eq!(parse_memory_max("1073741824\n"), Some(1 << 30));
+        assert_eq!(parse_memory_max("max\n"), None);
+        assert_eq!(parse_memory_max("junk"), None);
+    }
+
+    #[test]
+    fn a_limit_capped_by_the_handles_says_so() {
+        let msg = describe_error(&EngineError::MemoryLimit {
+            needed: ADDRESSABLE_BYTES + 1,
+            limit: ADDRESSABLE_BYTES,
+        });
+        assert!(msg.contains("32-bit handles"), "{msg}");
     }
 
     #[test]

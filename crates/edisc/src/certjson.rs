@@ -1,15 +1,21 @@
 //! The JSON form of an engine result and of its certificate; stable field names.
 //!
+//! An exact engine writes:
 //! ```json
-//! {"n": 2, "engine": "sweep", "value": "1/4", "value_f64": 0.25,
+//! {"n": 2, "engine": "sweep", "exact": true, "value": "1/4", "value_f64": 0.25,
 //!  "certificate": {"through": [[0.0, 0.5], [1.0, 0.5]], "side": "left", "count": 0,
 //!                  "counts_on_line": false, "area": "1/2", "kind": "corner-pair"},
 //!  "stats": {"candidates": 17, "exact_evaluations": 1}, "seconds": 0.0001}
 //! ```
+//! The float engine writes `"exact": false`, no `"value"` (its value is the f64 `value_f64`
+//! only) and, instead of a certificate, `"line_found"`: the line it picked, with its f64 area
+//! `"area_f64"`. Nothing in it is a claim that [`parse_certificate`] accepts.
+//!
 //! Exact rationals are strings `"p/q"` in lowest terms (`"0/1"` for zero); coordinates are JSON
 //! numbers written so that they parse back to the same binary64 values.
 
-use geom_predicates::{CandidateKind, Certificate, EdgeDiscrepancy, Point, Side};
+use geom_predicates::exact::to_f64;
+use geom_predicates::{CandidateKind, Certificate, EdgeDiscrepancy, Point, PointError, Side};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use serde::{Deserialize, Serialize};
@@ -32,6 +38,24 @@ pub struct CertificateJson {
     pub kind: String,
 }
 
+/// The line an inexact engine found, as it appears in JSON: what that engine believes, with
+/// nothing exact about it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FoundLineJson {
+    /// Two points on the line, `[[x, y], [x, y]]`.
+    pub through: [[f64; 2]; 2],
+    /// The side the engine counted: always `"left"` of the first point to the second.
+    pub side: String,
+    /// The count the engine believes is on that side.
+    pub count: usize,
+    /// Whether that count includes the points on the line.
+    pub counts_on_line: bool,
+    /// The engine's f64 area on that side.
+    pub area_f64: f64,
+    /// The kind of candidate line.
+    pub kind: String,
+}
+
 /// Filter statistics in JSON.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct StatsJson {
@@ -41,6 +65,10 @@ pub struct StatsJson {
     pub exact_evaluations: u64,
 }
 
+fn yes() -> bool {
+    true
+}
+
 /// The output of `edisc edge --json`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EdgeJson {
@@ -48,12 +76,21 @@ pub struct EdgeJson {
     pub n: usize,
     /// The engine that computed it.
     pub engine: String,
-    /// The exact edge discrepancy `"p/q"`.
-    pub value: String,
-    /// The nearest f64 to `value`.
+    /// Whether `value` and the certificate are exact (false for the float engine). Read as
+    /// `true` when absent (files written before the field existed came from exact engines).
+    #[serde(default = "yes")]
+    pub exact: bool,
+    /// The exact edge discrepancy `"p/q"` (absent for an inexact engine).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub value: Option<String>,
+    /// The nearest f64 to `value`, or an inexact engine's own f64 value.
     pub value_f64: f64,
-    /// The worst line.
-    pub certificate: CertificateJson,
+    /// The worst line (absent for an inexact engine).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub certificate: Option<CertificateJson>,
+    /// The line an inexact engine found (absent for the exact engines).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub line_found: Option<FoundLineJson>,
     /// Filter statistics (absent for engines that have none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stats: Option<StatsJson>,
@@ -67,21 +104,111 @@ pub fn rational_string(r: &BigRational) -> String {
     format!("{}/{}", r.numer(), r.denom())
 }
 
-/// Why a JSON certificate cannot be read.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct CertError(pub String);
+/// A rational for people: `"p/q"` in lowest terms, or the integer alone when `q = 1`
+/// (`1`, not `1/1`).
+///
+/// ```
+/// use edisc::certjson::rational_display;
+/// use num_rational::BigRational;
+/// assert_eq!(rational_display(&BigRational::from_integer(1.into())), "1");
+/// assert_eq!(rational_display(&BigRational::new(2.into(), 8.into())), "1/4");
+/// ```
+pub fn rational_display(r: &BigRational) -> String {
+    if r.is_integer() {
+        r.numer().to_string()
+    } else {
+        rational_string(r)
+    }
+}
+
+/// Why a JSON certificate cannot be read. Each variant names the field at fault.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CertError {
+    /// The text is not the JSON of `edisc edge --json` (the parser's message).
+    Json(String),
+    /// The JSON is an inexact engine's output (`"exact": false`), which has no certificate.
+    NotExact {
+        /// The engine that wrote it.
+        engine: String,
+    },
+    /// A field a certificate needs is absent.
+    Missing(&'static str),
+    /// A field is not a rational `p/q`.
+    NotRational {
+        /// The field.
+        field: &'static str,
+        /// Its text.
+        text: String,
+    },
+    /// A rational's denominator is zero or negative.
+    Denominator {
+        /// The field.
+        field: &'static str,
+        /// Its text.
+        text: String,
+    },
+    /// An area or a value outside `[0, 1]`.
+    OutsideUnitInterval {
+        /// The field.
+        field: &'static str,
+        /// The value, `p/q`.
+        value: String,
+    },
+    /// One of the two points is not a point of the unit square.
+    BadPoint {
+        /// Which of `through[0]`, `through[1]`.
+        index: usize,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+        /// Why it is no point.
+        error: PointError,
+    },
+    /// The side is not `"left"` or `"right"`.
+    Side(String),
+    /// The candidate kind is not one of the known names.
+    Kind(String),
+}
 
 impl fmt::Display for CertError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
+        match self {
+            CertError::Json(m) => write!(f, "not a certificate: {m}"),
+            CertError::NotExact { engine } => write!(
+                f,
+                "exact: false: the {engine} engine's output is not exact and has no \
+                 certificate to verify (run an exact engine: sweep, dual or naive)"
+            ),
+            CertError::Missing(field) => write!(f, "{field}: missing"),
+            CertError::NotRational { field, text } => {
+                write!(f, "{field}: `{text}` is not a rational `p/q`")
+            }
+            CertError::Denominator { field, text } => {
+                write!(f, "{field}: the denominator of `{text}` must be positive")
+            }
+            CertError::OutsideUnitInterval { field, value } => {
+                write!(f, "{field}: {value} is outside [0, 1]")
+            }
+            CertError::BadPoint { index, x, y, error } => {
+                write!(f, "certificate.through[{index}]: [{x}, {y}]: {error}")
+            }
+            CertError::Side(s) => {
+                write!(f, "certificate.side: `{s}` is not \"left\" or \"right\"")
+            }
+            CertError::Kind(k) => write!(f, "certificate.kind: `{k}` is not a known kind"),
+        }
     }
 }
 
 impl std::error::Error for CertError {}
 
 /// Parses `"p/q"` or `"p"`; the denominator must be positive.
-pub fn parse_rational(field: &str, s: &str) -> Result<BigRational, CertError> {
-    let bad = || CertError(format!("{field}: `{s}` is not a rational `p/q`"));
+pub fn parse_rational(field: &'static str, s: &str) -> Result<BigRational, CertError> {
+    let bad = || CertError::NotRational {
+        field,
+        text: s.to_string(),
+    };
     let (p, q) = match s.split_once('/') {
         Some((p, q)) => (p.trim(), q.trim()),
         None => (s.trim(), "1"),
@@ -89,43 +216,46 @@ pub fn parse_rational(field: &str, s: &str) -> Result<BigRational, CertError> {
     let p: BigInt = p.parse().map_err(|_| bad())?;
     let q: BigInt = q.parse().map_err(|_| bad())?;
     if q <= BigInt::from(0) {
-        return Err(CertError(format!(
-            "{field}: the denominator of `{s}` must be positive"
-        )));
+        return Err(CertError::Denominator {
+            field,
+            text: s.to_string(),
+        });
     }
     Ok(BigRational::new(p, q))
 }
 
 /// An area or a discrepancy lies in `[0, 1]`; anything else is not a certificate's claim (and
 /// would not survive the round trip: its `value_f64` could be infinite).
-fn unit_interval(field: &str, r: BigRational) -> Result<BigRational, CertError> {
+fn unit_interval(field: &'static str, r: BigRational) -> Result<BigRational, CertError> {
     use num_traits::{One, Zero};
     if r < BigRational::zero() || r > BigRational::one() {
-        return Err(CertError(format!(
-            "{field}: {} is outside [0, 1]",
-            rational_string(&r)
-        )));
+        return Err(CertError::OutsideUnitInterval {
+            field,
+            value: rational_string(&r),
+        });
     }
     Ok(r)
 }
 
 impl EdgeJson {
-    /// The JSON form of an engine result.
+    /// The JSON form of an exact engine's result.
     pub fn new(engine: &str, r: &EdgeDiscrepancy, seconds: Option<f64>) -> EdgeJson {
         let c = &r.certificate;
         EdgeJson {
             n: c.n,
             engine: engine.to_string(),
-            value: rational_string(&c.value),
-            value_f64: geom_predicates::exact::to_f64(&c.value),
-            certificate: CertificateJson {
+            exact: true,
+            value: Some(rational_string(&c.value)),
+            value_f64: to_f64(&c.value),
+            certificate: Some(CertificateJson {
                 through: c.through.map(|p| [p.x(), p.y()]),
                 side: c.side.name().to_string(),
                 count: c.count,
                 counts_on_line: c.counts_on_line,
                 area: rational_string(&c.area),
                 kind: c.kind.name().to_string(),
-            },
+            }),
+            line_found: None,
             stats: Some(StatsJson {
                 candidates: r.stats.candidates,
                 exact_evaluations: r.stats.exact_evaluations,
@@ -134,29 +264,54 @@ impl EdgeJson {
         }
     }
 
+    /// The JSON form of the float engine's result: an f64 value and the line it found.
+    pub fn inexact(engine: &str, f: &primal_sweep::FloatLine, seconds: Option<f64>) -> EdgeJson {
+        EdgeJson {
+            n: f.n,
+            engine: engine.to_string(),
+            exact: false,
+            value: None,
+            value_f64: f.value,
+            certificate: None,
+            line_found: Some(FoundLineJson {
+                through: f.through.map(|p| [p.x(), p.y()]),
+                side: Side::Left.name().to_string(),
+                count: f.count,
+                counts_on_line: f.counts_on_line,
+                area_f64: f.area,
+                kind: f.kind.name().to_string(),
+            }),
+            stats: None,
+            seconds,
+        }
+    }
+
     /// The certificate this JSON claims, validated field by field.
+    ///
+    /// # Errors
+    /// [`CertError::NotExact`] for an inexact engine's output, else the first field at fault.
     pub fn to_certificate(&self) -> Result<Certificate, CertError> {
-        let c = &self.certificate;
-        let point = |k: usize| {
-            let [x, y] = c.through[k];
-            Point::new(x, y)
-                .map_err(|e| CertError(format!("certificate.through[{k}]: [{x}, {y}]: {e}")))
+        if !self.exact {
+            return Err(CertError::NotExact {
+                engine: self.engine.clone(),
+            });
+        }
+        let c = self
+            .certificate
+            .as_ref()
+            .ok_or(CertError::Missing("certificate"))?;
+        let value = self.value.as_ref().ok_or(CertError::Missing("value"))?;
+        let point = |index: usize| {
+            let [x, y] = c.through[index];
+            Point::new(x, y).map_err(|error| CertError::BadPoint { index, x, y, error })
         };
         let side = match c.side.as_str() {
             "left" => Side::Left,
             "right" => Side::Right,
-            other => {
-                return Err(CertError(format!(
-                    "certificate.side: `{other}` is not \"left\" or \"right\""
-                )));
-            }
+            other => return Err(CertError::Side(other.to_string())),
         };
-        let kind = CandidateKind::from_name(&c.kind).ok_or_else(|| {
-            CertError(format!(
-                "certificate.kind: `{}` is not a known kind",
-                c.kind
-            ))
-        })?;
+        let kind =
+            CandidateKind::from_name(&c.kind).ok_or_else(|| CertError::Kind(c.kind.clone()))?;
         Ok(Certificate {
             n: self.n,
             through: [point(0)?, point(1)?],
@@ -167,17 +322,26 @@ impl EdgeJson {
                 "certificate.area",
                 parse_rational("certificate.area", &c.area)?,
             )?,
-            value: unit_interval("value", parse_rational("value", &self.value)?)?,
+            value: unit_interval("value", parse_rational("value", value)?)?,
             kind,
         })
     }
 }
 
-/// Reads the JSON written by `edisc edge --json`.
+/// Reads the JSON text written by `edisc edge --json`, without checking its claims.
+///
+/// # Errors
+/// [`CertError::Json`] when it is not such JSON.
+pub fn parse_edge_json(text: &str) -> Result<EdgeJson, CertError> {
+    serde_json::from_str(text).map_err(|e| CertError::Json(e.to_string()))
+}
+
+/// Reads the certificate in the JSON written by `edisc edge --json`.
+///
+/// # Errors
+/// A [`CertError`] naming the field at fault.
 pub fn parse_certificate(text: &str) -> Result<Certificate, CertError> {
-    let json: EdgeJson =
-        serde_json::from_str(text).map_err(|e| CertError(format!("not a certificate: {e}")))?;
-    json.to_certificate()
+    parse_edge_json(text)?.to_certificate()
 }
 
 #[cfg(test)]
@@ -194,7 +358,10 @@ mod tests {
             parse_rational("v", "5").unwrap(),
             BigRational::from_integer(5.into())
         );
-        assert!(parse_rational("v", "1/0").is_err());
+        assert!(matches!(
+            parse_rational("v", "1/0"),
+            Err(CertError::Denominator { field: "v", .. })
+        ));
         assert!(parse_rational("v", "x/2").is_err());
     }
 
@@ -208,21 +375,46 @@ mod tests {
         assert!(
             parse_certificate(&bad_side)
                 .unwrap_err()
-                .0
+                .to_string()
                 .starts_with("certificate.side")
         );
         let bad_point = good.replace("[1,1]", "[1,2]");
         assert!(
             parse_certificate(&bad_point)
                 .unwrap_err()
-                .0
+                .to_string()
                 .starts_with("certificate.through[1]")
         );
         assert!(
             parse_certificate("{")
                 .unwrap_err()
-                .0
+                .to_string()
                 .starts_with("not a certificate")
         );
+    }
+}
+
+#[cfg(test)]
+mod inexact_tests {
+    use super::*;
+
+    #[test]
+    fn float_output_is_marked_inexact_and_has_no_certificate() {
+        let p = |x, y| Point::new(x, y).unwrap();
+        let pts = [p(0.1, 0.2), p(0.7, 0.3), p(0.4, 0.9)];
+        let f = primal_sweep::float_sweep(&pts).unwrap();
+        let json = EdgeJson::inexact("float", &f, None);
+        let text = serde_json::to_string(&json).unwrap();
+        assert!(text.contains("\"exact\":false"), "{text}");
+        assert!(!text.contains("\"value\":") && !text.contains("\"certificate\""));
+        assert!(text.contains("\"line_found\""));
+        assert_eq!(
+            parse_certificate(&text),
+            Err(CertError::NotExact {
+                engine: "float".into()
+            })
+        );
+        let exact = EdgeJson::new("sweep", &primal_sweep::sweep(&pts).unwrap(), None);
+        assert!(exact.exact && exact.line_found.is_none());
     }
 }

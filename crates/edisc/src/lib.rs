@@ -7,4 +7,5 @@ mod clip;
 pub mod cmd;
 pub mod plot;
 pub mod pointfile;
+pub mod progress;
 pub mod svg;

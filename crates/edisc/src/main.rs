@@ -42,11 +42,14 @@ enum Command {
         /// Also draw the points and the worst line (counted side shaded) into this SVG file.
         #[arg(long, value_name = "OUT.svg")]
         svg: Option<PathBuf>,
-        /// Memory limit of the dual engine in MiB (default: half the machine's memory).
+        /// Memory limit of the dual engine in MiB (default: half of the machine's memory or
+        /// of the cgroup's `memory.max`, whichever is less). The dual arrangement's 32-bit
+        /// handles cap it at 65535 MiB whatever the limit. Refused with other engines.
         #[arg(long, value_name = "MIB")]
         memory_limit: Option<u64>,
-        /// Threads of the sweep engine (default: all cores); the answer and the certificate
-        /// do not depend on it.
+        /// Threads of the sweep engine (default or 0: all cores; more than the cores is capped,
+        /// with a note); the answer and the certificate do not depend on it. Refused with
+        /// other engines, which run on one thread.
         #[arg(long)]
         threads: Option<usize>,
     },
@@ -61,7 +64,8 @@ enum Command {
         /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
-        /// Memory limit in MiB (default: half the machine's memory).
+        /// Memory limit in MiB (default: half of the machine's memory or of the cgroup's
+        /// `memory.max`, whichever is less; at most 65535 MiB, what 32-bit handles address).
         #[arg(long, value_name = "MIB")]
         memory_limit: Option<u64>,
     },
@@ -74,8 +78,10 @@ enum Command {
         /// The pattern.
         #[arg(value_enum)]
         pattern: cmd::generate::Pattern,
-        /// Number of points.
-        #[arg(short = 'n', long = "count", value_name = "N")]
+        /// Number of points (at least 1; a square for `grid`, a Fibonacci number for
+        /// `fibonacci`).
+        #[arg(short = 'n', long = "count", value_name = "N", allow_negative_numbers = true,
+              value_parser = cmd::flags::parse_count)]
         n: usize,
         /// Seed of the random patterns.
         #[arg(long, default_value_t = 1)]
@@ -136,7 +142,7 @@ enum Command {
         /// Largest N for the dual arrangement in Table 3 (6400 needs about 1.6 GiB).
         #[arg(long, default_value_t = 6400)]
         dual_max: usize,
-        /// Worker threads (default: all cores).
+        /// Worker threads (default or 0: all cores; more than the cores is capped, with a note).
         #[arg(long)]
         threads: Option<usize>,
         /// No progress on stderr.
@@ -153,9 +159,13 @@ enum Command {
     },
     /// Re-check a certificate (the JSON of `edge --json`) against a point file.
     ///
-    /// The count, the area and the value are recomputed from scratch with exact arithmetic
-    /// that shares no code with the engines. Exit code 0 and a confirmation if all match,
-    /// 1 naming each mismatch, 2 if a file cannot be read.
+    /// The count, the area and the value (and `value_f64`, the nearest f64 to it) are
+    /// recomputed from scratch with exact arithmetic that shares no code with the engines.
+    /// What this proves: the certificate's line has that value, so the edge discrepancy D is
+    /// AT LEAST it. It does not prove that no line is worse (that D is not larger): for that,
+    /// recompute D with another exact engine (`edge --engine naive` or `dual`). Exit code 0
+    /// and a confirmation if all match, 1 naming each mismatch, 2 if a file cannot be read or
+    /// holds no certificate (the float engine's output has none).
     Verify {
         /// The point file (`-` for standard input).
         points: PathBuf,
@@ -187,10 +197,6 @@ enum BenchCommand {
     },
 }
 
-fn default_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
-}
-
 fn parse_generator(s: &str) -> Result<[u64; 2], String> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     match parts.as_slice() {
@@ -213,6 +219,30 @@ fn run(cli: Cli) -> Result<String, Failure> {
             memory_limit,
             threads,
         } => {
+            use cmd::edge::Engine::{Dual, Naive, Sweep};
+            use cmd::flags::FlagUse;
+            cmd::flags::refuse_inapplicable(
+                engine,
+                &[
+                    FlagUse {
+                        name: "--memory-limit",
+                        given: memory_limit.is_some(),
+                        engines: &[Dual],
+                    },
+                    FlagUse {
+                        name: "--threads",
+                        given: threads.is_some(),
+                        engines: &[Sweep],
+                    },
+                    FlagUse {
+                        name: "--svg",
+                        given: svg.is_some(),
+                        engines: &[Sweep, Naive, Dual],
+                    },
+                ],
+            )?;
+            let memory_limit = cmd::flags::memory_limit(memory_limit)?;
+            let threads = cmd::flags::threads(threads);
             let points = match &file {
                 Some(path) => cmd::read_points(path)?,
                 None => cmd::default_pattern(),
@@ -224,8 +254,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     json,
                     progress: !quiet,
                     svg,
-                    memory_limit: memory_limit.map(|m| m << 20),
-                    threads: threads.unwrap_or_else(default_threads).max(1),
+                    memory_limit,
+                    threads,
                     title: match &file {
                         None => "built-in default: 256-point Zaremba".into(),
                         Some(f) if f.as_os_str() == "-" => "standard input".into(),
@@ -260,11 +290,12 @@ fn run(cli: Cli) -> Result<String, Failure> {
             json,
             memory_limit,
         } => {
+            let memory_limit = cmd::flags::memory_limit(memory_limit)?;
             let points = match &file {
                 Some(path) => cmd::read_points(path)?,
                 None => cmd::default_pattern(),
             };
-            cmd::arrangement::arrangement(&points, memory_limit.map(|m| m << 20), json)
+            cmd::arrangement::arrangement(&points, memory_limit, json)
         }
         Command::Star { file, json } => {
             let points = match &file {
@@ -303,8 +334,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 plot,
                 naive_max,
                 dual_max,
-                threads: threads
-                    .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+                threads: cmd::flags::threads(threads),
                 progress: !quiet,
                 search_seeds,
             })
@@ -339,6 +369,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
 }
 
 fn main() -> ExitCode {
+    edisc::progress::clear_on_interrupt();
     let cli = Cli::parse();
     match run(cli) {
         Ok(out) => {

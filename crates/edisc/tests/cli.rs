@@ -190,15 +190,22 @@ fn svg_picture_is_written_beside_the_normal_output() {
 }
 
 #[test]
-fn float_engine_reports_the_same_fields_and_says_it_is_inexact() {
+fn float_engine_reports_an_f64_and_the_line_it_found_not_a_certificate() {
     let pts = "0.1 0.2\n0.7 0.3\n0.4 0.9\n";
     let out = edisc(&["edge", "-", "--engine", "float", "--json"], pts);
     assert_eq!(out.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["engine"], "float");
-    assert!(v["certificate"]["through"].is_array());
+    assert_eq!(v["exact"], false);
+    assert!(
+        v.get("value").is_none() && v.get("certificate").is_none(),
+        "{v}"
+    );
+    assert!(v["line_found"]["through"].is_array());
+    assert!(v["line_found"]["area_f64"].is_f64());
     let exact: serde_json::Value =
         serde_json::from_slice(&edisc(&["edge", "-", "--json"], pts).stdout).unwrap();
+    assert_eq!(exact["exact"], true);
     let diff = (v["value_f64"].as_f64().unwrap() - exact["value_f64"].as_f64().unwrap()).abs();
     assert!(
         diff < 1e-12,
@@ -207,7 +214,24 @@ fn float_engine_reports_the_same_fields_and_says_it_is_inexact() {
         exact["value_f64"]
     );
     let text_out = text(&edisc(&["edge", "-", "--engine", "float"], pts).stdout);
-    assert!(text_out.contains("not exact"), "{text_out}");
+    assert!(
+        text_out.contains("not exact") && text_out.contains("line found"),
+        "{text_out}"
+    );
+    assert!(!text_out.contains("D = "), "{text_out}");
+    // Its output holds no certificate: verify refuses it as input (exit 2), saying why.
+    let points = temp_file("float-pts.txt", pts);
+    let cert = temp_file("float.json", &text(&out.stdout));
+    let r = edisc(
+        &["verify", points.to_str().unwrap(), cert.to_str().unwrap()],
+        "",
+    );
+    assert_eq!(r.status.code(), Some(2));
+    assert!(
+        text(&r.stderr).contains("exact: false"),
+        "{}",
+        text(&r.stderr)
+    );
 }
 
 #[test]

@@ -31,6 +31,6 @@ mod sweep;
 pub use bound::lines_bound;
 pub use float::{FloatLine, float_sweep};
 pub use multiset::Multiset;
-pub use naive::naive;
+pub use naive::{naive, naive_with_progress};
 pub use parallel::sweep_threads;
 pub use sweep::{Item, NOT_DATA, PivotLine, PivotSweep, sweep, sweep_pivots};

@@ -13,12 +13,35 @@ use geom_predicates::{
 
 /// The edge discrepancy by brute force over all candidate lines. O(N^3) time, O(N) memory.
 pub fn naive(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
+    naive_with_progress(points, |_, _| {})
+}
+
+/// [`naive`], calling `progress(done, total)` after each distinct point's candidate lines,
+/// with `done` and `total` counted in candidate lines (each costs the same O(N) count), so
+/// the fraction done is the fraction of the time spent.
+///
+/// ```
+/// use geom_predicates::Point;
+/// let pts = [Point::new(0.25, 0.5).unwrap(), Point::new(0.75, 0.5).unwrap()];
+/// let mut last = (0, 0);
+/// let r = primal_sweep::naive_with_progress(&pts, |done, total| last = (done, total)).unwrap();
+/// assert_eq!(last.0, last.1);
+/// assert_eq!(r.certificate.value, primal_sweep::naive(&pts).unwrap().certificate.value);
+/// ```
+pub fn naive_with_progress(
+    points: &[Point],
+    mut progress: impl FnMut(u64, u64),
+) -> Result<EdgeDiscrepancy, EngineError> {
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
     let mut distinct = points.to_vec();
     distinct.sort_unstable();
     distinct.dedup();
+    let m = distinct.len() as u64;
+    // Pairs, point-corner lines, special chords (at most 4 per point) and verticals.
+    let total = m * m.saturating_sub(1) / 2 + 8 * m + m + 2;
+    let mut done = 0u64;
     let mut best = BestLine::new(points.len());
     let mut offer = |a: Point, b: Point, kind: CandidateKind| {
         best.offer(Candidate {
@@ -39,6 +62,8 @@ pub fn naive(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
         for (e, f) in special_chords(a) {
             offer(e, f, CandidateKind::SpecialSlope);
         }
+        done += (m - 1 - i as u64) + 8;
+        progress(done, total);
     }
     let mut xs: Vec<f64> = distinct.iter().map(|p| p.x()).chain([0.0, 1.0]).collect();
     xs.sort_by(f64::total_cmp);
@@ -47,6 +72,7 @@ pub fn naive(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
         let (a, b) = vertical_chord(x);
         offer(a, b, CandidateKind::Vertical);
     }
+    progress(total, total);
     best.offer_corner_pairs(points);
     best.into_result()
 }

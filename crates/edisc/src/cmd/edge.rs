@@ -1,11 +1,11 @@
 //! `edisc edge`: the exact edge discrepancy of a point set and its certificate.
 
 use super::Failure;
-use crate::certjson::{EdgeJson, rational_string};
-use geom_predicates::exact::{rational, to_f64};
-use geom_predicates::{Certificate, EdgeDiscrepancy, EngineError, FilterStats, Point, Side};
+use crate::certjson::{EdgeJson, rational_display};
+use crate::progress::Progress;
+use geom_predicates::exact::to_f64;
+use geom_predicates::{EdgeDiscrepancy, EngineError, Point};
 use std::fmt::Write as _;
-use std::io::IsTerminal;
 use std::time::Instant;
 
 /// The engines `edisc edge --engine` can run.
@@ -52,35 +52,60 @@ pub struct EdgeOptions {
     pub threads: usize,
 }
 
-/// Runs one engine, with progress on stderr for the sweep when asked.
+/// Runs one exact engine, with progress on stderr when asked (see [`crate::progress`]).
+///
+/// # Errors
+/// The engine's error.
+///
+/// # Panics
+/// For [`Engine::Float`], which is not exact ([`edge`] runs it apart).
 pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
-    let progress = opts.progress;
+    let show = opts.progress;
     match opts.engine {
-        Engine::Naive => primal_sweep::naive(points),
-        Engine::Dual => dual_arrangement::edge_discrepancy_with(
-            points,
-            &dual_arrangement::Options {
-                memory_limit: opts.memory_limit,
-            },
-        ),
-        Engine::Float => float_as_result(points),
-        Engine::Sweep => {
-            let show = progress && points.len() >= 2000 && std::io::stderr().is_terminal();
-            let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
-                if show {
-                    eprint!("\rsweep: {done}/{total} pivots");
-                }
+        Engine::Naive => {
+            let bar = Progress::bar("naive", "candidate lines", 0, show);
+            let r = primal_sweep::naive_with_progress(points, |done, total| {
+                bar.set_length(total);
+                bar.set(done);
             });
-            if show {
-                eprintln!();
-            }
+            bar.finish();
+            r
+        }
+        Engine::Dual => {
+            let bar = Progress::spinner("dual arrangement", show);
+            let r = dual_arrangement::edge_discrepancy_with(
+                points,
+                &dual_arrangement::Options {
+                    memory_limit: opts.memory_limit,
+                },
+            );
+            bar.finish();
+            r
+        }
+        Engine::Float => panic!("bug: the float engine is not an exact engine"),
+        Engine::Sweep => {
+            let bar = Progress::bar("sweep", "pivots", 0, show);
+            let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
+                bar.set_length(total as u64);
+                bar.set(done as u64);
+            });
+            bar.finish();
             r
         }
     }
 }
 
-/// Computes and formats the edge discrepancy.
+/// Computes and formats the edge discrepancy (the exact engines), or the float engine's
+/// inexact value.
 pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
+    if opts.progress
+        && let Some(w) = super::estimate::warning(opts.engine, points.len(), opts.threads)
+    {
+        super::flags::note(&w);
+    }
+    if opts.engine == Engine::Float {
+        return edge_float(points, opts);
+    }
     let t = Instant::now();
     let r = run_engine(points, opts)
         .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
@@ -92,19 +117,70 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
             .map_err(|e| Failure::BadInput(format!("{}: cannot write: {e}", path.display())))?;
     }
     if opts.json {
-        let mut json = EdgeJson::new(opts.engine.name(), &r, Some(seconds));
-        if opts.engine == Engine::Float {
-            json.stats = None;
-        }
-        let mut s =
-            serde_json::to_string_pretty(&json).expect("serialising plain data cannot fail");
-        s.push('\n');
-        return Ok(s);
+        let json = EdgeJson::new(opts.engine.name(), &r, Some(seconds));
+        return Ok(pretty(&json));
     }
-    let mut s = describe(&r, opts.engine.name(), seconds);
-    if opts.engine == Engine::Float {
-        s.push_str("  float engine: value and area are its rounded f64 results, not exact; its certificate is unchecked\n");
+    Ok(describe(&r, opts.engine.name(), seconds))
+}
+
+fn pretty(json: &EdgeJson) -> String {
+    let mut s = serde_json::to_string_pretty(json).expect("serialising plain data cannot fail");
+    s.push('\n');
+    s
+}
+
+/// The float engine: its f64 value and the line it found, labelled as neither exact nor a
+/// certificate.
+fn edge_float(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
+    let t = Instant::now();
+    let bar = Progress::spinner("float sweep", opts.progress);
+    let f = primal_sweep::float_sweep(points).map_err(|e| Failure::BadInput(e.to_string()));
+    bar.finish();
+    let f = f?;
+    let seconds = t.elapsed().as_secs_f64();
+    if opts.json {
+        return Ok(pretty(&EdgeJson::inexact(
+            opts.engine.name(),
+            &f,
+            Some(seconds),
+        )));
     }
+    let mut s = String::new();
+    let [a, b] = f.through;
+    let _ = writeln!(
+        s,
+        "edge discrepancy of {} (engine: float, NOT exact)",
+        super::plural(f.n, "point")
+    );
+    let _ = writeln!(s, "  D ~ {:.12e} (the float engine's f64 value)", f.value);
+    let _ = writeln!(
+        s,
+        "  line found: through ({:?}, {:?}) and ({:?}, {:?}) [{}]",
+        a.x(),
+        a.y(),
+        b.x(),
+        b.y(),
+        f.kind.name()
+    );
+    let _ = writeln!(
+        s,
+        "  its count: {} of {} left of the direction from the first point to the second, {}; \
+         its area {:.12}",
+        f.count,
+        super::plural(f.n, "point"),
+        if f.counts_on_line {
+            "points on the line included"
+        } else {
+            "points on the line excluded"
+        },
+        f.area
+    );
+    let _ = writeln!(
+        s,
+        "  float engine: the value, count and area are its rounded f64 results, not exact, \
+         and the line is no certificate; use --engine sweep for the exact value"
+    );
+    let _ = writeln!(s, "  {seconds:.3} s");
     Ok(s)
 }
 
@@ -113,8 +189,12 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     let c = &r.certificate;
     let mut s = String::new();
     let [a, b] = c.through;
-    let _ = writeln!(s, "edge discrepancy of {} points (engine: {engine})", c.n);
-    let _ = writeln!(s, "  D = {}", rational_string(&c.value));
+    let _ = writeln!(
+        s,
+        "edge discrepancy of {} (engine: {engine})",
+        super::plural(c.n, "point")
+    );
+    let _ = writeln!(s, "  D = {}", rational_display(&c.value));
     let _ = writeln!(s, "    ~ {:.12e}", to_f64(&c.value));
     let _ = writeln!(
         s,
@@ -127,9 +207,9 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     );
     let _ = writeln!(
         s,
-        "  counted: {} of {} points {} of the direction from the first point to the second, {}",
+        "  counted: {} of {} {} of the direction from the first point to the second, {}",
         c.count,
-        c.n,
+        super::plural(c.n, "point"),
         c.side.name(),
         if c.counts_on_line {
             "points on the line included"
@@ -140,12 +220,13 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     let _ = writeln!(
         s,
         "  area on that side: {} ~ {:.12}",
-        rational_string(&c.area),
+        rational_display(&c.area),
         to_f64(&c.area)
     );
     let _ = writeln!(
         s,
-        "  D = |area - count/n|; check with `edisc verify POINTS CERT.json`"
+        "  D = |area - count/n|; `edisc verify POINTS CERT.json` re-checks that this line has \
+         this value (so D is at least it)"
     );
     let _ = writeln!(
         s,
@@ -153,21 +234,4 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
         r.stats.candidates, r.stats.exact_evaluations, seconds
     );
     s
-}
-
-fn float_as_result(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
-    let f = primal_sweep::float_sweep(points)?;
-    Ok(EdgeDiscrepancy {
-        certificate: Certificate {
-            n: f.n,
-            through: f.through,
-            side: Side::Left,
-            count: f.count,
-            counts_on_line: f.counts_on_line,
-            area: rational(f.area),
-            value: rational(f.value),
-            kind: f.kind,
-        },
-        stats: FilterStats::default(),
-    })
 }

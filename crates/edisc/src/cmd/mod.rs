@@ -6,6 +6,8 @@
 pub mod arrangement;
 pub mod bench;
 pub mod edge;
+pub mod estimate;
+pub mod flags;
 pub mod generate;
 pub mod reproduce;
 pub mod star;

@@ -1,33 +1,55 @@
 //! `edisc verify`: re-checks a certificate against a point file with the independent verifier.
+//!
+//! What a passing check proves: the certificate's line, side and count have the claimed exact
+//! value, so the edge discrepancy D of the points is at least that value. It does not prove
+//! that no other line is worse; only recomputing D (with another exact engine) does.
 
 use super::Failure;
-use crate::certjson::{parse_certificate, rational_string};
+use crate::certjson::{parse_edge_json, rational_display};
 use geom_predicates::Point;
+use geom_predicates::exact::to_f64;
 
-/// Verifies the JSON certificate `cert_text` for `points`; the confirmation line on success.
+/// Verifies the JSON certificate `cert_text` for `points`; the confirmation on success.
+///
+/// # Errors
+/// [`Failure::BadInput`] when the text holds no certificate; [`Failure::Rejected`] naming
+/// each claim that does not hold (`value_f64` included).
 pub fn verify(points: &[Point], cert_text: &str, cert_name: &str) -> Result<String, Failure> {
-    let cert =
-        parse_certificate(cert_text).map_err(|e| Failure::BadInput(format!("{cert_name}: {e}")))?;
-    match edge_verify::verify(points, &cert) {
-        Ok(re) => Ok(format!(
-            "ok: {} of {} points on the {} side{}, area {}, value {} confirmed\n",
-            re.count,
-            points.len(),
-            cert.side.name(),
-            if cert.counts_on_line {
-                " (line included)"
-            } else {
-                ""
-            },
-            rational_string(&re.area),
-            rational_string(&re.value)
-        )),
-        Err(wrong) => {
-            let list: Vec<String> = wrong.iter().map(|m| m.to_string()).collect();
-            Err(Failure::Rejected(format!(
-                "certificate does not verify:\n  {}",
-                list.join("\n  ")
-            )))
-        }
+    let bad = |e: crate::certjson::CertError| Failure::BadInput(format!("{cert_name}: {e}"));
+    let json = parse_edge_json(cert_text).map_err(bad)?;
+    let cert = json.to_certificate().map_err(bad)?;
+    let mut wrong: Vec<String> = match edge_verify::verify(points, &cert) {
+        Ok(_) => Vec::new(),
+        Err(list) => list.iter().map(|m| m.to_string()).collect(),
+    };
+    let nearest = to_f64(&cert.value);
+    if json.value_f64.to_bits() != nearest.to_bits() {
+        wrong.push(format!(
+            "value_f64: claimed {:?}, the nearest f64 to value {} is {nearest:?}",
+            json.value_f64,
+            rational_display(&cert.value)
+        ));
     }
+    if !wrong.is_empty() {
+        return Err(Failure::Rejected(format!(
+            "certificate does not verify:\n  {}",
+            wrong.join("\n  ")
+        )));
+    }
+    Ok(format!(
+        "ok: {} of {} on the {} side{}, area {}, value {} confirmed\n\
+         this proves D >= {} (the line attains it); it does not prove that no line is worse: \
+         recompute D with another exact engine for that\n",
+        cert.count,
+        super::plural(points.len(), "point"),
+        cert.side.name(),
+        if cert.counts_on_line {
+            " (line included)"
+        } else {
+            ""
+        },
+        rational_display(&cert.area),
+        rational_display(&cert.value),
+        rational_display(&cert.value),
+    ))
 }
