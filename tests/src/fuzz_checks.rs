@@ -327,14 +327,16 @@ pub fn check_arrangement(points: &[Point]) -> Result<(), CheckFailure> {
         )
     };
     for (o, order) in insertion_orders(points).into_iter().enumerate() {
-        let mut arr = dual_arrangement::Arrangement::new();
+        let mut builder = dual_arrangement::ArrangementBuilder::new();
+        let mut arr = builder.clone().freeze();
         if let Err(e) = arr.validate() {
             return Err(CheckFailure(format!(
                 "the empty arrangement is invalid: {e}"
             )));
         }
         for (k, &p) in order.iter().enumerate() {
-            arr.insert(p);
+            builder.insert(p);
+            arr = builder.clone().freeze();
             if let Err(e) = arr.validate() {
                 return Err(CheckFailure(format!(
                     "invalid after inserting {} point(s) of order {o} (last {:?}): {e}

@@ -2,7 +2,7 @@
 //! its levels are the counts of points above, and its discrepancy equals exactly both primal
 //! engines (`primal_sweep::naive`, the brute force, and `primal_sweep::sweep`).
 
-use dual_arrangement::{Arrangement, Options, VertexKind, edge_discrepancy};
+use dual_arrangement::{Arrangement, ArrangementBuilder, Options, VertexKind, edge_discrepancy};
 use edisc_tests::{any_family, boundary, coarse_grid, collinear, duplicates, shared_x, uniform};
 use geom_predicates::{Orientation, Point, orient};
 use proptest::prelude::*;
@@ -10,9 +10,11 @@ use proptest::prelude::*;
 /// Inserts the points one at a time, validating after each insertion, and checks that the
 /// result has the counts of a one-shot build.
 fn incremental(points: &[Point]) -> Result<Arrangement, TestCaseError> {
-    let mut arr = Arrangement::new();
+    let mut builder = ArrangementBuilder::new();
+    let mut arr = builder.clone().freeze();
     for (i, &p) in points.iter().enumerate() {
-        arr.insert(p);
+        builder.insert(p);
+        arr = builder.clone().freeze();
         if let Err(e) = arr.validate() {
             return Err(TestCaseError::fail(format!(
                 "after inserting {i} ({p:?}) of {points:?}: {e}"

@@ -28,7 +28,9 @@
 //! The paper evaluates the area function in nine cases of floating point; here the area and
 //! `d` come from `geom-predicates`, exact where the float enclosure does not decide.
 
-use crate::arrangement::{Arrangement, KIND_MULTI, KIND_SIMPLE, SPECIAL_AT_VERTEX};
+use crate::arrangement::Arrangement;
+use crate::dcel::{LineId, VertexId, VertexTag};
+use crate::specials::Place;
 use geom_predicates::{
     BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, Point, SideCounts,
     vertical_chord,
@@ -52,10 +54,11 @@ impl Arrangement {
     /// assert_eq!(d.certificate.value, BigRational::new(1.into(), 2.into()));
     /// ```
     pub fn edge_discrepancy(&self) -> Result<EdgeDiscrepancy, EngineError> {
-        if self.n_points == 0 {
+        let n = self.dcel.points();
+        if n == 0 {
             return Err(EngineError::EmptyInput);
         }
-        let mut best = BestLine::new(self.n_points);
+        let mut best = BestLine::new(n);
         self.offer_vertices(&mut best);
         self.offer_special_slopes(&mut best);
         let points = self.points();
@@ -66,22 +69,20 @@ impl Arrangement {
 
     /// The data points, each repeated by its multiplicity, in line order.
     pub fn points(&self) -> Vec<Point> {
-        let mut out = Vec::with_capacity(self.n_points);
-        for (l, rec) in self.lines.iter().enumerate() {
-            out.extend(std::iter::repeat_n(self.line_pts[l], rec.mult as usize));
+        let mut out = Vec::with_capacity(self.dcel.points());
+        for l in self.dcel.lines() {
+            out.extend(std::iter::repeat_n(
+                self.geom.point(l),
+                self.dcel.mult(l) as usize,
+            ));
         }
         out
     }
 
-    #[inline]
-    fn mult(&self, l: u32) -> u32 {
-        self.lines[l as usize].mult
-    }
-
     /// Offers the primal line through the points of lines `a` and `b` with the counts above it.
     #[inline]
-    fn offer_line_pair(&self, best: &mut BestLine, a: u32, b: u32, open: u32, closed: u32) {
-        let (ma, mb) = (self.mult(a), self.mult(b));
+    fn offer_line_pair(&self, best: &mut BestLine, a: LineId, b: LineId, open: u32, closed: u32) {
+        let (ma, mb) = (self.dcel.mult(a), self.dcel.mult(b));
         let kind = if ma > 0 && mb > 0 {
             CandidateKind::PointPair
         } else if ma > 0 || mb > 0 {
@@ -90,10 +91,8 @@ impl Arrangement {
             // Two corners: among the lines offered by `offer_corner_pairs`.
             return;
         };
-        let (pa, pb) = (self.pt(a), self.pt(b));
-        let through = if pa.x() < pb.x() { [pa, pb] } else { [pb, pa] };
         best.offer(Candidate {
-            through,
+            through: self.geom.primal_line(a, b),
             counts: SideCounts {
                 open: open as usize,
                 closed: closed as usize,
@@ -107,82 +106,84 @@ impl Arrangement {
         // places; gathering them for a batch of vertices in tight loops lets the misses overlap
         // instead of waiting behind each candidate's evaluation.
         const BATCH: usize = 256;
-        let mut faces = [0u32; BATCH];
+        let d = &self.dcel;
+        let mut faces = [crate::dcel::FaceId::OUTER; BATCH];
         let mut levels = [0u32; BATCH];
-        for chunk in self.verts.chunks(BATCH) {
-            for (slot, rec) in faces.iter_mut().zip(chunk) {
-                if rec.kind() == KIND_SIMPLE {
-                    *slot = self.he[rec.out as usize].face;
+        let n = d.vertex_count();
+        let mut start = 0;
+        while start < n {
+            let chunk = start..(start + BATCH).min(n);
+            let vs = || chunk.clone().map(VertexId::from_index);
+            for (slot, v) in faces.iter_mut().zip(vs()) {
+                if let VertexTag::Simple(_) = d.tag(v) {
+                    *slot = d.face(d.out(v));
                 }
             }
-            for ((slot, rec), &f) in levels.iter_mut().zip(chunk).zip(&faces) {
-                if rec.kind() == KIND_SIMPLE {
-                    *slot = self.faces[f as usize].level;
+            for ((slot, v), &f) in levels.iter_mut().zip(vs()).zip(&faces) {
+                if let VertexTag::Simple(_) = d.tag(v) {
+                    *slot = d.inner_level(f);
                 }
             }
-            for (i, rec) in chunk.iter().enumerate() {
-                match rec.kind() {
-                    KIND_SIMPLE => {
-                        let (a, b) = (self.he[rec.out as usize].line, rec.line());
+            for (i, v) in vs().enumerate() {
+                match d.tag(v) {
+                    VertexTag::Simple(b) => {
+                        let a = self.line(d.out(v)).expect("a finite vertex is on lines");
                         let open = levels[i];
-                        let closed = open + self.mult(a) + self.mult(b);
+                        let closed = open + d.mult(a) + d.mult(b);
                         self.offer_line_pair(best, a, b, open, closed);
                     }
-                    KIND_MULTI => self.offer_multi_vertex(best, rec.out),
-                    _ => {}
+                    VertexTag::Multi(_) => self.offer_multi_vertex(best, v),
+                    VertexTag::End(..) => {}
                 }
             }
+            start = chunk.end;
         }
     }
 
     /// A vertex on three or more lines: turn around it for the least and greatest levels and
     /// for two lines to name its primal line (two data lines if there are).
-    fn offer_multi_vertex(&self, best: &mut BestLine, start: u32) {
+    fn offer_multi_vertex(&self, best: &mut BestLine, v: VertexId) {
+        let d = &self.dcel;
         let (mut lo, mut hi) = (u32::MAX, 0);
-        let (mut data, mut boundary) = ([u32::MAX; 2], u32::MAX);
+        let (mut data, mut boundary): ([Option<LineId>; 2], Option<LineId>) = ([None; 2], None);
+        let start = d.out(v);
         let mut g = start;
         loop {
-            let e = self.he[g as usize];
-            let level = self.faces[e.face as usize].level;
+            let level = d.inner_level(d.face(g));
             lo = lo.min(level);
             hi = hi.max(level);
-            if g & 1 == 0 {
-                if self.mult(e.line) > 0 {
-                    if data[0] == u32::MAX {
-                        data[0] = e.line;
-                    } else if data[1] == u32::MAX {
-                        data[1] = e.line;
+            if g.is_rightward() {
+                let line = self.line(g).expect("a finite vertex is on lines");
+                if d.mult(line) > 0 {
+                    if data[0].is_none() {
+                        data[0] = Some(line);
+                    } else if data[1].is_none() {
+                        data[1] = Some(line);
                     }
                 } else {
-                    boundary = e.line;
+                    boundary = Some(line);
                 }
             }
-            g = self.he[(g ^ 1) as usize].next;
+            g = d.turn_cw(g);
             if g == start {
                 break;
             }
         }
-        let other = if data[1] != u32::MAX {
-            data[1]
-        } else {
-            boundary
-        };
-        if data[0] != u32::MAX && other != u32::MAX {
-            self.offer_line_pair(best, data[0], other, lo, hi);
+        if let (Some(a), Some(b)) = (data[0], data[1].or(boundary)) {
+            self.offer_line_pair(best, a, b, lo, hi);
         }
     }
 
     fn offer_special_slopes(&self, best: &mut BestLine) {
-        for s in &self.specials {
-            if s.edge == SPECIAL_AT_VERTEX {
+        for (s, rec) in self.specials.iter() {
+            let Place::OnEdge(e) = rec.place else {
                 continue;
-            }
-            // The even half-edge of the edge runs rightward: its face is the one above.
-            let above = self.he[2 * s.edge as usize].face;
-            let open = self.faces[above as usize].level;
-            let closed = open + self.mult(s.line);
+            };
+            // The rightward half-edge of the edge: its face is the one above.
+            let open = self.dcel.inner_level(self.dcel.face(e.rightward()));
+            let closed = open + self.dcel.mult(rec.line);
             best.offer(Candidate {
-                through: [s.a, s.b],
+                through: self.geom.chord(s),
                 counts: SideCounts {
                     open: open as usize,
                     closed: closed as usize,

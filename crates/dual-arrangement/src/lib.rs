@@ -28,19 +28,78 @@
 //! assert_eq!(arr.edge_discrepancy()?.certificate.value, d.certificate.value);
 //! # Ok::<(), geom_predicates::EngineError>(())
 //! ```
+//!
+//! # Walking the arrangement
+//! Points go into an [`ArrangementBuilder`] (or all at once into [`Arrangement::build`]);
+//! the frozen [`Arrangement`] is walked through `u32` handles ([`VertexId`], [`HalfEdgeId`],
+//! [`EdgeId`], [`FaceId`], [`LineId`]). A frozen arrangement never changes, so its handles
+//! never go stale. The face of a half-edge lies on its left, its twin is [`HalfEdgeId::twin`],
+//! and the ends of the lines at infinity are vertices of [`VertexKind::AtInfinity`].
+//!
+//! ```
+//! use dual_arrangement::{Arrangement, ArrangementBuilder, VertexKind};
+//! use geom_predicates::Point;
+//! let p = |x, y| Point::new(x, y).unwrap();
+//! let mut builder = ArrangementBuilder::new();
+//! for q in [p(0.25, 0.5), p(0.75, 0.375), p(0.75, 0.375)] {
+//!     builder.insert(q);
+//! }
+//! let arr: Arrangement = builder.freeze();
+//! // The edges of a face: every face boundary is a closed cycle, next and back with prev.
+//! for f in arr.faces() {
+//!     for h in arr.face_boundary(f) {
+//!         assert_eq!(arr.face(h), f);
+//!         assert_eq!(arr.prev(arr.next(h)), h);
+//!         assert_eq!(arr.destination(h), arr.origin(arr.next(h)));
+//!     }
+//! }
+//! // The faces around a vertex: their levels range over [C_open, C_closed], the points
+//! // strictly above the vertex's primal line and above or on it.
+//! for v in arr.vertices() {
+//!     let c = arr.vertex_counts(v).unwrap();
+//!     let levels: Vec<u32> = arr.outgoing(v).map(|h| arr.face_level(arr.face(h)).unwrap()).collect();
+//!     assert_eq!(*levels.iter().min().unwrap() as usize, c.open);
+//!     assert_eq!(*levels.iter().max().unwrap() as usize, c.closed);
+//! }
+//! // Walking the line of the doubled point: the level drops by 2 from below to above.
+//! let l = arr.line_of(p(0.75, 0.375)).unwrap();
+//! assert_eq!(arr.line_multiplicity(l), 2);
+//! for h in arr.line_edges(l) {
+//!     let (above, below) = (arr.face(h), arr.face(h.twin()));
+//!     assert_eq!(arr.face_level(below).unwrap(), arr.face_level(above).unwrap() + 2);
+//! }
+//! // The line's first and last vertices are its ends at infinity.
+//! let first = arr.line_edges(l).next().unwrap();
+//! assert!(matches!(arr.vertex_kind(arr.origin(first)), VertexKind::AtInfinity { .. }));
+//! ```
+//!
+//! # Modules
+//! Topology and geometry are apart: the doubly connected edge list (`dcel`) holds no
+//! coordinate; the geometry (`geometry`, the primal points) answers a small trait of exact
+//! comparisons (`traits`); the zone walk (`zone`) inserts a line asking only that trait;
+//! `arrangement` holds the builder and the frozen value, `query` the walk, `evaluate` the
+//! discrepancy, `validate` every invariant, `memory` the size estimate. Every public item is
+//! re-exported here, at one path. See `docs/dual-arrangement.md` for the module map.
 
-pub mod arrangement;
-pub mod evaluate;
-pub mod handles;
-pub mod memory;
-pub mod query;
-pub mod validate;
+mod arrangement;
+mod dcel;
+mod evaluate;
+mod geometry;
+mod memory;
+mod query;
+mod specials;
+mod traits;
+mod validate;
+mod zone;
 
-pub use arrangement::Arrangement;
-pub use handles::{EdgeId, FaceId, HalfEdgeId, LineId, VertexId};
+pub use arrangement::{Arrangement, ArrangementBuilder};
+pub use dcel::{EdgeId, End, FaceId, HalfEdgeId, LineId, VertexId};
 pub use memory::{FALLBACK_MEMORY_LIMIT, SizeEstimate, default_memory_limit, describe_error};
-pub use query::{Counts, End, VertexKind};
-pub use validate::InvalidArrangement;
+pub use query::{Counts, VertexKind};
+pub use validate::{
+    CountCheck, FaceProblem, HalfEdgeProblem, InvalidArrangement, LineProblem, SpecialProblem,
+    VertexProblem,
+};
 
 use geom_predicates::{EdgeDiscrepancy, EngineError, Point};
 
@@ -63,49 +122,6 @@ impl Options {
     /// The limit in force.
     pub fn effective_memory_limit(&self) -> u64 {
         self.memory_limit.unwrap_or_else(default_memory_limit)
-    }
-}
-
-impl Arrangement {
-    /// The arrangement of the dual lines of `points` (duplicates become one line with a
-    /// multiplicity; a point at a corner adds to that boundary line) and of the four boundary
-    /// lines, inserted in the order of first appearance, with face levels.
-    ///
-    /// # Errors
-    /// [`EngineError::MemoryLimit`] when [`SizeEstimate::for_points`] exceeds the limit of
-    /// `options`; nothing is allocated then. An empty `points` is allowed (the boundary lines).
-    ///
-    /// ```
-    /// use dual_arrangement::{Arrangement, Options};
-    /// use geom_predicates::{EngineError, Point};
-    /// let pts: Vec<Point> = (0..50).map(|i| Point::new(i as f64 / 50.0, 0.5).unwrap()).collect();
-    /// let small = Options::with_memory_limit(1000);
-    /// assert!(matches!(Arrangement::build(&pts, &small), Err(EngineError::MemoryLimit { .. })));
-    /// ```
-    pub fn build(points: &[Point], options: &Options) -> Result<Arrangement, EngineError> {
-        let est = SizeEstimate::for_points(points);
-        est.check(options.effective_memory_limit())?;
-        let mut arr = Arrangement::with_capacity(
-            est.lines as usize,
-            est.half_edges as usize,
-            est.vertex_records() as usize,
-        );
-        let mut new_lines = Vec::new();
-        for &p in points {
-            let (l, new) = arr.add_point(p);
-            if new {
-                new_lines.push(l);
-            }
-        }
-        for l in new_lines {
-            arr.insert_line(l);
-        }
-        // `reserve_exact` counts from the length: room for every face and the outer one.
-        let have = arr.faces.len();
-        arr.faces
-            .reserve_exact((est.faces as usize + 1).saturating_sub(have));
-        arr.finalize();
-        Ok(arr)
     }
 }
 

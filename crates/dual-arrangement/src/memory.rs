@@ -16,9 +16,8 @@
 //! # Complexity
 //! O(N) time (hashing) and O(N) memory.
 
-use crate::arrangement::{
-    FaceRec, HalfEdge, LineRec, MAX_HALF_EDGES, MAX_LINES, Special, VertexRec,
-};
+use crate::dcel::{FaceRec, HalfEdge, LineRec, MAX_HALF_EDGES, MAX_LINES, VertexRec};
+use crate::specials::SpecialRec;
 use geom_predicates::{EngineError, Point};
 use std::collections::{HashMap, HashSet};
 use std::mem::size_of;
@@ -78,12 +77,13 @@ impl SizeEstimate {
         let half_edges = 2 * (edges + 2 * lines);
         let vertex_records = pairs + 2 * lines;
         let per_line = size_of::<LineRec>() + size_of::<Point>() + size_of::<u32>() // left order
+            + size_of::<(u32, u32)>() // the range of its special slopes
             + 48; // the point index (hash map entry, control byte, load factor)
         let bytes = half_edges * size_of::<HalfEdge>() as u64
             + vertex_records * size_of::<VertexRec>() as u64
             + (faces + 1) * size_of::<FaceRec>() as u64
             + lines * per_line as u64
-            + specials * size_of::<Special>() as u64
+            + specials * (size_of::<SpecialRec>() + size_of::<[Point; 2]>()) as u64
             // evaluation: the expanded points and their x coordinates
             + points * (size_of::<Point>() + size_of::<f64>()) as u64
             + 4096;

@@ -4,72 +4,366 @@
 //! Topology: twins (`origin(twin h) = origin(next h)`, same line), `next` a permutation, each
 //! face one closed `next` cycle with a consistent face label, vertex rotations closing, every
 //! half-edge out of its origin. Frame: two ends per line, the cyclic order of the ends. Geometry
-//! (exact predicates on the primal points only): all lines through a finite vertex concurrent
-//! and in counter-clockwise order, vertices strictly increasing in `m` along every line, even
-//! half-edges rightward, the special slopes inside the edges that hold them. Levels: 0 above
-//! everything, differing by the multiplicity across each line and by 0 across no line, within
-//! `[0, N]`. Counts: `V - E + F = 1`, the edges of the lines summing to `E`, and
+//! (through the exact comparisons of [`ArrangementTraits`]): all lines through a finite vertex
+//! concurrent and in counter-clockwise order, vertices strictly increasing in `m` along every
+//! line, even half-edges rightward, the special slopes inside the edges that hold them. Levels:
+//! 0 above everything, differing by the multiplicity across each line and by 0 across no line,
+//! within `[0, N]`. Counts: `V - E + F = 1`, the edges of the lines summing to `E`, and
 //! `sum over vertices of C(lines through it, 2)` equal to the number of non-parallel pairs.
+//!
+//! A violation is reported as an [`InvalidArrangement`]: which element (a handle) and what
+//! failed (a problem enum), or which global count is off.
 //!
 //! # Complexity
 //! O(size) turns and predicate calls (the rotation at a vertex on `k` lines costs `O(k)`).
 
-use crate::arrangement::{
-    Arrangement, FRAME, KIND_LEFT, KIND_MULTI, KIND_RIGHT, KIND_SIMPLE, NONE, SPECIAL_AT_VERTEX,
-};
-use crate::handles::VertexId;
-use geom_predicates::{Orientation, Point, compare_slopes, orient};
+use crate::arrangement::Arrangement;
+use crate::dcel::{Carrier, End, FaceId, HalfEdgeId, LineId, VertexId, VertexTag};
+use crate::specials::{Place, SpecialId};
+use crate::traits::ArrangementTraits;
+use geom_predicates::Point;
 use std::cmp::Ordering;
 use std::collections::HashMap;
 use std::fmt;
 
-/// A violated invariant, with a description of where.
+/// A violated invariant of an [`Arrangement`]: what failed, and where. A violation is a bug of
+/// this crate; [`Arrangement::validate`] reports the first one found.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct InvalidArrangement(pub String);
+#[non_exhaustive]
+pub enum InvalidArrangement {
+    /// A line's record or its walk along the line.
+    Line {
+        /// The line.
+        line: LineId,
+        /// What failed.
+        problem: LineProblem,
+    },
+    /// A half-edge's record.
+    HalfEdge {
+        /// The half-edge.
+        half_edge: HalfEdgeId,
+        /// What failed.
+        problem: HalfEdgeProblem,
+    },
+    /// A vertex's record or rotation.
+    Vertex {
+        /// The vertex.
+        vertex: VertexId,
+        /// What failed.
+        problem: VertexProblem,
+    },
+    /// A face's cycle or level.
+    Face {
+        /// The face.
+        face: FaceId,
+        /// What failed.
+        problem: FaceProblem,
+    },
+    /// A special slope of a line (the `index`-th of the line's, by increasing `m`).
+    SpecialSlope {
+        /// The line it belongs to.
+        line: LineId,
+        /// Its position among the line's special slopes.
+        index: usize,
+        /// What failed.
+        problem: SpecialProblem,
+    },
+    /// A global count.
+    Count {
+        /// Which count.
+        count: CountCheck,
+        /// The value found.
+        found: i64,
+        /// The value required (a lower bound for [`CountCheck::Lines`] and
+        /// [`CountCheck::VertexRecords`]).
+        expected: i64,
+    },
+}
+
+/// What failed for a line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum LineProblem {
+    /// A boundary line that is not the dual of its corner.
+    NotItsCorner,
+    /// Another line has the same point.
+    DuplicatePoint,
+    /// A data line with multiplicity 0.
+    NoPoint,
+    /// Not inserted: an end is missing.
+    NotInserted,
+    /// The walk along the line does not come to an end.
+    DoesNotEnd,
+    /// The walk along the line ends elsewhere than at its right end.
+    WrongRightEnd,
+}
+
+/// What failed for a half-edge.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum HalfEdgeProblem {
+    /// `next` is not a half-edge of the arrangement.
+    NextOutOfRange,
+    /// The origin is not a vertex of the arrangement.
+    OriginOutOfRange,
+    /// The face is not a face of the arrangement (or was never labelled).
+    FaceOutOfRange,
+    /// It and its twin lie on different lines.
+    TwinOnOtherLine,
+    /// `next` does not start where it ends.
+    NextNotAtDestination,
+    /// `next` is in another face.
+    NextInOtherFace,
+    /// It starts and ends at the same vertex.
+    Loop,
+    /// It is the `next` of no half-edge or of several.
+    NotOneNextOf,
+    /// A frame edge whose inner half-edge is on the outer face.
+    FrameWrongWay,
+    /// A frame edge that does not separate the outer face from an inner one.
+    FrameNotOuter,
+    /// An edge of a line that borders the outer face.
+    LineOnOuterFace,
+    /// Walking a line rightward reached a leftward half-edge.
+    LeftwardAlongLine,
+    /// Walking a line, the vertices do not increase in `m` at this half-edge.
+    NotIncreasingInM,
+    /// The levels above and below this edge of a line differ by other than its multiplicity.
+    LevelJump {
+        /// The level of the face above.
+        above: u32,
+        /// The level of the face below.
+        below: u32,
+        /// The multiplicity of the line.
+        mult: u32,
+    },
+}
+
+/// What failed for a vertex.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum VertexProblem {
+    /// Its `out` half-edge does not start at it.
+    OutElsewhere,
+    /// Turning around it leaves it.
+    RotationLeaves,
+    /// Turning around it does not come back.
+    RotationDoesNotClose,
+    /// An end whose `out` is not a frame edge.
+    EndOutNotFrame,
+    /// An end of degree other than 3, or a finite vertex of odd degree or below 4.
+    Degree {
+        /// The number of half-edges leaving it.
+        degree: usize,
+    },
+    /// An end with other than one edge of a line.
+    EndLineEdges {
+        /// The number of line edges at it.
+        count: usize,
+    },
+    /// An end not on the line it names.
+    EndOffItsLine,
+    /// An end whose line edge runs the wrong way.
+    EndWrongWay,
+    /// An end its line does not record as its end.
+    EndNotRecorded,
+    /// A finite vertex with a frame edge.
+    FiniteOnFrame,
+    /// The edges around it are not in counter-clockwise order.
+    NotCounterClockwise,
+    /// A line through it in one direction only.
+    LineOneWay,
+    /// Its defining lines are equal or not through it.
+    BadDefiningLines,
+    /// Its defining lines are parallel.
+    ParallelDefiningLines,
+    /// A line through it is not concurrent with its defining lines.
+    NotConcurrent {
+        /// The line.
+        line: LineId,
+    },
+    /// Marked as on two lines, but on another number.
+    SimpleOnOtherThanTwo {
+        /// The number of lines through it.
+        lines: u64,
+    },
+    /// A vertex on two lines whose `out` is not the rightward edge of the line of smaller `x`.
+    SimpleOutWrong,
+    /// Marked as on three or more lines, but on fewer.
+    MultiOnFewerThanThree {
+        /// The number of lines through it.
+        lines: u64,
+    },
+    /// A vertex on three or more lines whose `out` is not rightward.
+    MultiOutNotRightward,
+    /// On the frame walk, a vertex that is not an end.
+    FrameThroughFinite,
+    /// On the frame walk, consecutive ends out of their cyclic order.
+    EndsOutOfOrder,
+}
+
+/// What failed for a face.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum FaceProblem {
+    /// Its cycle reaches a half-edge of another face.
+    CycleLeavesFace,
+    /// Its cycle does not come back.
+    CycleDoesNotClose,
+    /// The face above every line has a level other than 0.
+    TopLevelNotZero {
+        /// Its level.
+        level: u32,
+    },
+    /// A level above the number of points.
+    LevelAboveN {
+        /// Its level.
+        level: u32,
+    },
+}
+
+/// What failed for a special slope.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum SpecialProblem {
+    /// Filed under another line.
+    WrongLine,
+    /// Marked as at a vertex, but no vertex of its line has its slope.
+    NotAtAVertex,
+    /// On an edge not of its line (or on none).
+    EdgeNotOfItsLine,
+    /// Not strictly inside its edge.
+    NotInsideItsEdge,
+    /// Its chord misses its point.
+    MissesItsPoint,
+}
+
+/// A global count of [`InvalidArrangement::Count`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum CountCheck {
+    /// Lines (at least the four boundary lines).
+    Lines,
+    /// Line points against line records.
+    LinePoints,
+    /// Lines with a range of special slopes against line records.
+    SpecialLines,
+    /// Chords against special slopes.
+    Chords,
+    /// The multiplicities against the number of points.
+    Multiplicities,
+    /// Vertex records (at least two ends per line).
+    VertexRecords,
+    /// Half-edges covered by the face cycles.
+    FaceCycles,
+    /// Half-edges covered by the vertex rotations.
+    Rotations,
+    /// Pairs of lines met at vertices against the non-parallel pairs.
+    VertexPairs,
+    /// Ends on the frame walk before it closes.
+    FrameEnds,
+    /// Switches between left and right ends on the frame walk.
+    FrameSides,
+    /// The lines' edges summed against the edges.
+    LineEdges,
+    /// `V - E + F` (Euler's formula).
+    Euler,
+    /// Face records (at least the outer face).
+    Faces,
+}
 
 impl fmt::Display for InvalidArrangement {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid arrangement: {}", self.0)
+        write!(f, "invalid arrangement: ")?;
+        match self {
+            InvalidArrangement::Line { line, problem } => {
+                write!(f, "line {}: {problem:?}", line.index())
+            }
+            InvalidArrangement::HalfEdge { half_edge, problem } => {
+                write!(f, "half-edge {}: {problem:?}", half_edge.index())
+            }
+            InvalidArrangement::Vertex { vertex, problem } => {
+                write!(f, "vertex {}: {problem:?}", vertex.index())
+            }
+            InvalidArrangement::Face { face, problem } => {
+                write!(f, "face {}: {problem:?}", face.index())
+            }
+            InvalidArrangement::SpecialSlope {
+                line,
+                index,
+                problem,
+            } => write!(
+                f,
+                "special slope {index} of line {}: {problem:?}",
+                line.index()
+            ),
+            InvalidArrangement::Count {
+                count,
+                found,
+                expected,
+            } => write!(f, "count {count:?} is {found}, expected {expected}"),
+        }
     }
 }
 
 impl std::error::Error for InvalidArrangement {}
 
-macro_rules! ensure {
-    ($cond:expr, $($arg:tt)*) => {
-        if !$cond {
-            return Err(InvalidArrangement(format!($($arg)*)));
-        }
+type Check = Result<(), InvalidArrangement>;
+
+fn line_err(line: LineId, problem: LineProblem) -> InvalidArrangement {
+    InvalidArrangement::Line { line, problem }
+}
+
+fn he_err(half_edge: HalfEdgeId, problem: HalfEdgeProblem) -> InvalidArrangement {
+    InvalidArrangement::HalfEdge { half_edge, problem }
+}
+
+fn vertex_err(vertex: VertexId, problem: VertexProblem) -> InvalidArrangement {
+    InvalidArrangement::Vertex { vertex, problem }
+}
+
+fn face_err(face: FaceId, problem: FaceProblem) -> InvalidArrangement {
+    InvalidArrangement::Face { face, problem }
+}
+
+/// `Err(Count)` unless `found == expected` (or `found >= expected` when `at_least`).
+fn count(count: CountCheck, found: u64, expected: u64, at_least: bool) -> Check {
+    let ok = if at_least {
+        found >= expected
+    } else {
+        found == expected
     };
+    if ok {
+        Ok(())
+    } else {
+        Err(InvalidArrangement::Count {
+            count,
+            found: found as i64,
+            expected: expected as i64,
+        })
+    }
+}
+
+fn ensure(ok: bool, err: impl FnOnce() -> InvalidArrangement) -> Check {
+    if ok { Ok(()) } else { Err(err()) }
 }
 
 /// The m-position of a vertex for ordering along a line: an end, or a finite vertex named by
-/// two of its lines.
+/// two of its lines, or the dual point of a special slope.
 #[derive(Clone, Copy)]
 enum MPos {
     MinusInfinity,
-    Finite(Point, Point),
+    Vertex([LineId; 2]),
+    Special(SpecialId),
     PlusInfinity,
-}
-
-fn compare_m(a: MPos, b: MPos) -> Ordering {
-    match (a, b) {
-        (MPos::MinusInfinity, MPos::MinusInfinity) | (MPos::PlusInfinity, MPos::PlusInfinity) => {
-            Ordering::Equal
-        }
-        (MPos::MinusInfinity, _) | (_, MPos::PlusInfinity) => Ordering::Less,
-        (_, MPos::MinusInfinity) | (MPos::PlusInfinity, _) => Ordering::Greater,
-        (MPos::Finite(a1, a2), MPos::Finite(b1, b2)) => {
-            compare_slopes(a1, a2, b1, b2).expect("defining points are distinct")
-        }
-    }
 }
 
 impl Arrangement {
     /// Checks every invariant of the structure (see the [module documentation](self)).
     ///
     /// # Errors
-    /// The first violation found. A violation is a bug of this crate.
+    /// The first violation found, naming the element and the problem. A violation is a bug of
+    /// this crate.
     ///
     /// ```
     /// use dual_arrangement::Arrangement;
@@ -87,424 +381,527 @@ impl Arrangement {
         let line_edges = self.validate_lines()?;
         self.validate_levels()?;
         let c = self.counts();
-        ensure!(
-            line_edges == c.edges,
-            "the lines' edges sum to {line_edges}, but there are {} edges",
-            c.edges
-        );
-        ensure!(
-            c.vertices as i64 - c.edges as i64 + c.faces as i64 == 1,
-            "Euler's formula fails: V - E + F = {} - {} + {}",
-            c.vertices,
-            c.edges,
-            c.faces
-        );
+        count(
+            CountCheck::LineEdges,
+            line_edges as u64,
+            c.edges as u64,
+            false,
+        )?;
+        let euler = c.vertices as i64 - c.edges as i64 + c.faces as i64;
+        if euler != 1 {
+            return Err(InvalidArrangement::Count {
+                count: CountCheck::Euler,
+                found: euler,
+                expected: 1,
+            });
+        }
         Ok(())
     }
 
-    fn validate_records(&self) -> Result<(), InvalidArrangement> {
-        ensure!(self.lines.len() >= 4, "fewer than four lines");
-        ensure!(
-            self.line_pts.len() == self.lines.len(),
-            "line records and points differ in number"
-        );
+    fn compare_m(&self, a: MPos, b: MPos) -> Ordering {
+        use MPos::*;
+        match (a, b) {
+            (MinusInfinity, MinusInfinity) | (PlusInfinity, PlusInfinity) => Ordering::Equal,
+            (MinusInfinity, _) | (_, PlusInfinity) => Ordering::Less,
+            (_, MinusInfinity) | (PlusInfinity, _) => Ordering::Greater,
+            (Vertex(v), Vertex(w)) => self.geom.compare_vertices_m(v, w),
+            (Special(s), Vertex(v)) => self.geom.compare_special_m(s, v),
+            (Vertex(v), Special(s)) => self.geom.compare_special_m(s, v).reverse(),
+            (Special(_), Special(_)) => unreachable!("specials are compared with vertices only"),
+        }
+    }
+
+    fn validate_records(&self) -> Check {
+        let d = &self.dcel;
+        let lines = d.line_count() as u64;
+        count(CountCheck::Lines, lines, 4, true)?;
+        count(
+            CountCheck::LinePoints,
+            self.geom.points().len() as u64,
+            lines,
+            false,
+        )?;
         for (i, c) in Point::CORNERS.iter().enumerate() {
-            ensure!(
-                self.line_pts[i] == *c,
-                "line {i} is not the dual of corner {i}"
-            );
+            let l = LineId::BOUNDARY[i];
+            ensure(self.geom.point(l) == *c, || {
+                line_err(l, LineProblem::NotItsCorner)
+            })?;
         }
         let mut seen = HashMap::new();
         let mut total = 0usize;
-        for (l, rec) in self.lines.iter().enumerate() {
-            ensure!(
-                seen.insert(self.line_pts[l], l).is_none(),
-                "two lines for the point {:?}",
-                self.line_pts[l]
-            );
-            ensure!(l < 4 || rec.mult > 0, "data line {l} has no point");
-            ensure!(
-                rec.left != NONE && rec.right != NONE,
-                "line {l} is not inserted"
-            );
-            total += rec.mult as usize;
+        for l in d.lines() {
+            ensure(seen.insert(self.geom.point(l), l).is_none(), || {
+                line_err(l, LineProblem::DuplicatePoint)
+            })?;
+            ensure(l.index() < 4 || d.mult(l) > 0, || {
+                line_err(l, LineProblem::NoPoint)
+            })?;
+            ensure(
+                d.end_of(l, End::Left).is_some() && d.end_of(l, End::Right).is_some(),
+                || line_err(l, LineProblem::NotInserted),
+            )?;
+            total += d.mult(l) as usize;
         }
-        ensure!(
-            total == self.n_points,
-            "multiplicities sum to {total}, not {}",
-            self.n_points
-        );
-        ensure!(self.he.len().is_multiple_of(2), "odd number of half-edges");
-        ensure!(
-            self.verts.len() >= 2 * self.lines.len(),
-            "fewer vertices than line ends"
-        );
-        Ok(())
+        count(
+            CountCheck::SpecialLines,
+            self.specials.line_count() as u64,
+            lines,
+            false,
+        )?;
+        count(
+            CountCheck::Chords,
+            self.geom.chord_count() as u64,
+            self.specials.len() as u64,
+            false,
+        )?;
+        count(
+            CountCheck::Multiplicities,
+            total as u64,
+            d.points() as u64,
+            false,
+        )?;
+        count(
+            CountCheck::VertexRecords,
+            d.vertex_count() as u64,
+            2 * lines,
+            true,
+        )?;
+        count(CountCheck::Faces, d.face_count() as u64, 1, true)
     }
 
-    fn validate_topology(&self) -> Result<(), InvalidArrangement> {
-        let n = self.he.len();
+    fn validate_topology(&self) -> Check {
+        use HalfEdgeProblem::*;
+        let d = &self.dcel;
+        let n = d.half_edge_count();
         let mut preds = vec![0u8; n];
-        for (h, rec) in self.he.iter().enumerate() {
-            ensure!((rec.next as usize) < n, "half-edge {h}: next out of range");
-            ensure!(
-                (rec.origin as usize) < self.verts.len(),
-                "half-edge {h}: origin out of range"
-            );
-            ensure!(
-                (rec.face as usize) < self.faces.len(),
-                "half-edge {h}: face out of range"
-            );
-            let twin = self.he[h ^ 1];
-            ensure!(
-                twin.line == rec.line,
-                "half-edge {h} and its twin lie on different lines"
-            );
-            ensure!(
-                self.he[rec.next as usize].origin == twin.origin,
-                "half-edge {h}: next does not start where h ends"
-            );
-            ensure!(
-                self.he[rec.next as usize].face == rec.face,
-                "half-edge {h}: next is in another face"
-            );
-            ensure!(rec.origin != twin.origin, "half-edge {h} is a loop");
-            preds[rec.next as usize] += 1;
+        for h in d.half_edges() {
+            let next = d.next(h);
+            ensure(next.index() < n, || he_err(h, NextOutOfRange))?;
+            ensure(d.origin(h).index() < d.vertex_count(), || {
+                he_err(h, OriginOutOfRange)
+            })?;
+            ensure(d.face(h).index() < d.face_count(), || {
+                he_err(h, FaceOutOfRange)
+            })?;
+            ensure(d.carrier(h.twin()) == d.carrier(h), || {
+                he_err(h, TwinOnOtherLine)
+            })?;
+            ensure(d.origin(next) == d.destination(h), || {
+                he_err(h, NextNotAtDestination)
+            })?;
+            ensure(d.face(next) == d.face(h), || he_err(h, NextInOtherFace))?;
+            ensure(d.origin(h) != d.destination(h), || he_err(h, Loop))?;
+            preds[next.index()] = preds[next.index()].saturating_add(1);
         }
-        ensure!(preds.iter().all(|&c| c == 1), "next is not a permutation");
+        if let Some(i) = preds.iter().position(|&c| c != 1) {
+            return Err(he_err(HalfEdgeId::from_index(i), NotOneNextOf));
+        }
         // Each face is exactly one cycle.
         let mut walked = 0usize;
-        for (f, face) in self.faces.iter().enumerate() {
-            let mut h = face.edge;
+        for f in d.all_faces() {
+            let start = d.face_edge(f);
+            let mut h = start;
             loop {
-                ensure!(
-                    self.he[h as usize].face == f as u32,
-                    "face {f}: its cycle leaves the face"
-                );
+                ensure(d.face(h) == f, || face_err(f, FaceProblem::CycleLeavesFace))?;
                 walked += 1;
-                ensure!(walked <= n, "face cycles do not close");
-                h = self.he[h as usize].next;
-                if h == face.edge {
+                ensure(walked <= n, || face_err(f, FaceProblem::CycleDoesNotClose))?;
+                h = d.next(h);
+                if h == start {
                     break;
                 }
             }
         }
-        ensure!(walked == n, "face cycles cover {walked} of {n} half-edges");
+        count(CountCheck::FaceCycles, walked as u64, n as u64, false)?;
         // Rotations: every half-edge is in exactly one, that of its origin.
         let mut degree_sum = 0usize;
-        for (v, rec) in self.verts.iter().enumerate() {
-            ensure!(
-                self.he[rec.out as usize].origin == v as u32,
-                "vertex {v}: out does not start at it"
-            );
-            let mut g = rec.out;
+        for v in d.all_vertices() {
+            let out = d.out(v);
+            ensure(d.origin(out) == v, || {
+                vertex_err(v, VertexProblem::OutElsewhere)
+            })?;
+            let mut g = out;
             loop {
-                ensure!(
-                    self.he[g as usize].origin == v as u32,
-                    "vertex {v}: rotation leaves the vertex"
-                );
+                ensure(d.origin(g) == v, || {
+                    vertex_err(v, VertexProblem::RotationLeaves)
+                })?;
                 degree_sum += 1;
-                ensure!(degree_sum <= n, "vertex rotations do not close");
-                g = self.he[(g ^ 1) as usize].next;
-                if g == rec.out {
+                ensure(degree_sum <= n, || {
+                    vertex_err(v, VertexProblem::RotationDoesNotClose)
+                })?;
+                g = d.turn_cw(g);
+                if g == out {
                     break;
                 }
             }
         }
-        ensure!(
-            degree_sum == n,
-            "rotations cover {degree_sum} of {n} half-edges"
-        );
-        Ok(())
+        count(CountCheck::Rotations, degree_sum as u64, n as u64, false)
     }
 
-    fn validate_vertices(&self) -> Result<(), InvalidArrangement> {
+    fn validate_vertices(&self) -> Check {
         let mut pair_sum = 0u64;
-        for v in 0..self.verts.len() {
-            let rec = self.verts[v];
-            let ring: Vec<u32> = self.outgoing(VertexId(v as u32)).map(|h| h.0).collect();
-            match rec.kind() {
-                KIND_LEFT | KIND_RIGHT => {
-                    let l = rec.line();
-                    ensure!(
-                        self.he[rec.out as usize].line == FRAME,
-                        "end {v}: out is not a frame edge"
-                    );
-                    ensure!(ring.len() == 3, "end {v} has degree {}", ring.len());
-                    let on_line: Vec<u32> = ring
-                        .iter()
-                        .copied()
-                        .filter(|&g| self.he[g as usize].line != FRAME)
-                        .collect();
-                    ensure!(
-                        on_line.len() == 1,
-                        "end {v} has {} line edges",
-                        on_line.len()
-                    );
-                    ensure!(
-                        self.he[on_line[0] as usize].line == l,
-                        "end {v} is not on its line {l}"
-                    );
-                    let rightward = on_line[0] & 1 == 0;
-                    ensure!(
-                        rightward == (rec.kind() == KIND_LEFT),
-                        "end {v}: its line edge runs the wrong way"
-                    );
-                    let expected = if rec.kind() == KIND_LEFT {
-                        self.lines[l as usize].left
-                    } else {
-                        self.lines[l as usize].right
-                    };
-                    ensure!(
-                        expected == v as u32,
-                        "end {v} is not recorded as its line's end"
-                    );
-                }
-                KIND_SIMPLE | KIND_MULTI => {
-                    ensure!(
-                        ring.len() >= 4 && ring.len().is_multiple_of(2),
-                        "vertex {v} has degree {}",
-                        ring.len()
-                    );
-                    let mut lines = Vec::with_capacity(ring.len());
-                    for &g in &ring {
-                        let l = self.he[g as usize].line;
-                        ensure!(l != FRAME, "finite vertex {v} on the frame");
-                        lines.push(l);
-                    }
-                    // Counter-clockwise order: starting straight down, rightward directions by
-                    // decreasing x, then leftward ones; exactly one wrap.
-                    let key = |g: u32| (g & 1, -self.pt(self.he[g as usize].line).x());
-                    let k = ring.len();
-                    let descents = (0..k)
-                        .filter(|&i| {
-                            let (a, b) = (key(ring[i]), key(ring[(i + 1) % k]));
-                            !(a.0 < b.0 || (a.0 == b.0 && a.1 < b.1))
-                        })
-                        .count();
-                    ensure!(
-                        descents == 1,
-                        "vertex {v}: edges not in counter-clockwise order"
-                    );
-                    let mut distinct = lines.clone();
-                    distinct.sort_unstable();
-                    distinct.dedup();
-                    ensure!(
-                        distinct.len() * 2 == k,
-                        "vertex {v}: a line without both directions"
-                    );
-                    let [a, b] = self.defining_lines(VertexId(v as u32)).expect("finite");
-                    ensure!(
-                        a.0 != b.0 && distinct.contains(&b.0),
-                        "vertex {v}: bad defining lines"
-                    );
-                    let (pa, pb) = (self.pt(a.0), self.pt(b.0));
-                    ensure!(pa.x() != pb.x(), "vertex {v}: defining lines are parallel");
-                    for &c in &distinct {
-                        ensure!(
-                            orient(pa, pb, self.pt(c)) == Orientation::Collinear,
-                            "vertex {v}: line {c} does not pass through it"
-                        );
-                    }
-                    let j = distinct.len() as u64;
-                    pair_sum += j * (j - 1) / 2;
-                    if rec.kind() == KIND_SIMPLE {
-                        ensure!(j == 2, "vertex {v} is marked simple but is on {j} lines");
-                        // `out` is the rightward edge of the line of smaller x.
-                        let out_line = self.he[rec.out as usize].line;
-                        ensure!(
-                            rec.out & 1 == 0 && self.pt(out_line).x() < self.pt(rec.line()).x(),
-                            "simple vertex {v}: out is not the rightward edge of the line of smaller x"
-                        );
-                    } else {
-                        ensure!(j >= 3, "vertex {v} is marked multiple but is on {j} lines");
-                        ensure!(rec.out & 1 == 0, "vertex {v}: out is not rightward");
-                    }
-                }
-                _ => unreachable!("two bits"),
+        for v in self.dcel.all_vertices() {
+            let ring: Vec<HalfEdgeId> = self.outgoing(v).collect();
+            match self.dcel.tag(v) {
+                VertexTag::End(l, end) => self.validate_end(v, l, end, &ring)?,
+                tag => pair_sum += self.validate_finite(v, tag, &ring)?,
             }
         }
         // Every pair of non-parallel lines meets at exactly one vertex.
-        let mut by_x: HashMap<u64, u64> = HashMap::new();
-        for p in &self.line_pts {
-            *by_x.entry(p.x().to_bits()).or_insert(0) += 1;
-        }
-        let l = self.lines.len() as u64;
-        let pairs = l * (l - 1) / 2 - by_x.values().map(|g| g * (g - 1) / 2).sum::<u64>();
-        ensure!(
-            pair_sum == pairs,
-            "vertices account for {pair_sum} pairs of lines, but {pairs} pairs are not parallel"
-        );
-        Ok(())
+        let l = self.dcel.line_count() as u64;
+        let pairs = l * (l - 1) / 2 - self.geom.parallel_pairs();
+        count(CountCheck::VertexPairs, pair_sum, pairs, false)
     }
 
-    fn validate_frame(&self) -> Result<(), InvalidArrangement> {
+    fn validate_end(&self, v: VertexId, l: LineId, end: End, ring: &[HalfEdgeId]) -> Check {
+        use VertexProblem::*;
+        let d = &self.dcel;
+        ensure(d.carrier(d.out(v)) == Carrier::Frame, || {
+            vertex_err(v, EndOutNotFrame)
+        })?;
+        ensure(ring.len() == 3, || {
+            vertex_err(v, Degree { degree: ring.len() })
+        })?;
+        let on_line: Vec<HalfEdgeId> = ring
+            .iter()
+            .copied()
+            .filter(|&g| d.carrier(g) != Carrier::Frame)
+            .collect();
+        ensure(on_line.len() == 1, || {
+            vertex_err(
+                v,
+                EndLineEdges {
+                    count: on_line.len(),
+                },
+            )
+        })?;
+        ensure(d.carrier(on_line[0]) == Carrier::Line(l), || {
+            vertex_err(v, EndOffItsLine)
+        })?;
+        ensure(on_line[0].is_rightward() == (end == End::Left), || {
+            vertex_err(v, EndWrongWay)
+        })?;
+        ensure(d.end_of(l, end) == Some(v), || {
+            vertex_err(v, EndNotRecorded)
+        })
+    }
+
+    /// Checks a finite vertex; returns the number of pairs of lines meeting at it.
+    fn validate_finite(
+        &self,
+        v: VertexId,
+        tag: VertexTag,
+        ring: &[HalfEdgeId],
+    ) -> Result<u64, InvalidArrangement> {
+        use VertexProblem::*;
+        let d = &self.dcel;
+        let k = ring.len();
+        ensure(k >= 4 && k.is_multiple_of(2), || {
+            vertex_err(v, Degree { degree: k })
+        })?;
+        let mut lines = Vec::with_capacity(k);
+        for &g in ring {
+            let Carrier::Line(l) = d.carrier(g) else {
+                return Err(vertex_err(v, FiniteOnFrame));
+            };
+            lines.push(l);
+        }
+        // Counter-clockwise order: starting straight down, rightward directions by increasing
+        // slope, then leftward ones; exactly one wrap.
+        let before = |i: usize, j: usize| {
+            let (a, b) = (ring[i], ring[j]);
+            match (a.is_rightward(), b.is_rightward()) {
+                (true, false) => true,
+                (false, true) => false,
+                _ => self.geom.compare_slopes(lines[i], lines[j]) == Ordering::Less,
+            }
+        };
+        let descents = (0..k).filter(|&i| !before(i, (i + 1) % k)).count();
+        ensure(descents == 1, || vertex_err(v, NotCounterClockwise))?;
+        let mut distinct = lines.clone();
+        distinct.sort_unstable();
+        distinct.dedup();
+        ensure(distinct.len() * 2 == k, || vertex_err(v, LineOneWay))?;
+        let [a, b] = self
+            .defining_lines(v)
+            .ok_or_else(|| vertex_err(v, BadDefiningLines))?;
+        ensure(a != b && distinct.contains(&b), || {
+            vertex_err(v, BadDefiningLines)
+        })?;
+        ensure(self.geom.compare_slopes(a, b) != Ordering::Equal, || {
+            vertex_err(v, ParallelDefiningLines)
+        })?;
+        for &c in &distinct {
+            ensure(
+                self.geom.compare_vertex_to_line(a, b, c) == Ordering::Equal,
+                || vertex_err(v, NotConcurrent { line: c }),
+            )?;
+        }
+        let j = distinct.len() as u64;
+        let out = d.out(v);
+        match tag {
+            VertexTag::Simple(other) => {
+                ensure(j == 2, || vertex_err(v, SimpleOnOtherThanTwo { lines: j }))?;
+                // `out` is the rightward edge of the line of smaller x (greater slope).
+                let out_line = self.line(out);
+                ensure(
+                    out.is_rightward()
+                        && out_line.is_some_and(|o| {
+                            self.geom.compare_slopes(o, other) == Ordering::Greater
+                        }),
+                    || vertex_err(v, SimpleOutWrong),
+                )?;
+            }
+            _ => {
+                ensure(j >= 3, || vertex_err(v, MultiOnFewerThanThree { lines: j }))?;
+                ensure(out.is_rightward(), || vertex_err(v, MultiOutNotRightward))?;
+            }
+        }
+        Ok(j * (j - 1) / 2)
+    }
+
+    fn validate_frame(&self) -> Check {
+        let d = &self.dcel;
         // Inner frame half-edges run counter-clockwise: right ends bottom to top, then left
         // ends top to bottom. Walk them from the highest right end.
-        let l = self.lines.len();
-        let start = self.lines[self.right_top() as usize].right;
+        let l = d.line_count();
+        let Some(start) = d.end_of(d.right_top(), End::Right) else {
+            return Err(line_err(d.right_top(), LineProblem::NotInserted));
+        };
         let mut v = start;
-        let mut switches = 0;
-        for step in 0..2 * l {
-            let out = self.verts[v as usize].out;
-            ensure!(
-                self.he[out as usize].face != 0,
-                "frame edge {out} runs the wrong way"
-            );
-            ensure!(
-                self.he[(out ^ 1) as usize].face == 0,
-                "frame edge {out} is not on the outer face"
-            );
-            let w = self.he[(out ^ 1) as usize].origin;
-            let (a, b) = (self.verts[v as usize], self.verts[w as usize]);
-            let (pa, pb) = (self.pt(a.line()), self.pt(b.line()));
-            match (a.kind(), b.kind()) {
-                (KIND_LEFT, KIND_LEFT) => ensure!(
-                    pa.x() > pb.x() || (pa.x() == pb.x() && pa.y() > pb.y()),
-                    "left ends out of order at step {step}"
-                ),
-                (KIND_RIGHT, KIND_RIGHT) => ensure!(
-                    pa.x() > pb.x() || (pa.x() == pb.x() && pa.y() < pb.y()),
-                    "right ends out of order at step {step}"
-                ),
-                (KIND_LEFT, KIND_RIGHT) | (KIND_RIGHT, KIND_LEFT) => switches += 1,
-                _ => {
-                    return Err(InvalidArrangement(format!(
-                        "frame vertex {v} is not an end"
-                    )));
+        let (mut switches, mut walked) = (0u64, 0u64);
+        loop {
+            let out = d.out(v);
+            ensure(d.face(out) != FaceId::OUTER, || {
+                he_err(out, HalfEdgeProblem::FrameWrongWay)
+            })?;
+            ensure(d.face(out.twin()) == FaceId::OUTER, || {
+                he_err(out, HalfEdgeProblem::FrameNotOuter)
+            })?;
+            let w = d.destination(out);
+            match (d.tag(v), d.tag(w)) {
+                (VertexTag::End(a, ea), VertexTag::End(b, eb)) if ea == eb => {
+                    // Left ends go down (top to bottom), right ends go up.
+                    let want = match ea {
+                        End::Left => Ordering::Greater,
+                        End::Right => Ordering::Less,
+                    };
+                    ensure(self.geom.compare_ends(ea, a, b) == want, || {
+                        vertex_err(v, VertexProblem::EndsOutOfOrder)
+                    })?;
                 }
+                (VertexTag::End(..), VertexTag::End(..)) => switches += 1,
+                _ => return Err(vertex_err(v, VertexProblem::FrameThroughFinite)),
             }
             v = w;
+            walked += 1;
+            if v == start || walked > 2 * l as u64 {
+                break;
+            }
         }
-        ensure!(v == start, "the frame does not close after {} ends", 2 * l);
-        ensure!(switches == 2, "the frame switches sides {switches} times");
-        Ok(())
+        count(CountCheck::FrameEnds, walked, 2 * l as u64, false)?;
+        count(CountCheck::FrameSides, switches, 2, false)
     }
 
     /// Walks every line; returns the total number of its edges.
     fn validate_lines(&self) -> Result<usize, InvalidArrangement> {
         let mut total = 0usize;
-        let mut at_vertex_found = vec![false; self.specials.len()];
         for l in self.lines() {
             let mut prev = MPos::MinusInfinity;
-            let mut prev_pos: Vec<(u32, MPos, MPos)> = Vec::new(); // (edge, left end, right end)
-            let mut count = 0usize;
+            // (edge, position of its left end, of its right end)
+            let mut edges: Vec<(HalfEdgeId, MPos, MPos)> = Vec::new();
             let mut last = None;
             for h in self.line_edges(l) {
-                count += 1;
-                ensure!(count <= self.he.len(), "line {} does not end", l.0);
-                ensure!(h.0 & 1 == 0, "line {}: a rightward step is odd", l.0);
-                let d = self.destination(h);
-                let pos = self.m_position(d, l.0);
-                ensure!(
-                    compare_m(prev, pos) == Ordering::Less,
-                    "line {}: vertices not increasing in m at half-edge {}",
-                    l.0,
-                    h.0
-                );
-                prev_pos.push((h.0 >> 1, prev, pos));
+                ensure(edges.len() < self.dcel.half_edge_count(), || {
+                    line_err(l, LineProblem::DoesNotEnd)
+                })?;
+                ensure(h.is_rightward(), || {
+                    he_err(h, HalfEdgeProblem::LeftwardAlongLine)
+                })?;
+                let dst = self.destination(h);
+                let pos = self.m_position(dst, l);
+                ensure(self.compare_m(prev, pos) == Ordering::Less, || {
+                    he_err(h, HalfEdgeProblem::NotIncreasingInM)
+                })?;
+                edges.push((h, prev, pos));
                 prev = pos;
-                last = Some(d);
+                last = Some(dst);
             }
-            ensure!(
-                last.map(|d| d.0) == Some(self.lines[l.index()].right),
-                "line {} does not end at its right end",
-                l.0
-            );
-            total += count;
-            // Special slopes of this line.
-            let rec = self.lines[l.index()];
-            let q = self.pt(l.0);
-            for si in rec.special_start..rec.special_start + rec.special_len {
-                let s = self.specials[si as usize];
-                ensure!(s.line == l.0, "special {si} filed under the wrong line");
-                let m = MPos::Finite(s.a, s.b);
-                if s.edge == SPECIAL_AT_VERTEX {
-                    let hit = prev_pos
-                        .iter()
-                        .any(|&(_, _, r)| compare_m(r, m) == Ordering::Equal);
-                    ensure!(
-                        hit,
-                        "special {si} is marked at a vertex, but none of line {} has its slope",
-                        l.0
-                    );
-                    at_vertex_found[si as usize] = true;
-                } else {
-                    let Some(&(_, lo, hi)) = prev_pos.iter().find(|e| e.0 == s.edge) else {
-                        return Err(InvalidArrangement(format!(
-                            "special {si} is on an edge not of its line"
-                        )));
-                    };
-                    ensure!(
-                        compare_m(lo, m) == Ordering::Less && compare_m(m, hi) == Ordering::Less,
-                        "special {si} is not inside its edge"
-                    );
-                }
-                ensure!(
-                    orient(s.a, s.b, q) == Orientation::Collinear,
-                    "special {si} misses its point"
-                );
-            }
+            ensure(
+                last.is_some() && last == self.dcel.end_of(l, End::Right),
+                || line_err(l, LineProblem::WrongRightEnd),
+            )?;
+            total += edges.len();
+            self.validate_specials(l, &edges)?;
         }
         Ok(total)
     }
 
-    /// The m-position of vertex `d` reached along line `l`.
-    fn m_position(&self, d: VertexId, l: u32) -> MPos {
-        let rec = self.verts[d.index()];
-        match rec.kind() {
-            KIND_LEFT => MPos::MinusInfinity,
-            KIND_RIGHT => MPos::PlusInfinity,
+    /// The special slopes of line `l`, whose rightward edges with their ends' positions are
+    /// `edges`.
+    fn validate_specials(&self, l: LineId, edges: &[(HalfEdgeId, MPos, MPos)]) -> Check {
+        use SpecialProblem::*;
+        for (index, s) in self.specials.of_line(l).enumerate() {
+            let err = |problem| InvalidArrangement::SpecialSlope {
+                line: l,
+                index,
+                problem,
+            };
+            let rec = self.specials.get(s);
+            ensure(rec.line == l, || err(WrongLine))?;
+            let m = MPos::Special(s);
+            match rec.place {
+                Place::AtVertex => {
+                    let hit = edges
+                        .iter()
+                        .any(|&(_, _, r)| self.compare_m(r, m) == Ordering::Equal);
+                    ensure(hit, || err(NotAtAVertex))?;
+                }
+                Place::OnEdge(e) => {
+                    let Some(&(_, lo, hi)) = edges.iter().find(|x| x.0.edge() == e) else {
+                        return Err(err(EdgeNotOfItsLine));
+                    };
+                    ensure(
+                        self.compare_m(lo, m) == Ordering::Less
+                            && self.compare_m(m, hi) == Ordering::Less,
+                        || err(NotInsideItsEdge),
+                    )?;
+                }
+                Place::Unassigned => return Err(err(EdgeNotOfItsLine)),
+            }
+            ensure(self.geom.chord_through(s, l), || err(MissesItsPoint))?;
+        }
+        Ok(())
+    }
+
+    /// The m-position of vertex `v` reached along line `l`.
+    fn m_position(&self, v: VertexId, l: LineId) -> MPos {
+        match self.dcel.tag(v) {
+            VertexTag::End(_, End::Left) => MPos::MinusInfinity,
+            VertexTag::End(_, End::Right) => MPos::PlusInfinity,
             _ => {
-                let [a, b] = self.defining_lines(d).expect("finite");
-                let other = if a.0 != l { a.0 } else { b.0 };
-                MPos::Finite(self.pt(l), self.pt(other))
+                let [a, b] = self.defining_lines(v).expect("finite");
+                let other = if a != l { a } else { b };
+                MPos::Vertex([l, other])
             }
         }
     }
 
-    fn validate_levels(&self) -> Result<(), InvalidArrangement> {
-        ensure!(
-            !self.faces.is_empty() && self.faces[0].level == NONE,
-            "face 0 is not the outer face"
-        );
-        let top = self.verts[self.lines[self.right_top() as usize].right as usize].out;
-        ensure!(
-            self.faces[self.he[top as usize].face as usize].level == 0,
-            "the top face has a level other than 0"
-        );
-        for (f, face) in self.faces.iter().enumerate().skip(1) {
-            ensure!(
-                face.level as usize <= self.n_points,
-                "face {f} has level {} above N = {}",
-                face.level,
-                self.n_points
-            );
+    fn validate_levels(&self) -> Check {
+        let d = &self.dcel;
+        let top = d.out(d.end_of(d.right_top(), End::Right).expect("checked"));
+        let top_face = d.face(top);
+        let top_level = d.inner_level(top_face);
+        ensure(top_face != FaceId::OUTER && top_level == 0, || {
+            face_err(top_face, FaceProblem::TopLevelNotZero { level: top_level })
+        })?;
+        for f in self.faces() {
+            let level = d.inner_level(f);
+            ensure(level as usize <= d.points(), || {
+                face_err(f, FaceProblem::LevelAboveN { level })
+            })?;
         }
-        for h in (0..self.he.len()).step_by(2) {
-            let (up, down) = (self.he[h].face, self.he[h + 1].face);
-            let line = self.he[h].line;
-            if line == FRAME {
-                ensure!(
-                    (up == 0) != (down == 0),
-                    "frame edge {h} does not separate the outer face"
-                );
+        for e in d.all_edges() {
+            let [h, t] = e.half_edges();
+            let (up, down) = (d.face(h), d.face(t));
+            let Carrier::Line(line) = d.carrier(h) else {
+                ensure((up == FaceId::OUTER) != (down == FaceId::OUTER), || {
+                    he_err(h, HalfEdgeProblem::FrameNotOuter)
+                })?;
                 continue;
-            }
-            ensure!(
-                up != 0 && down != 0,
-                "edge {h} on line {line} borders the outer face"
-            );
-            let mult = self.lines[line as usize].mult;
-            let (lu, ld) = (
-                self.faces[up as usize].level,
-                self.faces[down as usize].level,
-            );
-            ensure!(
-                lu as u64 + mult as u64 == ld as u64,
-                "across edge {h} of line {line} (multiplicity {mult}) the levels are {lu} above and {ld} below"
-            );
+            };
+            ensure(up != FaceId::OUTER && down != FaceId::OUTER, || {
+                he_err(h, HalfEdgeProblem::LineOnOuterFace)
+            })?;
+            let mult = d.mult(line);
+            let (above, below) = (d.inner_level(up), d.inner_level(down));
+            ensure(above as u64 + mult as u64 == below as u64, || {
+                he_err(h, HalfEdgeProblem::LevelJump { above, below, mult })
+            })?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! Corrupted arrangements are reported with the element and the problem.
+
+    use super::*;
+    use crate::Options;
+
+    fn built() -> Arrangement {
+        let p = |x, y| Point::new(x, y).unwrap();
+        let pts = [p(0.25, 0.5), p(0.75, 0.375), p(0.5, 0.5), p(0.5, 0.5)];
+        let arr = Arrangement::build(&pts, &Options::default()).unwrap();
+        assert_eq!(arr.validate(), Ok(()));
+        arr
+    }
+
+    #[test]
+    fn a_wrong_out_at_a_simple_vertex_names_the_vertex() {
+        let mut arr = built();
+        let v = arr
+            .vertices()
+            .find(|&v| matches!(arr.dcel.tag(v), VertexTag::Simple(_)))
+            .unwrap();
+        // The leftward edge of the same line: still out of v, but not rightward.
+        let out = arr.dcel.out(v);
+        let other = arr
+            .outgoing(v)
+            .find(|&g| !g.is_rightward() && arr.line(g) == arr.line(out))
+            .unwrap();
+        arr.dcel.set_out(v, other);
+        assert_eq!(
+            arr.validate(),
+            Err(InvalidArrangement::Vertex {
+                vertex: v,
+                problem: VertexProblem::SimpleOutWrong
+            })
+        );
+    }
+
+    #[test]
+    fn a_simple_mark_on_a_multiple_vertex_says_how_many_lines() {
+        let mut arr = built();
+        // The centre (1/2, 1/2) is on both diagonals: their vertices are on three lines.
+        let v = arr
+            .vertices()
+            .find(|&v| matches!(arr.dcel.tag(v), VertexTag::Multi(_)))
+            .unwrap();
+        let VertexTag::Multi(l) = arr.dcel.tag(v) else {
+            unreachable!()
+        };
+        arr.dcel.set_tag(v, VertexTag::Simple(l));
+        assert_eq!(
+            arr.validate(),
+            Err(InvalidArrangement::Vertex {
+                vertex: v,
+                problem: VertexProblem::SimpleOnOtherThanTwo { lines: 3 }
+            })
+        );
+    }
+
+    #[test]
+    fn an_end_moved_to_another_line_is_found() {
+        let mut arr = built();
+        let v = arr.vertices_at_infinity().next().unwrap();
+        let VertexTag::End(l, end) = arr.dcel.tag(v) else {
+            unreachable!()
+        };
+        let other = arr.lines().find(|&k| k != l).unwrap();
+        arr.dcel.set_tag(v, VertexTag::End(other, end));
+        assert_eq!(
+            arr.validate(),
+            Err(InvalidArrangement::Vertex {
+                vertex: v,
+                problem: VertexProblem::EndOffItsLine
+            })
+        );
+        assert!(
+            arr.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("EndOffItsLine")
+        );
     }
 }

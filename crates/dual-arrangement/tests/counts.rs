@@ -21,7 +21,7 @@ fn vef(c: Counts) -> (usize, usize, usize) {
 fn boundary_lines_alone_form_a_hash() {
     // b = 0 and b = 1 are parallel (x = 0), so are b = -m and b = 1 - m (x = 1): four
     // crossings, each line cut in three, nine faces.
-    let arr = Arrangement::new();
+    let arr = Arrangement::boundary();
     arr.validate().unwrap();
     assert_eq!(vef(arr.counts()), (4, 12, 9));
     assert_eq!(arr.counts().lines, 4);

@@ -1,19 +1,32 @@
 //! Handles: `u32` newtypes, one per kind of element, so that a vertex cannot be passed where a
-//! face is wanted. A handle is an index into the arrangement that made it; vertex, half-edge,
-//! edge and line handles stay valid across insertions (the arrays only grow), face handles are
-//! renumbered by every insertion.
+//! face is wanted. A handle is an index into the arrangement that issued it. The only place that
+//! does arithmetic on the `u32` inside (twin = `h ^ 1`, edge = `h >> 1`) is this module.
+//!
+//! Handles are issued by a frozen [`Arrangement`](crate::Arrangement), which never changes, so
+//! no handle of it goes stale. Vertex, half-edge, edge and line handles keep their meaning in
+//! every arrangement later built from more points of the same
+//! [`ArrangementBuilder`](crate::ArrangementBuilder) (the arrays only grow); face handles do
+//! not (faces are numbered when the arrangement is frozen).
 
 macro_rules! handle {
     ($(#[$doc:meta])* $name:ident) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-        pub struct $name(pub(crate) u32);
+        pub struct $name(pub(in crate::dcel) u32);
 
         impl $name {
             /// The index of this element in its array, `0..count`.
             #[inline]
             pub fn index(self) -> usize {
                 self.0 as usize
+            }
+
+            /// The handle of index `i` (crate-internal: only the structure issues handles).
+            #[inline]
+            #[allow(dead_code)] // not every kind of handle needs it
+            pub(crate) fn from_index(i: usize) -> $name {
+                debug_assert!(i < u32::MAX as usize);
+                $name(i as u32)
             }
         }
     };
@@ -56,6 +69,13 @@ impl HalfEdgeId {
     pub fn edge(self) -> EdgeId {
         EdgeId(self.0 >> 1)
     }
+
+    /// True for the first half-edge of its edge: on a line, the one pointing towards increasing
+    /// slope `m` (its face lies above the line); on the frame, the inner one.
+    #[inline]
+    pub fn is_rightward(self) -> bool {
+        self.0 & 1 == 0
+    }
 }
 
 impl EdgeId {
@@ -65,4 +85,20 @@ impl EdgeId {
     pub fn half_edges(self) -> [HalfEdgeId; 2] {
         [HalfEdgeId(2 * self.0), HalfEdgeId(2 * self.0 + 1)]
     }
+
+    /// The first of [`EdgeId::half_edges`]: rightward on a line, inner on the frame.
+    #[inline]
+    pub fn rightward(self) -> HalfEdgeId {
+        HalfEdgeId(2 * self.0)
+    }
+}
+
+impl FaceId {
+    /// The fictitious face outside the frame at infinity.
+    pub const OUTER: FaceId = FaceId(0);
+}
+
+impl LineId {
+    /// The four boundary lines, duals of the corners in [`Point::CORNERS`](geom_predicates::Point::CORNERS) order.
+    pub(crate) const BOUNDARY: [LineId; 4] = [LineId(0), LineId(1), LineId(2), LineId(3)];
 }
