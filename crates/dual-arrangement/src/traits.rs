@@ -8,8 +8,8 @@
 //! and `geom_predicates::compare_slopes` on the primal points of the lines; a test geometry of
 //! lines with integer coefficients ([`crate::zone`]'s tests) answers them with integers.
 //!
-//! The dual plane has coordinates `(m, b)`; a line is `b = c - s m`... written here only by its
-//! handle. "Vertex `(a, b)`" is the point where the non-parallel lines `a` and `b` meet.
+//! The dual plane has coordinates `(m, b)`; the functors name lines only by their handles, and
+//! "vertex `(a, b)`" is the point where the non-parallel lines `a` and `b` meet.
 //!
 //! | functor | CGAL analogue | used by |
 //! |---|---|---|

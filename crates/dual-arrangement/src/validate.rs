@@ -277,16 +277,16 @@ impl fmt::Display for InvalidArrangement {
         write!(f, "invalid arrangement: ")?;
         match self {
             InvalidArrangement::Line { line, problem } => {
-                write!(f, "line {}: {problem:?}", line.index())
+                write!(f, "line {}: {problem}", line.index())
             }
             InvalidArrangement::HalfEdge { half_edge, problem } => {
-                write!(f, "half-edge {}: {problem:?}", half_edge.index())
+                write!(f, "half-edge {}: {problem}", half_edge.index())
             }
             InvalidArrangement::Vertex { vertex, problem } => {
-                write!(f, "vertex {}: {problem:?}", vertex.index())
+                write!(f, "vertex {}: {problem}", vertex.index())
             }
             InvalidArrangement::Face { face, problem } => {
-                write!(f, "face {}: {problem:?}", face.index())
+                write!(f, "face {}: {problem}", face.index())
             }
             InvalidArrangement::SpecialSlope {
                 line,
@@ -294,7 +294,7 @@ impl fmt::Display for InvalidArrangement {
                 problem,
             } => write!(
                 f,
-                "special slope {index} of line {}: {problem:?}",
+                "special slope {index} of line {}: {problem}",
                 line.index()
             ),
             InvalidArrangement::Count {
@@ -303,6 +303,98 @@ impl fmt::Display for InvalidArrangement {
                 expected,
             } => write!(f, "count {count:?} is {found}, expected {expected}"),
         }
+    }
+}
+
+impl fmt::Display for LineProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            LineProblem::NotItsCorner => "a boundary line that is not the dual of its corner",
+            LineProblem::DuplicatePoint => "another line has the same point",
+            LineProblem::NoPoint => "a data line with no point",
+            LineProblem::NotInserted => "not inserted (an end is missing)",
+            LineProblem::DoesNotEnd => "the walk along it does not end",
+            LineProblem::WrongRightEnd => "the walk along it does not end at its right end",
+        })
+    }
+}
+
+impl fmt::Display for HalfEdgeProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use HalfEdgeProblem::*;
+        match self {
+            NextOutOfRange => f.write_str("next out of range"),
+            OriginOutOfRange => f.write_str("origin out of range"),
+            FaceOutOfRange => f.write_str("face out of range or unlabelled"),
+            TwinOnOtherLine => f.write_str("it and its twin lie on different lines"),
+            NextNotAtDestination => f.write_str("next does not start where it ends"),
+            NextInOtherFace => f.write_str("next is in another face"),
+            Loop => f.write_str("a loop"),
+            NotOneNextOf => f.write_str("the next of no half-edge or of several"),
+            FrameWrongWay => f.write_str("a frame edge running the wrong way"),
+            FrameNotOuter => f.write_str("a frame edge not separating the outer face"),
+            LineOnOuterFace => f.write_str("an edge of a line bordering the outer face"),
+            LeftwardAlongLine => f.write_str("a leftward step on a rightward walk along a line"),
+            NotIncreasingInM => f.write_str("vertices not increasing in m along the line"),
+            LevelJump { above, below, mult } => write!(
+                f,
+                "levels {above} above and {below} below across a line of multiplicity {mult}"
+            ),
+        }
+    }
+}
+
+impl fmt::Display for VertexProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use VertexProblem::*;
+        match self {
+            OutElsewhere => f.write_str("its out half-edge does not start at it"),
+            RotationLeaves => f.write_str("turning around it leaves it"),
+            RotationDoesNotClose => f.write_str("turning around it does not come back"),
+            EndOutNotFrame => f.write_str("an end whose out is not a frame edge"),
+            Degree { degree } => write!(f, "degree {degree}"),
+            EndLineEdges { count } => write!(f, "an end with {count} line edges"),
+            EndOffItsLine => f.write_str("an end not on its line"),
+            EndWrongWay => f.write_str("an end whose line edge runs the wrong way"),
+            EndNotRecorded => f.write_str("an end its line does not record"),
+            FiniteOnFrame => f.write_str("a finite vertex on the frame"),
+            NotCounterClockwise => f.write_str("edges not in counter-clockwise order"),
+            LineOneWay => f.write_str("a line through it in one direction only"),
+            BadDefiningLines => f.write_str("bad defining lines"),
+            ParallelDefiningLines => f.write_str("parallel defining lines"),
+            NotConcurrent { line } => write!(f, "line {} does not pass through it", line.index()),
+            SimpleOnOtherThanTwo { lines } => write!(f, "marked simple but on {lines} lines"),
+            SimpleOutWrong => f.write_str("out is not the rightward edge of the line of smaller x"),
+            MultiOnFewerThanThree { lines } => write!(f, "marked multiple but on {lines} lines"),
+            MultiOutNotRightward => f.write_str("out is not rightward"),
+            FrameThroughFinite => f.write_str("the frame passes through a finite vertex"),
+            EndsOutOfOrder => f.write_str("ends out of their cyclic order"),
+        }
+    }
+}
+
+impl fmt::Display for FaceProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FaceProblem::CycleLeavesFace => f.write_str("its cycle leaves the face"),
+            FaceProblem::CycleDoesNotClose => f.write_str("its cycle does not close"),
+            FaceProblem::TopLevelNotZero { level } => {
+                write!(f, "the top face has level {level}, not 0")
+            }
+            FaceProblem::LevelAboveN { level } => write!(f, "level {level} above N"),
+        }
+    }
+}
+
+impl fmt::Display for SpecialProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            SpecialProblem::WrongLine => "filed under another line",
+            SpecialProblem::NotAtAVertex => "marked at a vertex, but no vertex has its slope",
+            SpecialProblem::EdgeNotOfItsLine => "on an edge not of its line, or on none",
+            SpecialProblem::NotInsideItsEdge => "not strictly inside its edge",
+            SpecialProblem::MissesItsPoint => "its chord misses its point",
+        })
     }
 }
 
@@ -359,7 +451,14 @@ enum MPos {
 }
 
 impl Arrangement {
-    /// Checks every invariant of the structure (see the [module documentation](self)).
+    /// Checks every invariant of the structure, from scratch. Topology: twins, `next` a
+    /// permutation whose cycles are the faces, vertex rotations closing, every half-edge out of
+    /// its origin. Frame: two ends per line in their cyclic order. Geometry (exact): the lines
+    /// through a finite vertex concurrent and in counter-clockwise order, vertices strictly
+    /// increasing in `m` along every line, rightward half-edges even, special slopes inside
+    /// their edges. Levels: 0 above everything, the multiplicity across each line, within
+    /// `[0, N]`. Counts: `V - E + F = 1`, the lines' edges summing to `E`, every non-parallel
+    /// pair of lines meeting at exactly one vertex. O(size).
     ///
     /// # Errors
     /// The first violation found, naming the element and the problem. A violation is a bug of
@@ -901,7 +1000,7 @@ mod tests {
             arr.validate()
                 .unwrap_err()
                 .to_string()
-                .contains("EndOffItsLine")
+                .contains("an end not on its line")
         );
     }
 }
