@@ -33,7 +33,8 @@ use crate::geometry::PrimalPoints;
 use crate::memory::SizeEstimate;
 use crate::specials::Specials;
 use crate::zone::insert_line;
-use geom_predicates::{EngineError, Point};
+use edge_core::EngineError;
+use geom_predicates::Point;
 
 /// The arrangement of the dual lines of a multiset of points of the unit square, with the
 /// levels of its faces: frozen, walked through handles (see the [crate documentation](crate)).
@@ -175,7 +176,8 @@ impl Arrangement {
     ///
     /// ```
     /// use dual_arrangement::{Arrangement, Options};
-    /// use geom_predicates::{EngineError, Point};
+    /// use edge_core::EngineError;
+    /// use geom_predicates::Point;
     /// let pts: Vec<Point> = (0..50).map(|i| Point::new(i as f64 / 50.0, 0.5).unwrap()).collect();
     /// let small = Options::with_memory_limit(1000);
     /// assert!(matches!(Arrangement::build(&pts, &small), Err(EngineError::MemoryLimit { .. })));

@@ -31,10 +31,8 @@
 use crate::arrangement::Arrangement;
 use crate::dcel::{LineId, VertexId, VertexTag};
 use crate::specials::Place;
-use geom_predicates::{
-    BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, Point, SideCounts,
-    vertical_chord,
-};
+use edge_core::{BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, SideCounts};
+use geom_predicates::{Point, vertical_chord};
 
 impl Arrangement {
     /// The exact edge discrepancy of the arrangement's points, with its certificate.

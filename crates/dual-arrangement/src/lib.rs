@@ -26,7 +26,7 @@
 //! assert_eq!(arr.level_range(), (0, 4));
 //! let d = edge_discrepancy(&pts)?;
 //! assert_eq!(arr.edge_discrepancy()?.certificate.value, d.certificate.value);
-//! # Ok::<(), geom_predicates::EngineError>(())
+//! # Ok::<(), edge_core::EngineError>(())
 //! ```
 //!
 //! # Walking the arrangement
@@ -101,7 +101,8 @@ pub use validate::{
     VertexProblem,
 };
 
-use geom_predicates::{EdgeDiscrepancy, EngineError, Point};
+use edge_core::{EdgeDiscrepancy, EngineError};
+use geom_predicates::Point;
 
 /// How to build an arrangement.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

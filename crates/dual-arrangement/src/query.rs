@@ -10,7 +10,8 @@ use crate::arrangement::Arrangement;
 use crate::dcel::{Carrier, EdgeId, End, FaceId, HalfEdgeId, LineId, VertexId, VertexTag};
 use crate::specials::Place;
 use crate::traits::ArrangementTraits;
-use geom_predicates::{Point, SideCounts};
+use edge_core::SideCounts;
+use geom_predicates::Point;
 
 /// What a vertex is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
