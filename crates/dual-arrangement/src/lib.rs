@@ -78,13 +78,14 @@
 //! coordinate; the geometry (`geometry`, the primal points) answers a small trait of exact
 //! comparisons (`traits`); the zone walk (`zone`) inserts a line asking only that trait;
 //! `arrangement` holds the builder and the frozen value, `query` the walk, `evaluate` the
-//! discrepancy, `validate` every invariant, `memory` the size estimate. Every public item is
+//! discrepancy, `validate` every invariant (`invalid` its error), `memory` the size estimate. Every public item is
 //! re-exported here, at one path. See `docs/dual-arrangement.md` for the module map.
 
 mod arrangement;
 mod dcel;
 mod evaluate;
 mod geometry;
+mod invalid;
 mod memory;
 mod query;
 mod specials;
@@ -94,12 +95,12 @@ mod zone;
 
 pub use arrangement::{Arrangement, ArrangementBuilder};
 pub use dcel::{EdgeId, End, FaceId, HalfEdgeId, LineId, VertexId};
-pub use memory::{FALLBACK_MEMORY_LIMIT, SizeEstimate, default_memory_limit, describe_error};
-pub use query::{Counts, VertexKind};
-pub use validate::{
+pub use invalid::{
     CountCheck, FaceProblem, HalfEdgeProblem, InvalidArrangement, LineProblem, SpecialProblem,
     VertexProblem,
 };
+pub use memory::{FALLBACK_MEMORY_LIMIT, SizeEstimate, default_memory_limit, describe_error};
+pub use query::{Counts, VertexKind};
 
 use edge_core::{EdgeDiscrepancy, EngineError};
 use geom_predicates::Point;
