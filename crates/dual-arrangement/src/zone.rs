@@ -525,4 +525,68 @@ mod tests {
         assert_eq!(v as i64 - e as i64 + f as i64, 1);
         assert_eq!(top, 6);
     }
+
+    fn gcd(a: i128, b: i128) -> i128 {
+        if b == 0 { a.abs() } else { gcd(b, a % b) }
+    }
+
+    /// A rational `(n, d)` in lowest terms with `d > 0`.
+    type Ratio = (i128, i128);
+
+    /// `n / d` in lowest terms.
+    fn ratio(n: i128, d: i128) -> Ratio {
+        let g = gcd(n, d).max(1) * d.signum();
+        (n / g, d / g)
+    }
+
+    #[test]
+    fn degenerate_integer_lines_match_a_brute_force_count() {
+        use std::collections::{BTreeMap, BTreeSet};
+        // Small slopes and intercepts: many parallel lines and many concurrent ones.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = |k: i128| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 33) % k as u64) as i128
+        };
+        for case in 0..60 {
+            let n = 3 + case % 7;
+            // Distinct lines, in the order drawn.
+            let mut lines: Vec<(i128, i128)> = Vec::new();
+            while lines.len() < n {
+                let l = (next(5) - 2, next(7) - 3);
+                if !lines.contains(&l) {
+                    lines.push(l);
+                }
+            }
+            // Brute force: the distinct crossing points and the lines through each.
+            let mut points: BTreeMap<(Ratio, Ratio), BTreeSet<usize>> = BTreeMap::new();
+            for a in 0..n {
+                for b in a + 1..n {
+                    let ((s1, c1), (s2, c2)) = (lines[a], lines[b]);
+                    if s1 == s2 {
+                        continue;
+                    }
+                    let m = ratio(c2 - c1, s1 - s2);
+                    let bb = ratio(s1 * m.0 + c1 * m.1, m.1);
+                    points.entry((m, bb)).or_default().extend([a, b]);
+                }
+            }
+            let v = points.len();
+            let e: usize = (0..n)
+                .map(|l| 1 + points.values().filter(|on| on.contains(&l)).count())
+                .sum();
+            let multi = points.values().filter(|on| on.len() >= 3).count();
+            let (dcel, [dv, de, df], top) = arrange(&lines);
+            assert_eq!([dv, de], [v, e], "lines {lines:?}");
+            assert_eq!(dv as i64 - de as i64 + df as i64, 1, "lines {lines:?}");
+            let dmulti = dcel
+                .all_vertices()
+                .filter(|&x| matches!(dcel.tag(x), VertexTag::Multi(_)))
+                .count();
+            assert_eq!(dmulti, multi, "lines {lines:?}");
+            assert_eq!(top, n as u32, "lines {lines:?}");
+        }
+    }
 }
