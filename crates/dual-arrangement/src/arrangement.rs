@@ -24,8 +24,9 @@
 //! ([`Specials`]). Lines are inserted by the zone walk ([`crate::zone`]).
 //!
 //! # Complexity
-//! O(size) per inserted line (its zone; O(n) for `n` lines by the zone theorem) and O(size) per
-//! freeze; O(N^2) time and memory for a [`Arrangement::build`] of N points.
+//! O(n) per line inserted among `n` (its zone, by the zone theorem, and the sorted insertion of
+//! its two ends), O(size) per freeze; O(N^2) time and memory for an [`Arrangement::build`] of N
+//! points.
 
 use crate::Options;
 use crate::dcel::{Dcel, LineId};
@@ -61,6 +62,13 @@ pub struct Arrangement {
 /// An arrangement under construction: points go in, and [`ArrangementBuilder::freeze`] gives
 /// the [`Arrangement`] to walk. To build from many points at once, [`Arrangement::build`] is the
 /// same with the memory guard and exact reservations.
+///
+/// Insertion happens only here and walking only on the frozen value, which never changes, so no
+/// handle goes stale. (Face ids kept stable across insertions would not make levels local: a new
+/// line raises the level of every face below it, so keeping them current costs O(size) per
+/// insertion anyway; faces are labelled and levelled once, at [`ArrangementBuilder::freeze`].)
+/// Vertex, half-edge, edge and line handles keep their meaning in every arrangement frozen later
+/// from the same builder; face handles do not. To look between insertions, freeze a clone.
 ///
 /// ```
 /// use dual_arrangement::ArrangementBuilder;
