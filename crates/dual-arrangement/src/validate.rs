@@ -12,13 +12,15 @@
 //! `sum over vertices of C(lines through it, 2)` equal to the number of non-parallel pairs.
 //!
 //! A violation is reported as an [`InvalidArrangement`]: which element (a handle) and what
-//! failed (a problem enum), or which global count is off.
+//! failed (a problem enum), or which global count is off. The topology and level checks ask no
+//! geometry and are methods of the [`Dcel`] (`check_topology`, `check_levels`), so that the zone
+//! walk's tests on another geometry run them too.
 //!
 //! # Complexity
 //! O(size) turns and predicate calls (the rotation at a vertex on `k` lines costs `O(k)`).
 
 use crate::arrangement::Arrangement;
-use crate::dcel::{Carrier, End, FaceId, HalfEdgeId, LineId, VertexId, VertexTag};
+use crate::dcel::{Carrier, Dcel, End, FaceId, HalfEdgeId, LineId, VertexId, VertexTag};
 use crate::invalid::{
     CountCheck, FaceProblem, HalfEdgeProblem, InvalidArrangement, LineProblem, SpecialProblem,
     VertexProblem,
@@ -103,11 +105,11 @@ impl Arrangement {
     /// ```
     pub fn validate(&self) -> Result<(), InvalidArrangement> {
         self.validate_records()?;
-        self.validate_topology()?;
+        self.dcel.check_topology()?;
         self.validate_vertices()?;
         self.validate_frame()?;
         let line_edges = self.validate_lines()?;
-        self.validate_levels()?;
+        self.dcel.check_levels()?;
         let c = self.counts();
         count(
             CountCheck::LineEdges,
@@ -195,74 +197,6 @@ impl Arrangement {
             true,
         )?;
         count(CountCheck::Faces, d.face_count() as u64, 1, true)
-    }
-
-    fn validate_topology(&self) -> Check {
-        use HalfEdgeProblem::*;
-        let d = &self.dcel;
-        let n = d.half_edge_count();
-        let mut preds = vec![0u8; n];
-        for h in d.half_edges() {
-            let next = d.next(h);
-            ensure(next.index() < n, || he_err(h, NextOutOfRange))?;
-            ensure(d.origin(h).index() < d.vertex_count(), || {
-                he_err(h, OriginOutOfRange)
-            })?;
-            ensure(d.face(h).index() < d.face_count(), || {
-                he_err(h, FaceOutOfRange)
-            })?;
-            ensure(d.carrier(h.twin()) == d.carrier(h), || {
-                he_err(h, TwinOnOtherLine)
-            })?;
-            ensure(d.origin(next) == d.destination(h), || {
-                he_err(h, NextNotAtDestination)
-            })?;
-            ensure(d.face(next) == d.face(h), || he_err(h, NextInOtherFace))?;
-            ensure(d.origin(h) != d.destination(h), || he_err(h, Loop))?;
-            preds[next.index()] = preds[next.index()].saturating_add(1);
-        }
-        if let Some(i) = preds.iter().position(|&c| c != 1) {
-            return Err(he_err(HalfEdgeId::from_index(i), NotOneNextOf));
-        }
-        // Each face is exactly one cycle.
-        let mut walked = 0usize;
-        for f in d.all_faces() {
-            let start = d.face_edge(f);
-            let mut h = start;
-            loop {
-                ensure(d.face(h) == f, || face_err(f, FaceProblem::CycleLeavesFace))?;
-                walked += 1;
-                ensure(walked <= n, || face_err(f, FaceProblem::CycleDoesNotClose))?;
-                h = d.next(h);
-                if h == start {
-                    break;
-                }
-            }
-        }
-        count(CountCheck::FaceCycles, walked as u64, n as u64, false)?;
-        // Rotations: every half-edge is in exactly one, that of its origin.
-        let mut degree_sum = 0usize;
-        for v in d.all_vertices() {
-            let out = d.out(v);
-            ensure(d.origin(out) == v, || {
-                vertex_err(v, VertexProblem::OutElsewhere)
-            })?;
-            let mut g = out;
-            loop {
-                ensure(d.origin(g) == v, || {
-                    vertex_err(v, VertexProblem::RotationLeaves)
-                })?;
-                degree_sum += 1;
-                ensure(degree_sum <= n, || {
-                    vertex_err(v, VertexProblem::RotationDoesNotClose)
-                })?;
-                g = d.turn_cw(g);
-                if g == out {
-                    break;
-                }
-            }
-        }
-        count(CountCheck::Rotations, degree_sum as u64, n as u64, false)
     }
 
     fn validate_vertices(&self) -> Check {
@@ -513,16 +447,93 @@ impl Arrangement {
             }
         }
     }
+}
 
-    fn validate_levels(&self) -> Check {
-        let d = &self.dcel;
-        let top = d.out(d.end_of(d.right_top(), End::Right).expect("checked"));
+impl Dcel {
+    /// The topology alone: twins, `next` a permutation whose cycles are the faces, each face one
+    /// labelled cycle, vertex rotations closing. Asks no geometry.
+    pub(crate) fn check_topology(&self) -> Check {
+        use HalfEdgeProblem::*;
+        let d = self;
+        let n = d.half_edge_count();
+        let mut preds = vec![0u8; n];
+        for h in d.half_edges() {
+            let next = d.next(h);
+            ensure(next.index() < n, || he_err(h, NextOutOfRange))?;
+            ensure(d.origin(h).index() < d.vertex_count(), || {
+                he_err(h, OriginOutOfRange)
+            })?;
+            ensure(d.face(h).index() < d.face_count(), || {
+                he_err(h, FaceOutOfRange)
+            })?;
+            ensure(d.carrier(h.twin()) == d.carrier(h), || {
+                he_err(h, TwinOnOtherLine)
+            })?;
+            ensure(d.origin(next) == d.destination(h), || {
+                he_err(h, NextNotAtDestination)
+            })?;
+            ensure(d.face(next) == d.face(h), || he_err(h, NextInOtherFace))?;
+            ensure(d.origin(h) != d.destination(h), || he_err(h, Loop))?;
+            preds[next.index()] = preds[next.index()].saturating_add(1);
+        }
+        if let Some(i) = preds.iter().position(|&c| c != 1) {
+            return Err(he_err(HalfEdgeId::from_index(i), NotOneNextOf));
+        }
+        // Each face is exactly one cycle.
+        let mut walked = 0usize;
+        for f in d.all_faces() {
+            let start = d.face_edge(f);
+            let mut h = start;
+            loop {
+                ensure(d.face(h) == f, || face_err(f, FaceProblem::CycleLeavesFace))?;
+                walked += 1;
+                ensure(walked <= n, || face_err(f, FaceProblem::CycleDoesNotClose))?;
+                h = d.next(h);
+                if h == start {
+                    break;
+                }
+            }
+        }
+        count(CountCheck::FaceCycles, walked as u64, n as u64, false)?;
+        // Rotations: every half-edge is in exactly one, that of its origin.
+        let mut degree_sum = 0usize;
+        for v in d.all_vertices() {
+            let out = d.out(v);
+            ensure(d.origin(out) == v, || {
+                vertex_err(v, VertexProblem::OutElsewhere)
+            })?;
+            let mut g = out;
+            loop {
+                ensure(d.origin(g) == v, || {
+                    vertex_err(v, VertexProblem::RotationLeaves)
+                })?;
+                degree_sum += 1;
+                ensure(degree_sum <= n, || {
+                    vertex_err(v, VertexProblem::RotationDoesNotClose)
+                })?;
+                g = d.turn_cw(g);
+                if g == out {
+                    break;
+                }
+            }
+        }
+        count(CountCheck::Rotations, degree_sum as u64, n as u64, false)
+    }
+
+    /// The levels alone: 0 for the face above the highest right end, at most `N`, the
+    /// multiplicity across each line edge, the outer face beyond the frame only.
+    pub(crate) fn check_levels(&self) -> Check {
+        let d = self;
+        let top = d.out(
+            d.end_of(d.right_top(), End::Right)
+                .expect("line 0 is always inserted"),
+        );
         let top_face = d.face(top);
         let top_level = d.inner_level(top_face);
         ensure(top_face != FaceId::OUTER && top_level == 0, || {
             face_err(top_face, FaceProblem::TopLevelNotZero { level: top_level })
         })?;
-        for f in self.faces() {
+        for f in d.all_faces().skip(1) {
             let level = d.inner_level(f);
             ensure(level as usize <= d.points(), || {
                 face_err(f, FaceProblem::LevelAboveN { level })
@@ -549,7 +560,6 @@ impl Arrangement {
         Ok(())
     }
 }
-
 #[cfg(test)]
 mod tests {
     //! Corrupted arrangements are reported with the element and the problem.

@@ -457,8 +457,9 @@ mod tests {
         }
     }
 
-    /// Inserts the lines in order (each with multiplicity 1) and labels the faces; returns the
-    /// finite vertices, edges on lines, faces and the largest level.
+    /// Inserts the lines in order (each with multiplicity 1), labels the faces and checks the
+    /// topology and the levels (the geometry-free part of `validate`); returns the finite
+    /// vertices, edges on lines, faces and the largest level.
     fn arrange(lines: &[(i128, i128)]) -> (Dcel, [usize; 3], u32) {
         let geom = IntegerLines(lines.to_vec());
         let mut dcel = Dcel::with_capacity(0, 0, 0);
@@ -472,6 +473,8 @@ mod tests {
             insert_line(&mut dcel, &mut specials, &geom, l);
         }
         dcel.label_faces();
+        assert_eq!(dcel.check_topology(), Ok(()), "lines {lines:?}");
+        assert_eq!(dcel.check_levels(), Ok(()), "lines {lines:?}");
         let n = lines.len();
         let v = dcel.vertex_count() - 2 * n;
         let e = dcel.half_edge_count() / 2 - 2 * n;
