@@ -14,8 +14,9 @@
 //! Exact rationals are strings `"p/q"` in lowest terms (`"0/1"` for zero); coordinates are JSON
 //! numbers written so that they parse back to the same binary64 values.
 
+use edge_core::{CandidateKind, Certificate, EdgeDiscrepancy, Side};
 use geom_predicates::exact::to_f64;
-use geom_predicates::{CandidateKind, Certificate, EdgeDiscrepancy, Point, PointError, Side};
+use geom_predicates::{Point, PointError};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use serde::{Deserialize, Serialize};

@@ -11,7 +11,8 @@
 //! worker.
 
 use crate::{Multiset, sweep_pivots};
-use geom_predicates::{BestLine, EdgeDiscrepancy, EngineError, Point};
+use edge_core::{BestLine, EdgeDiscrepancy, EngineError};
+use geom_predicates::Point;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 

@@ -3,8 +3,9 @@
 use super::Failure;
 use crate::certjson::{EdgeJson, rational_display};
 use crate::progress::Progress;
+use edge_core::{EdgeDiscrepancy, EngineError};
+use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
-use geom_predicates::{EdgeDiscrepancy, EngineError, Point};
 use std::fmt::Write as _;
 use std::time::Instant;
 
