@@ -7,6 +7,7 @@ use proptest::prelude::*;
 
 pub mod fuzz_checks;
 pub mod hard_cases;
+pub mod oracle;
 
 /// Builds a point from coordinates known to be in range.
 pub fn pt(x: f64, y: f64) -> Point {
