@@ -9,7 +9,7 @@
 //! so far (the first one offered among equal maxima, unless a merge says otherwise). A new
 //! candidate replaces it only when its enclosure lies strictly above the current one, or when the
 //! exact values say it is strictly larger: the rule of the kernel's
-//! [`FilteredMax`](geom_predicates::filtered_max::FilteredMax), which it is built on.
+//! [`FilteredMax`], which it is built on.
 
 use crate::discrepancy::{SideCounts, d_enclosure, d_enclosure_from_area, d_exact};
 use crate::{CandidateKind, Certificate, Side};
@@ -82,6 +82,27 @@ impl Contender for Candidate {
 }
 
 /// The running maximum of `d(L)` for a pattern of `n` points.
+///
+/// Offer candidate lines with their exact counts; the tracker keeps the largest `d(L)`,
+/// comparing proven float enclosures and falling back to exact rationals only when they
+/// overlap, and [`finish`](Self::finish) returns the exact certificate of the best one.
+///
+/// ```
+/// use edge_core::{BestLine, Candidate, CandidateKind, count_left};
+/// use geom_predicates::Point;
+/// let p = |x, y| Point::new(x, y).unwrap();
+/// let pts = [p(0.25, 0.25), p(0.75, 0.75)];
+/// let mut best = BestLine::new(pts.len());
+/// // Two candidates: the diagonal through both points, and y = 1/2.
+/// for through in [[p(0.0, 0.0), p(1.0, 1.0)], [p(0.0, 0.5), p(1.0, 0.5)]] {
+///     let counts = count_left(&pts, through[0], through[1]);
+///     best.offer(Candidate { through, counts, kind: CandidateKind::PointPair });
+/// }
+/// let (cert, stats) = best.finish().unwrap();
+/// // The diagonal, counting both points on it: |1/2 - 2/2| = 1/2 (y = 1/2 gives 0).
+/// assert_eq!(cert.value, num_rational::BigRational::new(1.into(), 2.into()));
+/// assert_eq!(stats.candidates, 2);
+/// ```
 #[derive(Clone, Debug)]
 pub struct BestLine {
     max: FilteredMax<Candidate>,

@@ -78,6 +78,23 @@ impl fmt::Display for PointError {
 
 impl std::error::Error for PointError {}
 
+/// `(x, y)` as a [`Point`], validated as by [`Point::new`].
+///
+/// ```
+/// use geom_predicates::{Point, PointError};
+/// let p = Point::try_from((0.25, 0.5)).unwrap();
+/// assert_eq!(p.to_pair(), (0.25, 0.5));
+/// let bad: Result<Point, PointError> = (0.5, 1.5).try_into();
+/// assert!(bad.is_err());
+/// ```
+impl TryFrom<(f64, f64)> for Point {
+    type Error = PointError;
+
+    fn try_from((x, y): (f64, f64)) -> Result<Point, PointError> {
+        Point::new(x, y)
+    }
+}
+
 fn check(c: f64) -> Result<f64, PointError> {
     if c.is_nan() {
         Err(PointError::NotANumber)

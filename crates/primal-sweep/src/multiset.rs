@@ -6,6 +6,15 @@ use geom_predicates::Point;
 ///
 /// Invariant: `distinct` is strictly increasing (by `Point`'s order) and every multiplicity is at
 /// least 1; the multiplicities sum to `len()`.
+///
+/// ```
+/// use geom_predicates::Point;
+/// use primal_sweep::Multiset;
+/// let p = |x, y| Point::new(x, y).unwrap();
+/// let set = Multiset::new(&[p(0.5, 0.5), p(0.25, 1.0), p(0.5, 0.5)]);
+/// assert_eq!(set.len(), 3);
+/// assert_eq!(set.distinct(), &[(p(0.25, 1.0), 1), (p(0.5, 0.5), 2)]);
+/// ```
 #[derive(Clone, Debug)]
 pub struct Multiset {
     distinct: Vec<(Point, u32)>,

@@ -107,6 +107,24 @@ pub struct PivotLine<'a> {
 }
 
 /// The radial sweep about one pivot, with its buffer reused from call to call.
+///
+/// ```
+/// use geom_predicates::Point;
+/// use primal_sweep::PivotSweep;
+/// use std::ops::ControlFlow;
+/// let p = |x, y| Point::new(x, y).unwrap();
+/// let mut sweep = PivotSweep::new();
+/// // About the centre, with one other point (weight 1, tag 7): find the line through both.
+/// let found = sweep.run(p(0.5, 0.5), 1, [(p(0.75, 0.75), 1, 7)], |line| {
+///     if line.items.iter().any(|it| it.tag() == 7) {
+///         // The pivot and the other point are on it: the closed count holds both.
+///         ControlFlow::Break(line.counts.closed)
+///     } else {
+///         ControlFlow::Continue(())
+///     }
+/// });
+/// assert_eq!(found, ControlFlow::Break(2));
+/// ```
 #[derive(Clone, Debug, Default)]
 pub struct PivotSweep {
     items: Vec<Item>,
@@ -180,6 +198,25 @@ pub fn sweep(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
 /// [merged](BestLine::merge); the lines through two corners are not through any pivot and are
 /// offered by [`BestLine::offer_corner_pairs`]. A subset of the pivots gives an exact lower
 /// bound of the edge discrepancy (every line offered is a real line).
+///
+/// ```
+/// use edge_core::BestLine;
+/// use geom_predicates::Point;
+/// use primal_sweep::{Multiset, sweep_pivots};
+/// let pts: Vec<Point> = (0..12u32)
+///     .map(|i| Point::new(f64::from(i * 5 % 12) / 12.0, f64::from(i * 7 % 13) / 13.0).unwrap())
+///     .collect();
+/// let set = Multiset::new(&pts);
+/// let m = set.distinct().len();
+/// // Two halves of the pivots in two trackers, merged: the whole sweep.
+/// let (mut first, mut second) = (BestLine::new(set.len()), BestLine::new(set.len()));
+/// sweep_pivots(&set, 0..m / 2, &mut first);
+/// sweep_pivots(&set, m / 2..m, &mut second);
+/// first.merge(second);
+/// first.offer_corner_pairs(&pts);
+/// let merged = first.into_result().unwrap();
+/// assert_eq!(merged.certificate, primal_sweep::sweep(&pts).unwrap().certificate);
+/// ```
 ///
 /// # Panics
 /// If a pivot index is not below `set.distinct().len()`.
