@@ -27,6 +27,13 @@
 //!   Graphics Interface 1993, section 3 and Table 1.
 //! - T. T. Warnock, *Computational investigations of low-discrepancy point sets*, 1972.
 //! - H. Niederreiter, *Random Number Generation and Quasi-Monte Carlo Methods*, SIAM 1992.
+//!
+//! # Paths
+//!
+//! Deliberately, every item has one path to use: the crate root (`box_discrepancy::l2_star`). The
+//! modules are public for their documentation (what each computes, its invariant, its proofs), and
+//! re-exported items are also reachable through them (`box_discrepancy::l2::l2_star`); do not use
+//! those paths. `Point` is re-exported for convenience; it is `geom_predicates::Point`.
 
 #![forbid(unsafe_code)]
 

@@ -29,6 +29,14 @@
 //! let [a, b] = result.certificate.through;
 //! assert_eq!(result.certificate.value, edge_core::line_discrepancy(&pts, a, b).unwrap().value);
 //! ```
+//!
+//! # Paths
+//!
+//! Deliberately, every item has one path to use: the crate root (`edge_core::BestLine`). The
+//! modules are public for their documentation (what each computes, its invariant, its proofs), and
+//! re-exported items are also reachable through them (`edge_core::best::BestLine`); do not use
+//! those paths. Items that only a module holds (`best::ExactLine` and the `discrepancy::d_*`
+//! enclosures) have that one path.
 
 pub mod best;
 pub mod certificate;

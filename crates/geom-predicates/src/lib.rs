@@ -20,6 +20,13 @@
 //! // ... and half the square's area lies there.
 //! assert_eq!(area_left_exact(p(0.0, 0.5), p(1.0, 0.5)), BigRational::new(1.into(), 2.into()));
 //! ```
+//!
+//! # Paths
+//!
+//! Deliberately, every item has one path to use: the crate root (`geom_predicates::Point`). The
+//! modules are public for their documentation (what each computes, its invariant, its proofs), and
+//! re-exported items are also reachable through them (`geom_predicates::point::Point`); do not use
+//! those paths. Items that only a module holds (`exact` and `filtered_max`) have that one path.
 
 pub mod area;
 pub mod chords;

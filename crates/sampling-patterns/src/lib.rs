@@ -44,6 +44,14 @@
 //!   (nets, sequences, lattices).
 //! - M. E. O'Neill, *PCG: A family of simple fast space-efficient statistically good
 //!   algorithms for random number generation*, 2014.
+//!
+//! # Paths
+//!
+//! Deliberately, every item has one path to use: the crate root (`sampling_patterns::halton`). The
+//! modules are public for their documentation (what each computes, its invariant, its proofs), and
+//! re-exported items are also reachable through them (`sampling_patterns::lowdisc::halton`); do not
+//! use those paths. Items that only a module holds (`rng`) have that one path. `Point` is
+//! re-exported for convenience; it is `geom_predicates::Point`.
 
 #![forbid(unsafe_code)]
 
