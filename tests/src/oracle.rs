@@ -73,6 +73,12 @@ fn area_left(a: &P, b: &P) -> Q {
 
 /// The candidate lines of the notes, as pairs of distinct exact points.
 fn candidates(points: &[P]) -> Vec<(P, P)> {
+    candidates_with(points, true)
+}
+
+/// The candidates, with or without the special-slope chords (without: only for the test that
+/// shows the chords matter).
+fn candidates_with(points: &[P], chords: bool) -> Vec<(P, P)> {
     let (zero, one) = (Q::zero(), Q::one());
     let corners: Vec<P> = vec![
         (zero.clone(), zero.clone()),
@@ -95,7 +101,7 @@ fn candidates(points: &[P]) -> Vec<(P, P)> {
     }
     let inside = |v: &Q| !v.is_negative() && v <= &one;
     let distinct: BTreeSet<P> = points.iter().cloned().collect();
-    for (x, y) in &distinct {
+    for (x, y) in distinct.iter().filter(|_| chords) {
         let (x2, y2) = (x * int(2), y * int(2));
         let chords = [
             ((x2.clone(), zero.clone()), (zero.clone(), y2.clone())),
@@ -182,6 +188,26 @@ mod tests {
         // none of it.
         assert_eq!(area_left(&p(2.0, 0.0), &p(2.0, 1.0)), Q::one());
         assert_eq!(area_left(&p(2.0, 1.0), &p(2.0, 0.0)), Q::zero());
+    }
+
+    #[test]
+    fn the_special_chords_are_candidates_that_matter() {
+        // One point p = (1/4, 3/4). The chord with midpoint p from (0, 1/2) to (1/2, 1) cuts
+        // off the corner triangle at (0, 1) of area 1/8 with p on the line: on the triangle's
+        // side, counting p, d = C_closed / N - A = 1 - 1/8 = 7/8. The best line through p and a
+        // corner cuts off 1/6 (through (0, 0) or (1, 1)): 5/6; the vertical, 3/4. Without the
+        // chords the oracle would miss the maximum.
+        let pts = [(q(0.25), q(0.75))];
+        let best = |chords: bool| {
+            candidates_with(&pts, chords)
+                .iter()
+                .map(|(a, b)| line_value(&pts, a, b))
+                .max()
+                .unwrap()
+        };
+        assert_eq!(best(true), Q::new(7.into(), 8.into()));
+        assert_eq!(best(false), Q::new(5.into(), 6.into()));
+        assert_eq!(edge_discrepancy(&[(0.25, 0.75)]), best(true));
     }
 
     #[test]

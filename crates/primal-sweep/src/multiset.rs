@@ -5,7 +5,8 @@ use geom_predicates::Point;
 /// The distinct points of a pattern, sorted, each with its multiplicity.
 ///
 /// Invariant: `distinct` is strictly increasing (by `Point`'s order) and every multiplicity is at
-/// least 1; the multiplicities sum to `len()`.
+/// least 1; the multiplicities sum to `len()`. Multiplicities and the sweep's tags are `u32`:
+/// patterns are limited to `u32::MAX` points (the `edisc` point reader refuses more).
 ///
 /// ```
 /// use geom_predicates::Point;
