@@ -6,9 +6,10 @@
 //!   dyadic), so `T_N^2` comes out as an exact rational and its f64 is correctly rounded;
 //!   the float formula, as SciPy evaluates it, cancels away most digits at large `N`.
 //! - [`star_discrepancy`]: the L-infinity star discrepancy `D*_N` over open and closed
-//!   anchored boxes, exactly, in `O(N^2)`, with the worst box as a certificate
-//!   ([`AnchoredBox`]); [`star_discrepancy_naive`] is the `O(N^3)` brute force it is tested
-//!   against.
+//!   anchored boxes, exactly, in `O(N log^2 N)` (a kinetic segment tree over the candidate
+//!   right edges), with the canonical worst box as a certificate ([`AnchoredBox`]);
+//!   [`star_discrepancy_quadratic`] is the `O(N^2)` sweep and [`star_discrepancy_naive`] the
+//!   `O(N^3)` brute force it is tested against, box for box.
 //!
 //! Inputs are [`Point`]s: finite binary64 coordinates in `[0, 1]`, duplicates counted with
 //! their multiplicity, treated as the exact dyadic rationals they are.
@@ -35,12 +36,18 @@ use std::fmt;
 pub use geom_predicates::Point;
 
 mod exact;
+mod kinetic;
 pub mod l2;
 pub mod star;
+mod star_fast;
+mod tracker;
 mod wide;
 
 pub use l2::{L2Star, l2_star, l2_star_warnock};
-pub use star::{AnchoredBox, BoxKind, StarDiscrepancy, star_discrepancy, star_discrepancy_naive};
+pub use star::{
+    AnchoredBox, BoxKind, StarDiscrepancy, star_discrepancy_naive, star_discrepancy_quadratic,
+};
+pub use star_fast::{star_discrepancy, star_discrepancy_with_progress};
 
 /// Why a discrepancy could not be computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -32,17 +32,20 @@
 //! dyadic areas, `BigRational`) when their list grows long and at the end. So the answer is
 //! exact however many near-ties a degenerate input produces; only the speed depends on it.
 //!
-//! Complexity: `O(N^2)` time, `O(N)` memory. Ties between exactly equal boxes are broken by
-//! sweep order (the first found is reported).
+//! Complexity: `O(N^2)` time, `O(N)` memory. Among boxes of equal value the canonical one is
+//! reported (smallest `y`, then smallest `x`, then open before closed; see
+//! `tracker`), as by [`star_discrepancy`](crate::star_discrepancy), the
+//! `O(N log^2 N)` algorithm this sweep is the reference for.
 //!
 //! # Reference
 //! H. Niederreiter, *Random Number Generation and Quasi-Monte Carlo Methods*, SIAM 1992,
 //! ch. 2; the candidate grid is the one of E. Thiémard's and of Dobkin, Eppstein & Mitchell's
 //! algorithms (*Computing the discrepancy with applications to supersampling patterns*, ACM
 //! TOG 1996), which reach `O(N log^2 N)` with dynamic trees; this module keeps the simple
-//! quadratic sweep.
+//! quadratic sweep as the reference, `crate::star_fast` has the `O(N log^2 N)` one.
 
 use crate::exact::to_f64_nearest;
+use crate::tracker::{Tracker, preferred};
 use crate::{BoxError, Point};
 use geom_predicates::exact::rational;
 use num_bigint::BigInt;
@@ -100,7 +103,7 @@ impl AnchoredBox {
         Self::from_count(x, y, kind, count, points.len())
     }
 
-    fn from_count(x: f64, y: f64, kind: BoxKind, count: usize, n: usize) -> AnchoredBox {
+    pub(crate) fn from_count(x: f64, y: f64, kind: BoxKind, count: usize, n: usize) -> AnchoredBox {
         let area = rational(x) * rational(y);
         let frac = BigRational::new(BigInt::from(count), BigInt::from(n.max(1)));
         let value = match kind {
@@ -143,109 +146,19 @@ pub struct StarDiscrepancy {
     pub worst: AnchoredBox,
 }
 
-/// Upper bound on the error of a candidate's float value: `2^-52 > 3 * 2^-54`.
-const EPS: f64 = f64::EPSILON;
-/// A contender's float value is within this of the best float value: twice [`EPS`].
-const SLACK: f64 = 2.0 * EPS;
-
-struct Contender {
-    v: f64,
-    x: f64,
-    y: f64,
-    kind: BoxKind,
-    count: usize,
-    exact: Option<BigRational>,
-}
-
-struct Tracker {
-    n: usize,
-    best: f64,
-    threshold: f64,
-    list: Vec<Contender>,
-}
-
-impl Tracker {
-    const LIMIT: usize = 256;
-
-    fn new(n: usize) -> Tracker {
-        Tracker {
-            n,
-            best: f64::NEG_INFINITY,
-            threshold: f64::NEG_INFINITY,
-            list: Vec::new(),
-        }
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn offer(&mut self, v: f64, x: f64, y: f64, kind: BoxKind, count: usize) {
-        if v < self.threshold {
-            return;
-        }
-        if v > self.best {
-            self.best = v;
-            self.threshold = v - SLACK;
-        }
-        self.list.push(Contender {
-            v,
-            x,
-            y,
-            kind,
-            count,
-            exact: None,
-        });
-        if self.list.len() > Self::LIMIT {
-            let t = self.threshold;
-            self.list.retain(|c| c.v >= t);
-            if self.list.len() > Self::LIMIT {
-                self.resolve();
-            }
-        }
-    }
-
-    /// Replaces the list by its first exact maximum.
-    fn resolve(&mut self) {
-        let t = self.threshold;
-        let mut best: Option<(BigRational, Contender)> = None;
-        for mut c in self.list.drain(..).filter(|c| c.v >= t).collect::<Vec<_>>() {
-            let e = match c.exact.take() {
-                Some(e) => e,
-                None => AnchoredBox::from_count(c.x, c.y, c.kind, c.count, self.n).value,
-            };
-            if best.as_ref().is_none_or(|(b, _)| e > *b) {
-                best = Some((e, c));
-            }
-        }
-        if let Some((e, mut c)) = best {
-            c.exact = Some(e);
-            self.list.push(c);
-        }
-    }
-
-    fn finish(mut self) -> AnchoredBox {
-        self.resolve();
-        let c = self
-            .list
-            .pop()
-            .expect("bug: the star discrepancy sweep offered no candidate");
-        let b = AnchoredBox::from_count(c.x, c.y, c.kind, c.count, self.n);
-        debug_assert_eq!(Some(&b.value), c.exact.as_ref());
-        b
-    }
-}
-
-/// The L-infinity star discrepancy `D*_N`, exactly, with a worst box: `O(N^2)` time.
+/// The L-infinity star discrepancy `D*_N`, exactly, with a worst box, by the `O(N^2)`
+/// sweep: the reference [`star_discrepancy`](crate::star_discrepancy) is held to.
 ///
 /// Errors with [`BoxError::Empty`] for no points.
 ///
 /// ```
-/// use box_discrepancy::{star_discrepancy, BoxKind, Point};
+/// use box_discrepancy::{star_discrepancy_quadratic as star_discrepancy, BoxKind, Point};
 /// // One point at the centre: the closed box [0, 1/2]^2 holds it with area 1/4: 3/4.
 /// let d = star_discrepancy(&[Point::new(0.5, 0.5).unwrap()]).unwrap();
 /// assert_eq!(d.value.to_string(), "3/4");
 /// assert_eq!((d.worst.x, d.worst.y, d.worst.kind), (0.5, 0.5, BoxKind::Closed));
 /// ```
-pub fn star_discrepancy(points: &[Point]) -> Result<StarDiscrepancy, BoxError> {
+pub fn star_discrepancy_quadratic(points: &[Point]) -> Result<StarDiscrepancy, BoxError> {
     let n = points.len();
     if n == 0 {
         return Err(BoxError::Empty);
@@ -339,7 +252,10 @@ pub fn star_discrepancy_naive(points: &[Point]) -> Result<StarDiscrepancy, BoxEr
         for &y in &ys {
             for kind in [BoxKind::Open, BoxKind::Closed] {
                 let b = AnchoredBox::evaluate(points, x, y, kind);
-                if best.as_ref().is_none_or(|w| b.value > w.value) {
+                let better = best
+                    .as_ref()
+                    .is_none_or(|w| b.value > w.value || (b.value == w.value && preferred(&b, w)));
+                if better {
                     best = Some(b);
                 }
             }

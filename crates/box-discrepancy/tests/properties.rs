@@ -1,6 +1,9 @@
 //! Property tests: the fast algorithms against their references on degenerate generators.
 
-use box_discrepancy::{Point, l2_star, l2_star_warnock, star_discrepancy, star_discrepancy_naive};
+use box_discrepancy::{
+    Point, l2_star, l2_star_warnock, star_discrepancy, star_discrepancy_naive,
+    star_discrepancy_quadratic,
+};
 use proptest::prelude::*;
 
 /// A coordinate that is often on a coarse grid (ties, edges, corners), sometimes tiny or
@@ -30,7 +33,8 @@ proptest! {
     fn star_matches_brute_force(p in points(25)) {
         let fast = star_discrepancy(&p).unwrap();
         let slow = star_discrepancy_naive(&p).unwrap();
-        prop_assert_eq!(&fast.value, &slow.value);
+        prop_assert_eq!(&fast, &slow);
+        prop_assert_eq!(&star_discrepancy_quadratic(&p).unwrap(), &slow);
         prop_assert!(fast.worst.check(&p));
     }
 

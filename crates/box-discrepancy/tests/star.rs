@@ -1,6 +1,8 @@
 //! The exact star discrepancy against brute force, on random and degenerate sets.
 
-use box_discrepancy::{BoxKind, Point, star_discrepancy, star_discrepancy_naive};
+use box_discrepancy::{
+    BoxKind, Point, star_discrepancy, star_discrepancy_naive, star_discrepancy_quadratic,
+};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::Signed;
@@ -14,10 +16,13 @@ fn q(a: i64, b: i64) -> BigRational {
     BigRational::new(BigInt::from(a), BigInt::from(b))
 }
 
+/// All three algorithms agree exactly, value and canonical box; the box re-checks.
 fn check(points: &[Point]) -> BigRational {
     let fast = star_discrepancy(points).unwrap();
+    let quad = star_discrepancy_quadratic(points).unwrap();
     let slow = star_discrepancy_naive(points).unwrap();
-    assert_eq!(fast.value, slow.value, "{points:?}");
+    assert_eq!(fast, slow, "{points:?}");
+    assert_eq!(quad, slow, "{points:?}");
     assert_eq!(fast.value, fast.worst.value);
     assert!(fast.worst.check(points), "certificate fails for {points:?}");
     assert_eq!(fast.n, points.len());
