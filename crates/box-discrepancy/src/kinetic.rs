@@ -66,6 +66,8 @@ struct Node {
     lazy: i64,
     /// The winning line.
     win: u32,
+    /// Its slope (a copy of `s[win]`, for locality).
+    sw: f64,
 }
 
 /// The tree (see the module doc).
@@ -93,6 +95,7 @@ impl Kinetic {
             ww: 0,
             lazy: 0,
             win: 0,
+            sw: 0.0,
         };
         let mut k = Kinetic {
             s,
@@ -109,6 +112,7 @@ impl Kinetic {
     fn build(&mut self, v: usize, l: usize, r: usize) {
         if r - l == 1 {
             self.nodes[v].win = l as u32;
+            self.nodes[v].sw = self.s[l];
             return;
         }
         let mid = (l + r) / 2;
@@ -172,21 +176,22 @@ impl Kinetic {
     #[inline]
     fn pull(&mut self, v: usize, a: usize, c: usize) {
         let (na, nc) = (self.nodes[a], self.nodes[c]);
-        let (sl, sr) = (self.s[na.win as usize], self.s[nc.win as usize]);
+        let (sl, sr) = (na.sw, nc.sw);
         let ord = self.compare(sl, na.ww, sr, nc.ww);
         let right = match ord {
             Ordering::Greater => true,
             Ordering::Less => false,
             Ordering::Equal => self.right_on_tie,
         };
-        let (win, ww, own) = if right {
+        let (win, sw, ww, own) = if right {
             // The right winner has the larger slope: the left one never overtakes it.
-            (nc.win, nc.ww, f64::INFINITY)
+            (nc.win, sr, nc.ww, f64::INFINITY)
         } else {
-            (na.win, na.ww, self.melt_bound(sl, na.ww, sr, nc.ww))
+            (na.win, sl, na.ww, self.melt_bound(sl, na.ww, sr, nc.ww))
         };
         let nd = &mut self.nodes[v];
         nd.win = win;
+        nd.sw = sw;
         nd.ww = ww + nd.lazy;
         nd.melt = own.min(na.melt).min(nc.melt);
     }
@@ -210,6 +215,15 @@ impl Kinetic {
     #[inline]
     fn compare(&self, sl: f64, wl: i64, sr: f64, wr: i64) -> Ordering {
         let b = self.now;
+        // Exact shortcuts: at b = 0 only the numerators count; with equal numerators the
+        // larger slope wins for b > 0.
+        if b == 0.0 || wr == wl {
+            return if b == 0.0 {
+                wr.cmp(&wl)
+            } else {
+                Ordering::Greater
+            };
+        }
         let p = (sr - sl) * b * self.nf;
         let dw = (wr - wl) as f64;
         let r = p + dw;

@@ -63,9 +63,23 @@ pub fn star_discrepancy_with_progress(
     if n == 0 {
         return Err(BoxError::Empty);
     }
-    let mut by_y: Vec<(f64, f64)> = points.iter().map(|p| (p.y(), p.x())).collect();
-    by_y.sort_unstable_by_key(|&(y, x)| (y.to_bits(), x.to_bits()));
     let xs = distinct(points.iter().map(|p| p.x()).collect());
+    // Each point as (y, rank of its x among the distinct x values), in y order.
+    let mut by_x: Vec<(u64, u64)> = points
+        .iter()
+        .map(|p| (p.x().to_bits(), p.y().to_bits()))
+        .collect();
+    by_x.sort_unstable();
+    let mut by_y: Vec<(f64, usize)> = Vec::with_capacity(n);
+    let mut rank = 0;
+    for (k, &(x, y)) in by_x.iter().enumerate() {
+        if k > 0 && x != by_x[k - 1].0 {
+            rank += 1;
+        }
+        by_y.push((f64::from_bits(y), rank));
+    }
+    drop(by_x);
+    by_y.sort_unstable_by_key(|&(y, r)| (y.to_bits(), r));
     let cn: Vec<f64> = (0..=n).map(|c| c as f64 / n as f64).collect();
     let mut tr = Tracker::new(n);
     open_sweep(&by_y, &xs, &cn, &mut tr, &mut progress);
@@ -83,7 +97,7 @@ pub fn star_discrepancy_with_progress(
 const PROGRESS_EVERY: usize = 1 << 14;
 
 fn open_sweep(
-    by_y: &[(f64, f64)],
+    by_y: &[(f64, usize)],
     xs: &[f64],
     cn: &[f64],
     tr: &mut Tracker,
@@ -107,9 +121,8 @@ fn open_sweep(
         k.advance(b);
         offer(&k, b, tr);
         while i < by_y.len() && by_y[i].0 == b {
-            let p = by_y[i].1;
-            let pos = a.partition_point(|&v| v <= p); // first a > p
-            k.add(pos, m, -1);
+            // The a > p: from the rank of p on (a holds the distinct x values first).
+            k.add(by_y[i].1 + 1, m, -1);
             i += 1;
             if i % PROGRESS_EVERY == 0 {
                 progress(i);
@@ -123,7 +136,7 @@ fn open_sweep(
 }
 
 fn closed_sweep(
-    by_y: &[(f64, f64)],
+    by_y: &[(f64, usize)],
     xs: &[f64],
     cn: &[f64],
     tr: &mut Tracker,
@@ -139,9 +152,8 @@ fn closed_sweep(
         let b = by_y[i].0;
         k.advance(b);
         while i < n && by_y[i].0 == b {
-            let p = by_y[i].1;
-            let end = a.partition_point(|&v| v >= p); // the a >= p: a prefix
-            k.add(0, end, 1);
+            // The a >= p: a prefix of the decreasing a, up to p's position.
+            k.add(0, a.len() - by_y[i].1, 1);
             i += 1;
             if i % PROGRESS_EVERY == 0 {
                 progress(n + i);
