@@ -112,15 +112,15 @@ fn x_order(points: &[Point]) -> Vec<usize> {
 }
 
 /// The arithmetic the merge needs on a coordinate type `V` and its sum type `W`.
-struct SumOps<V, W, A, B, M> {
-    zero: W,
+pub(crate) struct SumOps<V, W, A, B, M> {
+    pub(crate) zero: W,
     /// `w += v`
-    add_v: A,
+    pub(crate) add_v: A,
     /// `w += w'`
-    add_w: B,
+    pub(crate) add_w: B,
     /// `w += v * k`
-    add_vk: M,
-    _v: std::marker::PhantomData<V>,
+    pub(crate) add_vk: M,
+    pub(crate) _v: std::marker::PhantomData<V>,
 }
 
 /// For the points in x order, `w_i = sum over earlier j of min(V_i, V_j)`, by a bottom-up
@@ -129,7 +129,7 @@ struct SumOps<V, W, A, B, M> {
 /// `V_i` times the number not yet merged (those `> V_i`). Every pair is split once, at one
 /// level, so `O(N log N)` time with sequential memory access. Returns `(w_i, V_i, i)` in
 /// `V` order.
-fn earlier_min_sums<V, W, A, B, M>(
+pub(crate) fn earlier_min_sums<V, W, A, B, M>(
     v_in_x_order: Vec<(V, usize)>,
     ops: &SumOps<V, W, A, B, M>,
 ) -> Vec<(W, V, usize)>

@@ -5,6 +5,9 @@
 //!   in `O(N log N)` and `O(N^2)`. The sums are accumulated exactly in integers (every f64 is
 //!   dyadic), so `T_N^2` comes out as an exact rational and its f64 is correctly rounded;
 //!   the float formula, as SciPy evaluates it, cancels away most digits at large `N`.
+//! - [`l2_family`] / [`l2_discrepancy`]: the centered, wrap-around and mixture L2
+//!   discrepancies (SciPy's `CD`, `WD`, `MD`), their squares as exact rationals, in
+//!   `O(N log N)`.
 //! - [`star_discrepancy`]: the L-infinity star discrepancy `D*_N` over open and closed
 //!   anchored boxes, exactly, in `O(N log^2 N)` (a kinetic segment tree over the candidate
 //!   right edges), with the canonical worst box as a certificate ([`AnchoredBox`]);
@@ -38,12 +41,14 @@ pub use geom_predicates::Point;
 mod exact;
 mod kinetic;
 pub mod l2;
+pub mod l2_family;
 pub mod star;
 mod star_fast;
 mod tracker;
 mod wide;
 
 pub use l2::{L2Star, l2_star, l2_star_warnock};
+pub use l2_family::{L2Discrepancy, L2Kind, l2_discrepancy, l2_family};
 pub use star::{
     AnchoredBox, BoxKind, StarDiscrepancy, star_discrepancy_naive, star_discrepancy_quadratic,
 };
