@@ -42,9 +42,10 @@
 //! S. K. Zaremba (ed.), Applications of Number Theory to Numerical Analysis, 1972;
 //! Dobkin & Mitchell 1993, section 3 (Table 1 reports `T_N`).
 
-use crate::exact::{fraction_bits, odd_mantissa, to_f64_nearest};
+use crate::exact::{fraction_bits, odd_mantissa};
 use crate::wide::Nat;
 use crate::{BoxError, Point};
+use geom_predicates::exact::to_f64 as to_f64_nearest;
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
 

@@ -40,10 +40,11 @@
 //! in fixed-width integers wide enough for `N < 2^40` (the widest sum, `T`, stays below
 //! `N^2 2^(5H + 2)`). The integers are combined once, in `BigRational`, by the formulas.
 
-use crate::exact::{fraction_bits, odd_mantissa, to_f64_nearest};
+use crate::exact::{fraction_bits, odd_mantissa};
 use crate::l2::{SumOps, earlier_min_sums};
 use crate::wide::Nat;
 use crate::{BoxError, Point};
+use geom_predicates::exact::to_f64 as to_f64_nearest;
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
 

@@ -44,10 +44,10 @@
 //! TOG 1996), which reach `O(N log^2 N)` with dynamic trees; this module keeps the simple
 //! quadratic sweep as the reference, `crate::star_fast` has the `O(N log^2 N)` one.
 
-use crate::exact::to_f64_nearest;
 use crate::tracker::{Tracker, preferred};
 use crate::{BoxError, Point};
 use geom_predicates::exact::rational;
+use geom_predicates::exact::to_f64 as to_f64_nearest;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};

@@ -87,7 +87,7 @@ pub fn star_discrepancy_with_progress(
     let worst = tr.finish();
     Ok(StarDiscrepancy {
         n,
-        value_f64: crate::exact::to_f64_nearest(&worst.value),
+        value_f64: geom_predicates::exact::to_f64(&worst.value),
         value: worst.value.clone(),
         worst,
     })

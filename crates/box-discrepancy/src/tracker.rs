@@ -1,26 +1,26 @@
-//! The running maximum of anchored-box candidates: float-filtered, decided exactly, with a
-//! canonical tie rule.
+//! The running maximum of anchored-box candidates, on the kernel's
+//! [`FilteredMax`](geom_predicates::filtered_max::FilteredMax), with a canonical tie rule.
 //!
-//! Each candidate arrives with its f64 value, within [`EPS`] of its exact value (the callers
-//! prove this bound: `x*y` and `c/N` rounded, then one subtraction, all in `[-1, 1]`: at most
-//! `3 * 2^-54 < 2^-52`). A candidate is kept as a contender when its float value is within
-//! [`SLACK`] `= 2 EPS` of the best float value so far: a box whose exact value is the maximum
-//! has a float value at least `max - EPS >= best_float - 2 EPS`, so no maximiser is ever
-//! dropped. Contenders are compared exactly (`BigRational`) when their list grows long and at
-//! the end.
+//! Each candidate arrives with its f64 value `v`, within [`EPS`] of its exact value (the
+//! callers prove this bound: `x*y` and `c/N` rounded, then one subtraction, all in `[-1, 1]`:
+//! at most `3 * 2^-54 < 2^-52`). Its enclosure is `[v - EPS, v + EPS]` rounded outwards
+//! (the roundings of the two ends are at most `2^-54` each, and `EPS - 3 * 2^-54 = 2^-54`).
+//! The filtered maximum compares two candidates exactly only when their enclosures overlap.
+//! The sweeps skip the call for a value below [`Tracker::threshold`], `lo - 2 EPS` for the
+//! held enclosure `[lo, hi]`: such a candidate's enclosure ends below `lo`, so the filtered
+//! maximum would drop it anyway.
 //!
 //! Tie rule (canonical, independent of the order of the offers): among boxes of equal exact
 //! value, the one with the smallest `y`, then the smallest `x`, then open before closed. Every
 //! star algorithm of this crate reports that box, so they can be compared box for box.
 
 use crate::star::{AnchoredBox, BoxKind};
+use geom_predicates::Enclosure;
+use geom_predicates::filtered_max::{Contender, FilteredMax};
 use num_rational::BigRational;
-use std::cmp::Ordering;
 
 /// Upper bound on the error of a candidate's float value: `2^-52 > 3 * 2^-54`.
 pub(crate) const EPS: f64 = f64::EPSILON;
-/// A contender's float value is within this of the best float value: twice [`EPS`].
-const SLACK: f64 = 2.0 * EPS;
 
 /// The canonical order key of a box: smaller is preferred among equal values.
 fn key(x: f64, y: f64, kind: BoxKind) -> (u64, u64, u8) {
@@ -31,33 +31,42 @@ fn key(x: f64, y: f64, kind: BoxKind) -> (u64, u64, u8) {
     (y.to_bits(), x.to_bits(), k)
 }
 
-struct Contender {
-    v: f64,
+/// One candidate box: its corner, kind and count.
+#[derive(Clone, Debug)]
+struct Candidate {
     x: f64,
     y: f64,
     kind: BoxKind,
     count: usize,
-    exact: Option<BigRational>,
+}
+
+impl Contender for Candidate {
+    /// The number of points `N`.
+    type Context = usize;
+    type Exact = BigRational;
+    fn evaluate(&self, n: &usize) -> BigRational {
+        AnchoredBox::from_count(self.x, self.y, self.kind, self.count, *n).value
+    }
+    fn value(exact: &BigRational) -> &BigRational {
+        exact
+    }
+    fn wins_tie(&self, held: &Self) -> bool {
+        key(self.x, self.y, self.kind) < key(held.x, held.y, held.kind)
+    }
 }
 
 /// The running maximum (see the module doc).
 pub(crate) struct Tracker {
-    n: usize,
-    best: f64,
+    max: FilteredMax<Candidate>,
     /// Candidates with a float value below this cannot be maximisers.
     pub(crate) threshold: f64,
-    list: Vec<Contender>,
 }
 
 impl Tracker {
-    const LIMIT: usize = 256;
-
     pub(crate) fn new(n: usize) -> Tracker {
         Tracker {
-            n,
-            best: f64::NEG_INFINITY,
+            max: FilteredMax::new(n),
             threshold: f64::NEG_INFINITY,
-            list: Vec::new(),
         }
     }
 
@@ -73,63 +82,24 @@ impl Tracker {
     #[cold]
     #[inline(never)]
     fn push(&mut self, v: f64, x: f64, y: f64, kind: BoxKind, count: usize) {
-        if v > self.best {
-            self.best = v;
-            self.threshold = v - SLACK;
-        }
-        self.list.push(Contender {
-            v,
-            x,
-            y,
-            kind,
-            count,
-            exact: None,
-        });
-        if self.list.len() > Self::LIMIT {
-            let t = self.threshold;
-            self.list.retain(|c| c.v >= t);
-            if self.list.len() > Self::LIMIT {
-                self.resolve();
-            }
-        }
-    }
-
-    /// Replaces the list by its exact maximum (canonical on ties).
-    fn resolve(&mut self) {
-        let t = self.threshold;
-        let mut best: Option<(BigRational, Contender)> = None;
-        for mut c in self.list.drain(..).filter(|c| c.v >= t).collect::<Vec<_>>() {
-            let e = match c.exact.take() {
-                Some(e) => e,
-                None => AnchoredBox::from_count(c.x, c.y, c.kind, c.count, self.n).value,
-            };
-            let better = match &best {
-                None => true,
-                Some((b, bc)) => match e.cmp(b) {
-                    Ordering::Greater => true,
-                    Ordering::Less => false,
-                    Ordering::Equal => key(c.x, c.y, c.kind) < key(bc.x, bc.y, bc.kind),
-                },
-            };
-            if better {
-                best = Some((e, c));
-            }
-        }
-        if let Some((e, mut c)) = best {
-            c.exact = Some(e);
-            self.list.push(c);
+        let enclosure = Enclosure {
+            lo: v - EPS,
+            hi: v + EPS,
+        };
+        if self.max.offer(Candidate { x, y, kind, count }, enclosure) {
+            self.threshold = enclosure.lo - 2.0 * EPS;
         }
     }
 
     /// The exact maximum, as a checked box. Panics (a bug) when nothing was offered.
-    pub(crate) fn finish(mut self) -> AnchoredBox {
-        self.resolve();
-        let c = self
-            .list
-            .pop()
+    pub(crate) fn finish(self) -> AnchoredBox {
+        let n = *self.max.context();
+        let (c, value) = self
+            .max
+            .finish()
             .expect("bug: the star discrepancy sweep offered no candidate");
-        let b = AnchoredBox::from_count(c.x, c.y, c.kind, c.count, self.n);
-        debug_assert_eq!(Some(&b.value), c.exact.as_ref());
+        let b = AnchoredBox::from_count(c.x, c.y, c.kind, c.count, n);
+        debug_assert_eq!(b.value, value);
         b
     }
 }
