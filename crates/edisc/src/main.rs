@@ -102,17 +102,26 @@ enum Command {
         #[arg(long, default_value_t = 100_000)]
         iterations: u64,
     },
-    /// The star discrepancies of a point file (the paper's section 3): L2-star and exact L-inf.
+    /// The star discrepancies of a point file: L2-star, exact L-inf star (the paper's
+    /// section 3), and SciPy's centered, wrap-around and mixture L2 discrepancies.
     ///
-    /// Boxes are [0, x] x [0, y], anchored at the origin. The L2-star discrepancy T is printed
-    /// as an f64 (its square is exact); the L-infinity star discrepancy D* is exact, over open
-    /// and closed boxes, with the worst box. Without FILE, the built-in default pattern.
+    /// Boxes are [0, x] x [0, y], anchored at the origin. Every square is an exact rational
+    /// (printed beside the f64 of the discrepancy); the L-infinity star discrepancy D* is
+    /// exact, over open and closed boxes, with the worst box. SciPy's qmc.discrepancy returns
+    /// T for L2-star but the squares for CD, WD and MD. Without FILE, the built-in default
+    /// pattern.
     Star {
         /// The point file, or `-` for standard input; omit for the built-in default pattern.
         file: Option<PathBuf>,
-        /// Print one JSON object instead of text.
+        /// The measures, comma-separated (default: all).
+        #[arg(long, value_enum, value_delimiter = ',')]
+        measure: Vec<cmd::star::Measure>,
+        /// Print one JSON object instead of text (only the measures asked for).
         #[arg(long)]
         json: bool,
+        /// No progress on stderr.
+        #[arg(long, short)]
+        quiet: bool,
     },
     /// Regenerate the paper's tables (1: L2-star, 3: timings, 4: edge discrepancy) as markdown.
     ///
@@ -297,12 +306,17 @@ fn run(cli: Cli) -> Result<String, Failure> {
             };
             cmd::arrangement::arrangement(&points, memory_limit, json)
         }
-        Command::Star { file, json } => {
+        Command::Star {
+            file,
+            measure,
+            json,
+            quiet,
+        } => {
             let points = match &file {
                 Some(path) => cmd::read_points(path)?,
                 None => cmd::default_pattern(),
             };
-            cmd::star::star(&points, json)
+            cmd::star::star(&points, &measure, json, !quiet)
         }
         Command::Reproduce {
             trials,
