@@ -91,8 +91,8 @@ struct Sums {
 }
 
 /// The features of one scaled coordinate `v 2^H`.
-fn features<const W: usize>(v: f64, h: u32) -> [Nat<W>; 4] {
-    let scaled = |v: f64| -> Nat<W> {
+fn features<const F: usize>(v: f64, h: u32) -> [Nat<F>; 4] {
+    let scaled = |v: f64| -> Nat<F> {
         let (m, f) = odd_mantissa(v);
         if m == 0 {
             Nat::ZERO
@@ -101,7 +101,7 @@ fn features<const W: usize>(v: f64, h: u32) -> [Nat<W>; 4] {
         }
     };
     let x = scaled(v);
-    let mut x2 = Nat::<W>::ZERO;
+    let mut x2 = Nat::<F>::ZERO;
     x2.mul_add(&x, &x);
     // |v - 1/2|: exact in f64 for v >= 1/2 (Sterbenz); 2^(H-1) - X below.
     let z = if v >= 0.5 {
@@ -116,45 +116,109 @@ fn to_big<const W: usize>(a: [[Nat<W>; 4]; 4]) -> [[BigUint; 4]; 4] {
     a.map(|row| row.map(|v| v.into_biguint()))
 }
 
-/// `T[f][f'] = sum_ij phi_f(i) phi_f'(j) min(key_i, key_j)` over points sorted by `key`.
-fn min_sums<const W: usize>(
-    phi: &[[Nat<W>; 4]],
-    key: &[Nat<W>],
+/// The entries `(f, f')` of `T` that the three discrepancies use (every non-zero entry of
+/// their `Gamma`, after `kappa (u_i + u_j)` is moved in), up to symmetry: `T` is symmetric.
+const T_USED: [(usize, usize); 5] = [(0, 0), (0, 1), (0, 2), (0, 3), (1, 1)];
+
+/// `T[f][f'] = sum_ij phi_f(i) phi_f'(j) min(key_i, key_j)` for the entries in [`T_USED`]
+/// (both orders; the others are left 0), over the points in `key` order.
+///
+/// With `R_f = sum_(j before i) phi_f(j) key_j` the ordered pairs `(i, j)`, `(j, i)` give
+/// `phi_f(i) R_f'(i) + phi_f'(i) R_f(i)`, and the diagonal `phi_f phi_f' key`; for the used
+/// entries (`phi_0 = 1`, and `phi_1 phi_1 = phi_2 phi_0`) the diagonal sums are the final
+/// `R_f`, so each point costs four products and four multiply-adds.
+fn min_sums<const F: usize, const W: usize>(
+    phi: &[[Nat<F>; 4]],
+    key: &[Nat<F>],
     order: &[usize],
 ) -> [[Nat<W>; 4]; 4] {
-    let mut acc = [[Nat::<W>::ZERO; 4]; 4];
-    let mut diag = [[Nat::<W>::ZERO; 4]; 4];
+    // acc0[f] = sum_i R_f(i) (phi_0 = 1); acc_f0[f] = sum_i phi_f(i) R_0(i); acc11.
+    let mut acc0 = [Nat::<W>::ZERO; 4];
+    let mut acc_f0 = [Nat::<W>::ZERO; 4];
+    let mut acc11 = Nat::<W>::ZERO;
     let mut r = [Nat::<W>::ZERO; 4];
     for &i in order {
         let (p, y) = (&phi[i], &key[i]);
         for f in 0..4 {
-            for g in 0..4 {
-                acc[f][g].mul_add(&p[f], &r[g]);
-            }
+            acc0[f].add(&r[f]);
         }
-        for f in 0..4 {
-            let mut py = Nat::<W>::ZERO;
-            py.mul_add(&p[f], y);
-            for g in f..4 {
-                diag[f][g].mul_add(&py, &p[g]);
-            }
-            r[f].add(&py);
+        for f in 1..4 {
+            acc_f0[f].mul_add(&p[f], &r[0]);
+        }
+        acc11.mul_add(&p[1], &r[1]);
+        r[0].add(y);
+        for f in 1..4 {
+            r[f].mul_add(&p[f], y);
         }
     }
     let mut t = [[Nat::<W>::ZERO; 4]; 4];
-    for f in 0..4 {
-        for g in 0..4 {
-            t[f][g] = acc[f][g];
-            t[f][g].add(&acc[g][f]);
-            t[f][g].add(&diag[f.min(g)][f.max(g)]);
-        }
+    // (0, 0): 2 sum R_0 + sum key.
+    t[0][0] = acc0[0];
+    t[0][0].add(&acc0[0]);
+    t[0][0].add(&r[0]);
+    for f in 1..4 {
+        // (0, f) = (f, 0): sum R_f + sum phi_f R_0 + sum phi_f key.
+        let mut v = acc0[f];
+        v.add(&acc_f0[f]);
+        v.add(&r[f]);
+        t[0][f] = v;
+        t[f][0] = v;
     }
+    // (1, 1): 2 sum phi_1 R_1 + sum phi_1^2 key (= R_2 at the end).
+    t[1][1] = acc11;
+    t[1][1].add(&acc11);
+    t[1][1].add(&r[2]);
     t
 }
 
-fn sums_at<const W: usize>(points: &[Point], h: u32) -> Sums {
-    let fx: Vec<[Nat<W>; 4]> = points.iter().map(|p| features(p.x(), h)).collect();
-    let fy: Vec<[Nat<W>; 4]> = points.iter().map(|p| features(p.y(), h)).collect();
+/// `K = sum_ij min(X_i, X_j) min(Y_i, Y_j)` for `H <= 62`, in native integers: `u64`
+/// coordinates, `u128` merge sums (below `N 2^62`), the products into a wide accumulator.
+fn k_one_limb<const W: usize>(xs: &[Nat<2>], ys: &[Nat<2>], by_x_desc: Vec<usize>) -> Nat<W> {
+    let ops = SumOps {
+        zero: 0u128,
+        add_v: |w: &mut u128, v: &u64| *w += u128::from(*v),
+        add_w: |w: &mut u128, x: &u128| *w += *x,
+        add_vk: |w: &mut u128, v: &u64, k: u64| *w += u128::from(*v) * u128::from(k),
+        _v: std::marker::PhantomData,
+    };
+    let items = by_x_desc.into_iter().map(|i| (ys[i].0[0], i)).collect();
+    let mut k = Nat::<W>::ZERO;
+    for (w, v, i) in earlier_min_sums(items, &ops) {
+        // 2 w + v < (2N + 1) 2^62 < 2^128.
+        let t = 2 * w + u128::from(v);
+        k.mul_add(&xs[i], &Nat::<2>([t as u64, (t >> 64) as u64]));
+    }
+    k
+}
+
+/// `K` for any `H`, on fixed-width integers.
+fn k_generic<const F: usize, const W: usize>(
+    xs: &[Nat<F>],
+    ys: &[Nat<F>],
+    by_x_desc: Vec<usize>,
+) -> Nat<W> {
+    let ops = SumOps {
+        zero: Nat::<W>::ZERO,
+        add_v: |w: &mut Nat<W>, v: &Nat<F>| w.add(v),
+        add_w: |w: &mut Nat<W>, x: &Nat<W>| w.add(x),
+        add_vk: |w: &mut Nat<W>, v: &Nat<F>, k: u64| w.mul_add_u64(v, k),
+        _v: std::marker::PhantomData,
+    };
+    let items = by_x_desc.into_iter().map(|i| (ys[i], i)).collect();
+    let mut k = Nat::<W>::ZERO;
+    for (w, v, i) in earlier_min_sums(items, &ops) {
+        let mut t = w;
+        t.add(&w);
+        t.add(&v);
+        k.mul_add(&xs[i], &t);
+    }
+    k
+}
+
+/// The sums with features of `F` limbs (`2^(2H)` fits) and accumulators of `W` limbs.
+fn sums_at<const F: usize, const W: usize>(points: &[Point], h: u32) -> Sums {
+    let fx: Vec<[Nat<F>; 4]> = points.iter().map(|p| features(p.x(), h)).collect();
+    let fy: Vec<[Nat<F>; 4]> = points.iter().map(|p| features(p.y(), h)).collect();
     let mut m = [[Nat::<W>::ZERO; 4]; 4];
     for (a, b) in fx.iter().zip(&fy) {
         for f in 0..4 {
@@ -163,33 +227,25 @@ fn sums_at<const W: usize>(points: &[Point], h: u32) -> Sums {
             }
         }
     }
-    let xs: Vec<Nat<W>> = fx.iter().map(|a| a[1]).collect();
-    let ys: Vec<Nat<W>> = fy.iter().map(|a| a[1]).collect();
-    let order = |v: &[Nat<W>]| -> Vec<usize> {
+    let xs: Vec<Nat<F>> = fx.iter().map(|a| a[1]).collect();
+    let ys: Vec<Nat<F>> = fy.iter().map(|a| a[1]).collect();
+    let order = |v: &[Nat<F>]| -> Vec<usize> {
         let mut o: Vec<usize> = (0..v.len()).collect();
         o.sort_unstable_by(|&i, &j| v[i].cmp(&v[j]));
         o
     };
-    let ty = min_sums(&fx, &ys, &order(&ys));
-    let tx = min_sums(&fy, &xs, &order(&xs));
+    let ty = min_sums::<F, W>(&fx, &ys, &order(&ys));
+    let tx = min_sums::<F, W>(&fy, &xs, &order(&xs));
+    drop((fx, fy));
     // K: points by decreasing X, so that min(X_i, X_j) = X_i for every earlier j.
     let mut by_x = order(&xs);
     by_x.reverse();
-    let ops = SumOps {
-        zero: Nat::<W>::ZERO,
-        add_v: |w: &mut Nat<W>, v: &Nat<W>| w.add(v),
-        add_w: |w: &mut Nat<W>, x: &Nat<W>| w.add(x),
-        add_vk: |w: &mut Nat<W>, v: &Nat<W>, k: u64| w.mul_add_u64(v, k),
-        _v: std::marker::PhantomData,
+    let k: Nat<W> = if F == 2 && h <= 62 {
+        let narrow = |v: &[Nat<F>]| -> Vec<Nat<2>> { v.iter().map(|a| Nat([a.0[0], 0])).collect() };
+        k_one_limb(&narrow(&xs), &narrow(&ys), by_x)
+    } else {
+        k_generic(&xs, &ys, by_x)
     };
-    let items = by_x.into_iter().map(|i| (ys[i], i)).collect();
-    let mut k = Nat::<W>::ZERO;
-    for (w, v, i) in earlier_min_sums(items, &ops) {
-        let mut t = w;
-        t.add(&w);
-        t.add(&v);
-        k.mul_add(&xs[i], &t);
-    }
     Sums {
         h,
         m: to_big(m),
@@ -208,12 +264,13 @@ fn sums(points: &[Point]) -> Sums {
     let h = g.max(1);
     // Limbs for N < 2^40 and the widest sum below N^2 2^(5H + 2): 5H + 84 bits, plus one
     // spare limb for the intermediate products.
+    // Features up to 2^(2H): 2H + 1 bits.
     match h {
-        0..=62 => sums_at::<8>(points, h),
-        63..=126 => sums_at::<13>(points, h),
-        127..=254 => sums_at::<23>(points, h),
-        255..=510 => sums_at::<43>(points, h),
-        _ => sums_at::<88>(points, h),
+        0..=62 => sums_at::<2, 8>(points, h),
+        63..=126 => sums_at::<4, 13>(points, h),
+        127..=254 => sums_at::<8, 23>(points, h),
+        255..=510 => sums_at::<16, 43>(points, h),
+        _ => sums_at::<34, 88>(points, h),
     }
 }
 
@@ -315,6 +372,10 @@ fn assemble(kind: L2Kind, n: usize, s: &Sums) -> L2Discrepancy {
             pair += &gp[f][f2] * &gp[g][g2] * &mr[f][g] * &mr[f2][g2];
         }
     }
+    debug_assert!(
+        nz.iter()
+            .all(|&(f, g)| T_USED.contains(&(f.min(g), f.max(g))))
+    );
     let mut t = q(0, 1);
     for &(f, f2) in &nz {
         let e = DEG[f] + DEG[f2] + 1;
