@@ -13,18 +13,30 @@ fn main() {
         ("uniform", sampling_patterns::uniform(n, 7)),
         ("zaremba", sampling_patterns::zaremba(n)),
     ] {
-        let t0 = Instant::now();
+        let (t0, c0) = (Instant::now(), cpu_seconds());
         let all = l2_family(&pts).unwrap();
-        let dt = t0.elapsed().as_secs_f64();
+        let (dt, dc) = (t0.elapsed().as_secs_f64(), cpu_seconds() - c0);
         println!(
-            "l2_family {name} N = {n}: CD = {:.6e}, WD = {:.6e}, MD = {:.6e} in {dt:.3} s",
+            "l2_family {name} N = {n}: CD = {:.6e}, WD = {:.6e}, MD = {:.6e} in {dt:.3} s (CPU {dc:.3} s)",
             all[0].value, all[1].value, all[2].value
         );
         for kind in [L2Kind::Centered, L2Kind::WrapAround, L2Kind::Mixture] {
-            let t0 = Instant::now();
+            let (t0, c0) = (Instant::now(), cpu_seconds());
             let d = l2_discrepancy(&pts, kind).unwrap();
-            let dt = t0.elapsed().as_secs_f64();
-            println!("  {kind:?}: squared {:.15e} in {dt:.3} s", d.squared_f64);
+            let (dt, dc) = (t0.elapsed().as_secs_f64(), cpu_seconds() - c0);
+            println!(
+                "  {kind:?}: squared {:.15e} in {dt:.3} s (CPU {dc:.3} s)",
+                d.squared_f64
+            );
         }
     }
+}
+
+/// This process's CPU time so far, in seconds (Linux `/proc/self/schedstat`; 0 elsewhere):
+/// on a loaded machine, a truer measure of the work than the wall clock.
+fn cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or(0.0, |ns| ns * 1e-9)
 }

@@ -17,11 +17,11 @@ fn main() {
         ("halton", sampling_patterns::halton(n)),
         ("grid", sampling_patterns::grid(k)),
     ] {
-        let t0 = Instant::now();
+        let (t0, c0) = (Instant::now(), cpu_seconds());
         let d = star_discrepancy(&pts).unwrap();
-        let dt = t0.elapsed().as_secs_f64();
+        let (dt, dc) = (t0.elapsed().as_secs_f64(), cpu_seconds() - c0);
         println!(
-            "star {name:8} N = {:8}: D* = {:.6e} ({:?} box) in {dt:.3} s",
+            "star {name:8} N = {:8}: D* = {:.6e} ({:?} box) in {dt:.3} s (CPU {dc:.3} s)",
             pts.len(),
             d.value_f64,
             d.worst.kind
@@ -34,4 +34,13 @@ fn main() {
             println!("  quadratic: equal, in {dt:.3} s");
         }
     }
+}
+
+/// This process's CPU time so far, in seconds (Linux `/proc/self/schedstat`; 0 elsewhere):
+/// on a loaded machine, a truer measure of the work than the wall clock.
+fn cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or(0.0, |ns| ns * 1e-9)
 }
