@@ -254,6 +254,7 @@ pub fn exact_engines() -> Vec<Engine> {
         ("naive", primal_sweep::naive),
         ("sweep", primal_sweep::sweep),
         ("dual", dual_arrangement::edge_discrepancy),
+        ("bound", line_bound::bound),
     ]
 }
 

@@ -14,7 +14,14 @@ fn check(points: &[Point]) -> Result<(), TestCaseError> {
         "points: {:?}",
         points
     );
-    for r in [&slow, &fast] {
+    let bound = line_bound::bound(points).unwrap();
+    prop_assert_eq!(
+        &bound.certificate.value,
+        &slow.certificate.value,
+        "bound on points: {:?}",
+        points
+    );
+    for r in [&slow, &fast, &bound] {
         let re = edge_verify::verify(points, &r.certificate);
         prop_assert!(
             re.is_ok(),

@@ -21,6 +21,7 @@ fn check(points: &[Point], expected: BigRational) {
         ("naive", primal_sweep::naive(points).unwrap()),
         ("sweep", primal_sweep::sweep(points).unwrap()),
         ("dual", dual_arrangement::edge_discrepancy(points).unwrap()),
+        ("bound", line_bound::bound(points).unwrap()),
     ];
     for (name, r) in results {
         assert_eq!(r.certificate.value, expected, "{name} on {points:?}");

@@ -17,6 +17,7 @@
 //! ```
 
 pub mod area;
+pub mod area_uv;
 pub mod best;
 pub mod candidate;
 pub mod certificate;

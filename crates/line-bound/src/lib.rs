@@ -1,0 +1,120 @@
+//! The exact edge discrepancy by branch and bound over boxes of lines: output-sensitive, so that
+//! large point sets (10^5 points and more) get the exact value without visiting all ~N^2/2
+//! candidate lines.
+//!
+//! # The idea
+//! A line with `|slope| <= 1` is `y = u (1 - x) + v x`; steeper lines are the same with `x`
+//! and `y` exchanged ([`cell`]). On `[0, 1]` such a line rises with `u` and with `v`, so in a box
+//! of lines `C = [u0, u1] x [v0, v1]` the line `(u0, v0)` is below every line of `C` at every
+//! point of the square, and `(u1, v1)` above. A point proven strictly below `(u0, v0)` is
+//! strictly below every line of `C`; one proven strictly above `(u1, v1)` strictly above every
+//! line; the others are *undecided* ([`classify`]). With `A(u, v)` the area of the square below
+//! the line (nondecreasing in `u` and `v`), `below` the weight proven below and `und` the weight
+//! undecided, every line `L` of `C` has, counting the side below `L`,
+//! `C_open(L) >= below`, `C_closed(L) <= below + und`, `A(u0, v0) <= A(L) <= A(u1, v1)`, so
+//! `d(L) = max(A - C_open/N, C_closed/N - A) <= UB(C) = max(A(u1, v1) - below/N,
+//! (below + und)/N - A(u0, v0))`.
+//!
+//! The search ([`search`]) halves cells depth first, drops a cell when a proven upper bound of
+//! `UB(C)` is strictly below a proven lower bound of the best exact value found, and evaluates
+//! every candidate line of a *leaf* (few undecided points, or an undecided set that stopped
+//! shrinking, or a cell that cannot be halved further) exactly ([`leaf`]).
+//!
+//! # Why it is exact
+//! The edge discrepancy is the maximum of `d` over the candidate lines of the notes (section 2);
+//! let `L*` be a candidate attaining it. `L*` passes through two points of the closed square,
+//! so it lies in a root cell of a family whose clipping keeps it ([`cell`]). Every cell
+//! containing `L*` has `UB >= d(L*) >= best`, so its proven upper bound is never strictly below
+//! a proven lower bound of `best`: it is never dropped, and some leaf contains `L*`. `L*` is
+//! through a data point `p` (every candidate is, except the six lines through two corners, which
+//! are evaluated once up front), and `p` lies on `L*`, which is between the cell's lowest and
+//! highest lines at `p`'s abscissa, so `p` is not proven strictly below or above: `p` is
+//! undecided in every cell containing `L*`, and so is the second data point of a point pair.
+//! The leaf's radial sweep about `p` visits every line through `p` and another undecided point,
+//! a corner, a special-slope chord end of `p`, and (steep family) the vertical through `p`, so
+//! it visits `L*`, finds it in the cell by an exact test, and counts it exactly: `below` plus
+//! the exact counts over the undecided points (every other point is strictly on one side of
+//! every line of the cell). The kernel's [`BestLine`](geom_predicates::BestLine) keeps the exact
+//! maximum. So the result is `d(L*)`, the same rational as the sweep's.
+//!
+//! ```
+//! use geom_predicates::Point;
+//! let pts: Vec<Point> = (0..200u32)
+//!     .map(|i| Point::new(f64::from(i * 37 % 200) / 200.0, f64::from(i * 91 % 199) / 199.0).unwrap())
+//!     .collect();
+//! let fast = line_bound::bound(&pts).unwrap();
+//! let sweep = primal_sweep::sweep(&pts).unwrap();
+//! assert_eq!(fast.certificate.value, sweep.certificate.value);
+//! ```
+
+pub mod cell;
+pub mod classify;
+pub mod leaf;
+pub mod search;
+
+use cell::{Cell, Family};
+use geom_predicates::exact::rational;
+use geom_predicates::{EdgeDiscrepancy, EngineError, Point};
+use num_rational::BigRational;
+pub use search::{BoundStats, Options};
+
+/// The outcome of a search that may have stopped early.
+#[derive(Clone, Debug)]
+pub struct BoundOutcome {
+    /// The best line found, with its exact value (a lower bound of `D`; `D` itself when
+    /// `upper` is `None`).
+    pub result: EdgeDiscrepancy,
+    /// `None` when the search finished (the value is exact); otherwise a proven upper bound of
+    /// `D`, at least the value found.
+    pub upper: Option<BigRational>,
+    /// What the search did.
+    pub stats: BoundStats,
+}
+
+/// The exact edge discrepancy by branch and bound. The same rational as
+/// [`primal_sweep::sweep`].
+pub fn bound(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
+    bound_with(points, &Options::default()).map(|o| o.result)
+}
+
+/// The search with options: stopping rules ([`Options::deadline`], [`Options::gap`]) give a
+/// certified interval, [`Options::prune`]` = false` refines every cell to leaves.
+pub fn bound_with(points: &[Point], opts: &Options) -> Result<BoundOutcome, EngineError> {
+    let roots = Family::BOTH.map(Cell::root);
+    bound_cells(points, &roots, opts)
+}
+
+/// The search over the given root cells only: the exact maximum of `d` over the candidate lines
+/// in them and the six lines through two corners (a lower bound of `D`; `D` itself when the
+/// cells cover both roots).
+pub fn bound_cells(
+    points: &[Point],
+    roots: &[Cell],
+    opts: &Options,
+) -> Result<BoundOutcome, EngineError> {
+    if points.is_empty() {
+        return Err(EngineError::EmptyInput);
+    }
+    let set = primal_sweep::Multiset::new(points);
+    let mut s = search::Search::new(set.distinct(), points, roots, opts);
+    let done = s.run();
+    let open = s.open_bound();
+    let mut tracker = s.tracker;
+    let best = std::mem::replace(&mut tracker.best, geom_predicates::BestLine::new(1));
+    let mut result = best.into_result()?;
+    tracker.stats.exact_evaluations = result.stats.exact_evaluations;
+    result.stats.candidates = tracker.stats.offered;
+    let upper = if done {
+        None
+    } else {
+        Some(rational(open).max(result.certificate.value.clone()))
+    };
+    Ok(BoundOutcome {
+        result,
+        upper,
+        stats: tracker.stats,
+    })
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,51 @@
+//! Unit tests of the whole search against the sweep on small sets.
+
+use crate::{Options, bound, bound_with};
+use geom_predicates::Point;
+
+fn lcg(seed: &mut u64) -> f64 {
+    *seed = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    (*seed >> 11) as f64 / (1u64 << 53) as f64
+}
+
+fn random(n: usize, mut seed: u64) -> Vec<Point> {
+    (0..n)
+        .map(|_| Point::new(lcg(&mut seed), lcg(&mut seed)).unwrap())
+        .collect()
+}
+
+#[test]
+fn equals_the_sweep_on_random_sets() {
+    for (n, seed) in [
+        (1, 1),
+        (2, 2),
+        (5, 3),
+        (30, 4),
+        (100, 5),
+        (400, 6),
+        (1000, 7),
+    ] {
+        let pts = random(n, seed);
+        let want = primal_sweep::sweep(&pts).unwrap().certificate.value;
+        assert_eq!(bound(&pts).unwrap().certificate.value, want, "n = {n}");
+    }
+}
+
+#[test]
+fn no_dropping_gives_the_same_value() {
+    for (n, seed) in [(3, 11), (12, 12), (20, 13)] {
+        let pts = random(n, seed);
+        let want = primal_sweep::sweep(&pts).unwrap().certificate.value;
+        let opts = Options {
+            prune: false,
+            leaf_size: 2,
+            ..Options::default()
+        };
+        let o = bound_with(&pts, &opts).unwrap();
+        assert_eq!(o.result.certificate.value, want, "n = {n}");
+        assert!(o.upper.is_none());
+        assert!(o.stats.leaves > 1);
+    }
+}

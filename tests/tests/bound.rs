@@ -1,0 +1,97 @@
+//! The branch-and-bound engine (`line_bound`) against the sweep and `naive`: the same rational
+//! on the named hard cases and on every property generator, with and without dropping cells
+//! (the "no dropping" mode refines every cell to leaves, so agreement there and with dropping
+//! shows that the pruning rule, not luck, gives the value).
+
+use edisc_tests::hard_cases::{NAIVE_MAX, hard_cases};
+use edisc_tests::{any_family, boundary, coarse_grid, collinear, duplicates, shared_x, uniform};
+use geom_predicates::Point;
+use line_bound::{Options, bound, bound_with};
+use proptest::prelude::*;
+
+fn no_dropping() -> Options {
+    Options {
+        prune: false,
+        leaf_size: 2,
+        ..Options::default()
+    }
+}
+
+#[test]
+fn hard_cases_equal_the_sweep_and_certificates_verify() {
+    let mut failures = Vec::new();
+    for case in hard_cases() {
+        let sweep = primal_sweep::sweep(&case.points).unwrap();
+        let b = bound(&case.points).unwrap();
+        if let Err(e) = edge_verify::verify(&case.points, &b.certificate) {
+            failures.push(format!("{}: certificate fails: {e:?}", case.name));
+        }
+        if b.certificate.value != sweep.certificate.value {
+            failures.push(format!(
+                "{}: bound {} != sweep {}",
+                case.name, b.certificate.value, sweep.certificate.value
+            ));
+        }
+        if case.points.len() <= NAIVE_MAX / 4 {
+            let nd = bound_with(&case.points, &no_dropping()).unwrap();
+            if nd.result.certificate.value != sweep.certificate.value {
+                failures.push(format!(
+                    "{}: bound without dropping {} != sweep {}",
+                    case.name, nd.result.certificate.value, sweep.certificate.value
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+fn check(points: &[Point]) -> Result<(), TestCaseError> {
+    let want = primal_sweep::naive(points).unwrap().certificate.value;
+    let b = bound(points).unwrap();
+    prop_assert_eq!(&b.certificate.value, &want, "points: {:?}", points);
+    prop_assert!(edge_verify::verify(points, &b.certificate).is_ok());
+    let nd = bound_with(points, &no_dropping()).unwrap();
+    prop_assert_eq!(
+        &nd.result.certificate.value,
+        &want,
+        "no dropping: {:?}",
+        points
+    );
+    prop_assert!(nd.upper.is_none());
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(150))]
+
+    #[test]
+    fn random_points(points in uniform(24)) { check(&points)?; }
+
+    #[test]
+    fn coarse_dyadic_grid(points in coarse_grid(24)) { check(&points)?; }
+
+    #[test]
+    fn many_duplicates(points in duplicates(16)) { check(&points)?; }
+
+    #[test]
+    fn edges_and_corners(points in boundary(16)) { check(&points)?; }
+
+    #[test]
+    fn all_collinear(points in collinear(16)) { check(&points)?; }
+
+    #[test]
+    fn sharing_x(points in shared_x(16)) { check(&points)?; }
+
+    #[test]
+    fn mixed_families(a in any_family(10), b in any_family(10)) {
+        let mut points = a;
+        points.extend(b);
+        check(&points)?;
+    }
+
+    #[test]
+    fn larger_random_sets_equal_the_sweep(points in uniform(300)) {
+        let want = primal_sweep::sweep(&points).unwrap().certificate.value;
+        prop_assert_eq!(bound(&points).unwrap().certificate.value, want);
+    }
+}
