@@ -140,10 +140,25 @@ impl Cell {
     }
 
     /// Exactly: does the line through the frame points `l`, `r` (with `l.x < r.x`) lie in the
-    /// closed cell, `u0 <= u <= u1` and `v0 <= v <= v1`? The height at `x = 0` is at least `u0`
-    /// iff `(0, u0)` is on or below the line, an orientation test; likewise the others.
+    /// closed cell, `u0 <= u <= u1` and `v0 <= v <= v1`?
+    ///
+    /// A float filter decides most lines: [`line_uv`] gives `u`, `v` within [`UV_ERROR`]; a
+    /// line further than that outside (inside) every side is out (in). Otherwise the height at
+    /// `x = 0` is at least `u0` iff `(0, u0)` is on or below the line, an exact orientation
+    /// test; likewise the other three sides.
     pub fn contains_line(&self, l: Point, r: Point) -> bool {
         debug_assert!(l.x() < r.x(), "bug: a line of the family is not vertical");
+        if let Some((u, v)) = line_uv(l, r) {
+            let e = UV_ERROR;
+            // Exact: the corners and e are multiples of 2^-44 below 4 in size.
+            let ([u0, u1], [v0, v1]) = (self.u, self.v);
+            if u < u0 - e || u > u1 + e || v < v0 - e || v > v1 + e {
+                return false;
+            }
+            if u > u0 + e && u < u1 - e && v > v0 + e && v < v1 - e {
+                return true;
+            }
+        }
         // Sign of the orientation of (l, r, (cx, cy)): positive when the point is above.
         let side = |cx: f64, cy: f64| orient_any(l, r, cx, cy);
         side(0.0, self.u[0]) <= 0
@@ -151,6 +166,28 @@ impl Cell {
             && side(1.0, self.v[0]) <= 0
             && side(1.0, self.v[1]) >= 0
     }
+}
+
+/// The proven error bound of [`line_uv`]: `2^-44`.
+pub const UV_ERROR: f64 = 1.0 / (1u64 << 44) as f64;
+
+/// The heights `(u, v)` at `x = 0` and `x = 1` of the line through `l`, `r` (`l.x < r.x`), each
+/// within [`UV_ERROR`] of the exact value, when the computed slope is at most 4 in size
+/// (`None` otherwise: no line of a cell is that steep, but the caller decides exactly).
+///
+/// Proof: `dx = r.x - l.x > 0` and `dy` are rounded once (relative error `u`; a subnormal
+/// difference is exact), so `m = fl(dy / dx)` is within `3.01u |m*|` of the exact slope `m*`
+/// (plus `2^-1074` on underflow), below `13u` for `|m| <= 4`. `fl(l.x m)` adds `4u`, the
+/// subtraction from `l.y` (a result below 5 in size) `5u`, and `v = u + m` another `9u` and
+/// the error of `m`: everything stays below `50u`, far inside `UV_ERROR = 512u`.
+#[inline]
+pub fn line_uv(l: Point, r: Point) -> Option<(f64, f64)> {
+    let m = (r.y() - l.y()) / (r.x() - l.x());
+    if m.abs() > 4.0 {
+        return None;
+    }
+    let u = l.y() - l.x() * m;
+    Some((u, u + m))
 }
 
 /// The exact sign of the orientation of `a`, `b` and the point `(cx, cy)` (any finite values of

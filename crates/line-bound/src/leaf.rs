@@ -16,8 +16,10 @@
 //! Cost: `O(k^2 log k)` for `k` points, with one exact membership test (four orientations) per
 //! line.
 
-use crate::cell::{Cell, Family};
+use crate::cell::{Cell, Family, UV_ERROR, line_uv};
 use crate::search::Tracker;
+use geom_predicates::Enclosure;
+use geom_predicates::area_uv::area_below_uv_enclosure;
 use geom_predicates::{CandidateKind, Point, SideCounts};
 use primal_sweep::{NOT_DATA, PivotSweep};
 use std::ops::ControlFlow;
@@ -146,12 +148,23 @@ fn offer_below(
         Family::Shallow => [r, l],
         Family::Steep => [family.frame(l), family.frame(r)],
     };
-    tracker.offer(
-        through,
-        SideCounts {
-            open: open as usize,
-            closed: closed as usize,
-        },
-        kind,
-    );
+    let counts = SideCounts {
+        open: open as usize,
+        closed: closed as usize,
+    };
+    // The area below in the frame is the area of the counted side (a reflection keeps areas).
+    // u, v are within UV_ERROR, clamped into [-1, 2] where the exact ones lie (the line is in
+    // a cell), and A moves by at most max(|du|, |dv|) (its partial derivatives are at most
+    // 1/2 each), so widening by UV_ERROR keeps a proven enclosure.
+    match line_uv(l, r) {
+        Some((u, v)) => {
+            let a = area_below_uv_enclosure(u.clamp(-1.0, 2.0), v.clamp(-1.0, 2.0));
+            let area = Enclosure {
+                lo: a.lo - UV_ERROR,
+                hi: a.hi + UV_ERROR,
+            };
+            tracker.offer_with_area(through, counts, kind, area);
+        }
+        None => tracker.offer(through, counts, kind),
+    }
 }

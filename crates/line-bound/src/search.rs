@@ -1,9 +1,9 @@
 //! The depth-first branch and bound over the cells of both families.
 //!
 //! One stack of cells (both families), each cell with its undecided points in one arena
-//! ([`Soa`]) in stack order: a popped cell's points are the top of the arena, its children are
-//! classified into the space above and moved down, so memory is `O(depth * N)` and no cell
-//! allocates. The child of higher bound is visited first (pushed last).
+//! ([`Soa`]) in stack order: a popped cell's points are the top of the live part of the arena,
+//! its children are classified into the space above and moved down, so memory is
+//! `O(depth * N)` and no cell allocates (the arena only grows, to its high-water mark). The child of higher bound is visited first (pushed last).
 //!
 //! For a cell `C` with `below` the weight proven strictly below its lowest line `(u0, v0)` and
 //! `und` the weight of its undecided points, every line `L` of `C` has
@@ -14,8 +14,9 @@
 use crate::cell::{Cell, Half};
 use crate::classify::{Soa, keep_not_above, keep_not_below};
 use crate::leaf::Leaf;
+use geom_predicates::Enclosure;
 use geom_predicates::area_uv::area_below_uv_enclosure;
-use geom_predicates::discrepancy::d_enclosure;
+use geom_predicates::discrepancy::{d_enclosure, d_enclosure_from_area};
 use geom_predicates::{BestLine, Candidate, CandidateKind, Point, SideCounts, count_left};
 use std::time::Instant;
 
@@ -92,8 +93,31 @@ impl Tracker {
     /// Offers a line with its counts on the left of `through[0] -> through[1]`. Lines whose
     /// proven upper bound is strictly below `best_lo` cannot be the maximum and are skipped.
     pub fn offer(&mut self, through: [Point; 2], counts: SideCounts, kind: CandidateKind) {
-        self.stats.offered += 1;
         let e = d_enclosure(through[0], through[1], counts, self.n);
+        self.offer_enclosed(through, counts, kind, e);
+    }
+
+    /// [`offer`](Self::offer) with a proven enclosure of the line's area on the counted side,
+    /// from which a proven enclosure of its `d` follows (`d` is 1-Lipschitz in the area).
+    pub fn offer_with_area(
+        &mut self,
+        through: [Point; 2],
+        counts: SideCounts,
+        kind: CandidateKind,
+        area: Enclosure,
+    ) {
+        let e = d_enclosure_from_area(area, counts, self.n);
+        self.offer_enclosed(through, counts, kind, e);
+    }
+
+    fn offer_enclosed(
+        &mut self,
+        through: [Point; 2],
+        counts: SideCounts,
+        kind: CandidateKind,
+        e: Enclosure,
+    ) {
+        self.stats.offered += 1;
         if e.hi < self.best_lo {
             return;
         }
@@ -233,7 +257,6 @@ impl<'a> Search<'a> {
     fn step(&mut self, f: Frame) {
         let opts = self.opts;
         if opts.prune && f.ub < self.tracker.best_lo {
-            self.arena.resize(f.off);
             return;
         }
         let axis = f.cell.split_axis();
@@ -251,13 +274,14 @@ impl<'a> Search<'a> {
                 f.below,
                 &mut self.tracker,
             );
-            self.arena.resize(f.off);
             return;
         };
         let lo = f.cell.half(along_u, Half::Low);
         let hi = f.cell.half(along_u, Half::High);
         let (o, k) = (f.off, f.len);
-        self.arena.resize(o + 3 * k);
+        if self.arena.len() < o + 3 * k {
+            self.arena.resize(o + 3 * k);
+        }
         let (a, s) = lo.high_line();
         let (k_lo, above_w) = keep_not_above(&mut self.arena, o, k, o + k, a, s);
         let (a, s) = hi.low_line();
@@ -296,6 +320,5 @@ impl<'a> Search<'a> {
             top += c.len;
             self.stack.push(c);
         }
-        self.arena.resize(top);
     }
 }

@@ -1,0 +1,75 @@
+//! Times `bound` against the sweep on the benchmark patterns, with the work counters.
+//!
+//! `cargo run --release -p line-bound --example engines -- [--no-sweep] PATTERN:N ...`
+//! (patterns: uniform, jittered, halton, sobol, zaremba, dart, grid).
+
+use geom_predicates::Point;
+use std::time::Instant;
+
+/// CPU time of this thread in seconds (Linux `/proc/thread-self/schedstat`: nanoseconds on a
+/// CPU), the honest clock on a shared machine; `NaN` elsewhere.
+fn cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or(f64::NAN, |ns| ns * 1e-9)
+}
+
+fn pattern(name: &str, n: usize) -> Vec<Point> {
+    use sampling_patterns as sp;
+    match name {
+        "uniform" => sp::uniform(n, 1),
+        "jittered" => sp::jittered_n(n, 1).expect("jittered"),
+        "halton" => sp::halton(n),
+        "sobol" => sp::sobol(n),
+        "zaremba" => sp::zaremba(n),
+        "dart" => sp::dart_throwing(n, sp::DEFAULT_RELATIVE_RADIUS, 100_000_000, 1).expect("dart"),
+        "grid" => sp::grid((n as f64).sqrt().round() as usize),
+        other => panic!("unknown pattern {other}"),
+    }
+}
+
+fn main() {
+    let mut sweep = true;
+    for arg in std::env::args().skip(1) {
+        if arg == "--no-sweep" {
+            sweep = false;
+            continue;
+        }
+        let (name, n) = arg.split_once(':').expect("PATTERN:N");
+        let n: usize = n.parse().expect("N");
+        let pts = pattern(name, n);
+        let mut opts = line_bound::Options::default();
+        if let Ok(v) = std::env::var("LEAF") {
+            opts.leaf_size = v.parse().expect("LEAF");
+        }
+        if let Ok(v) = std::env::var("STALL") {
+            opts.stall_splits = v.parse().expect("STALL");
+        }
+        let (t, c) = (Instant::now(), cpu_seconds());
+        let o = line_bound::bound_with(&pts, &opts).unwrap();
+        let (wb, tb) = (t.elapsed().as_secs_f64(), cpu_seconds() - c);
+        let s = o.stats;
+        let mut line = format!(
+            "{name:9} N={:6} bound cpu {tb:8.3}s wall {wb:8.3}s cells {:.2e} class {:.2e} leaves {:.2e} leaf-lines {:.2e} offered {:.2e} exact {}",
+            pts.len(),
+            s.cells as f64,
+            s.classifications as f64,
+            s.leaves as f64,
+            s.leaf_lines as f64,
+            s.offered as f64,
+            s.exact_evaluations
+        );
+        if sweep {
+            let c = cpu_seconds();
+            let r = primal_sweep::sweep(&pts).unwrap();
+            let ts = cpu_seconds() - c;
+            assert_eq!(
+                r.certificate.value, o.result.certificate.value,
+                "{name} {n}"
+            );
+            line += &format!(" | sweep cpu {ts:8.3}s  x{:.1}", ts / tb);
+        }
+        println!("{line}");
+    }
+}
