@@ -29,7 +29,7 @@
 //! contains `A`.
 
 use crate::area::Enclosure;
-use crate::slope::U;
+use crate::exact::U;
 
 /// Proven bound on `|area_below_uv_f64(u, v) - A(u, v)|` for `|u|, |v| <= 2`: `16 * 2^-53`.
 pub const AREA_UV_ERROR: f64 = 16.0 * U;

@@ -18,9 +18,10 @@
 
 use crate::cell::{Cell, Family, UV_ERROR, line_uv};
 use crate::search::Tracker;
+use edge_core::{CandidateKind, SideCounts};
 use geom_predicates::Enclosure;
+use geom_predicates::Point;
 use geom_predicates::area_uv::area_below_uv_enclosure;
-use geom_predicates::{CandidateKind, Point, SideCounts};
 use primal_sweep::{NOT_DATA, PivotSweep};
 use std::ops::ControlFlow;
 

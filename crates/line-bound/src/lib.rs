@@ -34,7 +34,7 @@
 //! a corner, a special-slope chord end of `p`, and (steep family) the vertical through `p`, so
 //! it visits `L*`, finds it in the cell by an exact test, and counts it exactly: `below` plus
 //! the exact counts over the undecided points (every other point is strictly on one side of
-//! every line of the cell). The kernel's [`BestLine`](geom_predicates::BestLine) keeps the exact
+//! every line of the cell). [`BestLine`](edge_core::BestLine) keeps the exact
 //! maximum. So the result is `d(L*)`, the same rational as the sweep's.
 //!
 //! ```
@@ -53,8 +53,9 @@ pub mod leaf;
 pub mod search;
 
 use cell::{Cell, Family};
+use edge_core::{EdgeDiscrepancy, EngineError};
+use geom_predicates::Point;
 use geom_predicates::exact::rational;
-use geom_predicates::{EdgeDiscrepancy, EngineError, Point};
 use num_rational::BigRational;
 pub use search::{BoundStats, Options};
 
@@ -100,7 +101,7 @@ pub fn bound_cells(
     let done = s.run();
     let open = s.open_bound();
     let mut tracker = s.tracker;
-    let best = std::mem::replace(&mut tracker.best, geom_predicates::BestLine::new(1));
+    let best = std::mem::replace(&mut tracker.best, edge_core::BestLine::new(1));
     let mut result = best.into_result()?;
     tracker.stats.exact_evaluations = result.stats.exact_evaluations;
     result.stats.candidates = tracker.stats.offered;

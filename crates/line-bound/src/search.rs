@@ -14,13 +14,12 @@
 use crate::cell::{Cell, Half};
 use crate::classify::{Soa, keep_not_above, keep_not_below};
 use crate::leaf::Leaf;
-use geom_predicates::Enclosure;
+use edge_core::discrepancy::{d_enclosure, d_enclosure_from_area};
+use edge_core::{BestLine, Candidate, CandidateKind, SideCounts, count_left};
 use geom_predicates::area_uv::area_below_uv_enclosure;
-use geom_predicates::discrepancy::{d_enclosure, d_enclosure_from_area};
-use geom_predicates::{BestLine, Candidate, CandidateKind, Point, SideCounts, count_left};
+use geom_predicates::exact::U;
+use geom_predicates::{Enclosure, Point};
 use std::time::Instant;
-
-const U: f64 = f64::EPSILON / 2.0;
 
 /// How the search runs. The default is the exact engine.
 #[derive(Clone, Debug)]
