@@ -95,3 +95,55 @@ proptest! {
         prop_assert_eq!(bound(&points).unwrap().certificate.value, want);
     }
 }
+
+/// Small time and gap limits on random and degenerate sets: the interval contains the exact
+/// value, and its lower end is the value of the certificate's line.
+#[test]
+fn interrupted_runs_give_intervals_that_contain_the_exact_value() {
+    use std::time::{Duration, Instant};
+    let mut sets: Vec<Vec<Point>> = hard_cases()
+        .into_iter()
+        .filter(|c| c.points.len() >= 200)
+        .map(|c| c.points)
+        .take(6)
+        .collect();
+    sets.push(sampling_patterns::uniform(2000, 9));
+    sets.push(sampling_patterns::jittered_n(2000, 9).unwrap());
+    let mut stopped = 0;
+    for pts in &sets {
+        let exact = bound(pts).unwrap().certificate.value;
+        for opts in [
+            Options {
+                deadline: Some(Instant::now()),
+                ..Options::default()
+            },
+            Options {
+                deadline: Some(Instant::now() + Duration::from_millis(3)),
+                ..Options::default()
+            },
+            Options {
+                gap: Some(0.05),
+                ..Options::default()
+            },
+            Options {
+                gap: Some(1e-4),
+                ..Options::default()
+            },
+        ] {
+            let o = bound_with(pts, &opts).unwrap();
+            let lo = &o.result.certificate.value;
+            assert!(edge_verify::verify(pts, &o.result.certificate).is_ok());
+            match &o.upper {
+                None => assert_eq!(lo, &exact),
+                Some(up) => {
+                    stopped += 1;
+                    assert!(lo <= &exact && &exact <= up, "{exact} not in [{lo}, {up}]");
+                }
+            }
+        }
+    }
+    assert!(
+        stopped >= sets.len(),
+        "the limits stopped only {stopped} runs"
+    );
+}

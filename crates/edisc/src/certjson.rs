@@ -61,6 +61,35 @@ pub struct EdgeJson {
     /// Wall-clock seconds of the computation.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seconds: Option<f64>,
+    /// Whether `value` is the exact edge discrepancy (written by the `bound` engine; `false`
+    /// when its search stopped early, and then `value` is `lower`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub exact: Option<bool>,
+    /// A proven lower bound of the edge discrepancy, `"p/q"` (the value of the certificate's
+    /// line), when the search stopped early.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower: Option<String>,
+    /// A proven upper bound of the edge discrepancy, `"p/q"`, when the search stopped early.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub upper: Option<String>,
+    /// The work of the branch-and-bound search (the `bound` engine).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub search: Option<SearchStatsJson>,
+}
+
+/// The work counters of the `bound` engine in JSON.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SearchStatsJson {
+    /// Cells of the line space visited.
+    pub cells_visited: u64,
+    /// Point-against-line classifications.
+    pub point_classifications: u64,
+    /// Leaf cells evaluated exactly.
+    pub leaves: u64,
+    /// Candidate lines visited at the leaves.
+    pub leaf_lines: u64,
+    /// Exact (big rational) evaluations of `d`.
+    pub exact_evaluations: u64,
 }
 
 /// A rational as `"p/q"` with `q > 0`, in lowest terms.
@@ -132,6 +161,10 @@ impl EdgeJson {
                 exact_evaluations: r.stats.exact_evaluations,
             }),
             seconds,
+            exact: None,
+            lower: None,
+            upper: None,
+            search: None,
         }
     }
 

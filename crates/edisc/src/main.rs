@@ -49,6 +49,13 @@ enum Command {
         /// do not depend on it.
         #[arg(long)]
         threads: Option<usize>,
+        /// Bound engine: stop after SECONDS with a certified interval `D in [lower, upper]`
+        /// (JSON `"exact": false`, `"lower"`, `"upper"`) unless the search finishes first.
+        #[arg(long, value_name = "SECONDS")]
+        time_limit: Option<f64>,
+        /// Bound engine: stop once the proven interval is at most G wide.
+        #[arg(long, value_name = "G")]
+        gap: Option<f64>,
     },
     /// Build the dual arrangement of a point file and print its counts and level range.
     ///
@@ -212,6 +219,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
             svg,
             memory_limit,
             threads,
+            time_limit,
+            gap,
         } => {
             let points = match &file {
                 Some(path) => cmd::read_points(path)?,
@@ -226,6 +235,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     svg,
                     memory_limit: memory_limit.map(|m| m << 20),
                     threads: threads.unwrap_or_else(default_threads).max(1),
+                    time_limit,
+                    gap,
                     title: match &file {
                         None => "built-in default: 256-point Zaremba".into(),
                         Some(f) if f.as_os_str() == "-" => "standard input".into(),

@@ -108,7 +108,13 @@ pub fn bound_cells(
     let upper = if done {
         None
     } else {
-        Some(rational(open).max(result.certificate.value.clone()))
+        // Every d is at most 1.
+        let one = BigRational::from_integer(1.into());
+        Some(
+            rational(open)
+                .min(one)
+                .max(result.certificate.value.clone()),
+        )
     };
     Ok(BoundOutcome {
         result,

@@ -41,7 +41,7 @@ impl Default for Options {
     fn default() -> Options {
         Options {
             prune: true,
-            leaf_size: 24,
+            leaf_size: 4,
             stall_splits: 4,
             deadline: None,
             gap: None,

@@ -1,7 +1,7 @@
 //! `edisc edge`: the exact edge discrepancy of a point set and its certificate.
 
 use super::Failure;
-use crate::certjson::{EdgeJson, rational_string};
+use crate::certjson::{EdgeJson, SearchStatsJson, rational_string};
 use edge_core::{Certificate, EdgeDiscrepancy, EngineError, FilterStats, Side};
 use geom_predicates::Point;
 use geom_predicates::exact::{rational, to_f64};
@@ -20,6 +20,9 @@ pub enum Engine {
     Dual,
     /// The radial sweep in plain f64 with no filter: fast and NOT exact; for measuring error.
     Float,
+    /// Branch and bound over boxes of lines: exact and output-sensitive (fast on large N);
+    /// with --time-limit or --gap it may stop early with a certified interval.
+    Bound,
 }
 
 impl Engine {
@@ -30,6 +33,7 @@ impl Engine {
             Engine::Naive => "naive",
             Engine::Dual => "dual",
             Engine::Float => "float",
+            Engine::Bound => "bound",
         }
     }
 }
@@ -51,6 +55,39 @@ pub struct EdgeOptions {
     pub memory_limit: Option<u64>,
     /// Worker threads of the sweep (the result does not depend on it).
     pub threads: usize,
+    /// The bound engine stops after this many seconds with a certified interval.
+    pub time_limit: Option<f64>,
+    /// The bound engine stops once its proven interval is at most this wide.
+    pub gap: Option<f64>,
+}
+
+/// The bound engine's options from the command line's.
+pub fn bound_options(opts: &EdgeOptions) -> line_bound::Options {
+    line_bound::Options {
+        deadline: opts
+            .time_limit
+            .map(|s| Instant::now() + std::time::Duration::from_secs_f64(s)),
+        gap: opts.gap,
+        ..line_bound::Options::default()
+    }
+}
+
+/// Checks the flags that apply to one engine only.
+fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
+    for (name, v) in [("--time-limit", opts.time_limit), ("--gap", opts.gap)] {
+        let Some(v) = v else { continue };
+        if opts.engine != Engine::Bound {
+            return Err(Failure::BadInput(format!(
+                "{name} applies only to --engine bound"
+            )));
+        }
+        if !(v.is_finite() && v >= 0.0) || (name == "--time-limit" && v > 1e9) {
+            return Err(Failure::BadInput(format!(
+                "{name}: `{v}` is not a non-negative number of reasonable size"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Runs one engine, with progress on stderr for the sweep when asked.
@@ -65,6 +102,7 @@ pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepanc
             },
         ),
         Engine::Float => float_as_result(points),
+        Engine::Bound => line_bound::bound_with(points, &bound_options(opts)).map(|o| o.result),
         Engine::Sweep => {
             let show = progress && points.len() >= 2000 && std::io::stderr().is_terminal();
             let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
@@ -82,9 +120,17 @@ pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepanc
 
 /// Computes and formats the edge discrepancy.
 pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
+    check_flags(opts)?;
     let t = Instant::now();
-    let r = run_engine(points, opts)
-        .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+    let (r, outcome) = if opts.engine == Engine::Bound {
+        let o = line_bound::bound_with(points, &bound_options(opts))
+            .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+        (o.result.clone(), Some(o))
+    } else {
+        let r = run_engine(points, opts)
+            .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+        (r, None)
+    };
     let seconds = t.elapsed().as_secs_f64();
     if let Some(path) = &opts.svg {
         let title = format!("{} ({} engine)", opts.title, opts.engine.name());
@@ -97,12 +143,22 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
         if opts.engine == Engine::Float {
             json.stats = None;
         }
+        if let Some(o) = &outcome {
+            add_bound_fields(&mut json, o);
+        }
         let mut s =
             serde_json::to_string_pretty(&json).expect("serialising plain data cannot fail");
         s.push('\n');
         return Ok(s);
     }
     let mut s = describe(&r, opts.engine.name(), seconds);
+    if let Some(o) = &outcome {
+        if o.upper.is_some() {
+            // Not the exact value: the line found proves a lower bound.
+            s = s.replacen("\n  D = ", "\n  D >= ", 1);
+        }
+        s.push_str(&describe_bound(o));
+    }
     if opts.engine == Engine::Float {
         s.push_str("  float engine: value and area are its rounded f64 results, not exact; its certificate is unchecked\n");
     }
@@ -171,4 +227,53 @@ fn float_as_result(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
         },
         stats: FilterStats::default(),
     })
+}
+
+/// The bound engine's interval and work counters in the JSON.
+pub fn add_bound_fields(json: &mut EdgeJson, o: &line_bound::BoundOutcome) {
+    json.exact = Some(o.upper.is_none());
+    if let Some(up) = &o.upper {
+        json.lower = Some(rational_string(&o.result.certificate.value));
+        json.upper = Some(rational_string(up));
+    }
+    let s = o.stats;
+    json.search = Some(SearchStatsJson {
+        cells_visited: s.cells,
+        point_classifications: s.classifications,
+        leaves: s.leaves,
+        leaf_lines: s.leaf_lines,
+        exact_evaluations: s.exact_evaluations,
+    });
+}
+
+/// The bound engine's interval (when it stopped early) and work, as text.
+pub fn describe_bound(o: &line_bound::BoundOutcome) -> String {
+    let mut s = String::new();
+    let s_ = o.stats;
+    if let Some(up) = &o.upper {
+        let lo = &o.result.certificate.value;
+        let _ = writeln!(
+            s,
+            "  stopped early: D in [{}, {}] ~ [{:.12e}, {:.12e}]",
+            rational_string(lo),
+            rational_string(up),
+            to_f64(lo),
+            to_f64(up)
+        );
+        let _ = writeln!(
+            s,
+            "    (the worst line found proves the lower end; the search's bound over the unvisited lines the upper)"
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "  exact: the search visited every part of the line space"
+        );
+    }
+    let _ = writeln!(
+        s,
+        "  search: {} cells, {} point classifications, {} leaves, {} leaf lines",
+        s_.cells, s_.classifications, s_.leaves, s_.leaf_lines
+    );
+    s
 }

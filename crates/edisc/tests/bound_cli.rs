@@ -1,0 +1,120 @@
+//! `edisc edge --engine bound` end to end: the exact value, the certified interval of a run
+//! stopped by `--time-limit` or `--gap`, the work counters, and flags refused elsewhere.
+
+use num_rational::BigRational;
+use std::process::{Command, Output};
+
+fn edisc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_edisc"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn json(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+}
+
+fn rational(v: &serde_json::Value) -> BigRational {
+    v.as_str().expect("a \"p/q\" string").parse().expect("p/q")
+}
+
+/// A point file of `n` jittered points (written by `edisc gen`).
+fn points_file(n: usize) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("edisc-bound-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("jittered-{n}.txt"));
+    let out = edisc(&["gen", "jittered", "-n", &n.to_string(), "--seed", "3"]);
+    assert!(out.status.success());
+    std::fs::write(&path, &out.stdout).unwrap();
+    path
+}
+
+#[test]
+fn bound_equals_the_sweep_and_reports_its_work() {
+    let file = points_file(400);
+    let f = file.to_str().unwrap();
+    let b = json(&edisc(&["edge", f, "--engine", "bound", "--json"]));
+    let s = json(&edisc(&["edge", f, "--engine", "sweep", "--json"]));
+    assert_eq!(b["value"], s["value"]);
+    assert_eq!(b["engine"], "bound");
+    assert_eq!(b["exact"], true);
+    assert!(b.get("lower").is_none() && b.get("upper").is_none());
+    for key in [
+        "cells_visited",
+        "point_classifications",
+        "leaves",
+        "leaf_lines",
+        "exact_evaluations",
+    ] {
+        assert!(b["search"][key].as_u64().unwrap() > 0, "{key}: {b}");
+    }
+    // The certificate verifies through the CLI.
+    let cert = file.with_extension("cert.json");
+    std::fs::write(&cert, serde_json::to_string(&b).unwrap()).unwrap();
+    let v = edisc(&["verify", f, cert.to_str().unwrap()]);
+    assert!(v.status.success(), "{}", String::from_utf8_lossy(&v.stderr));
+}
+
+#[test]
+fn an_interrupted_run_gives_an_interval_that_contains_the_exact_value() {
+    let file = points_file(3000);
+    let f = file.to_str().unwrap();
+    let exact = rational(&json(&edisc(&["edge", f, "--engine", "bound", "--json"]))["value"]);
+    for limit in [
+        &["--time-limit", "0"][..],
+        &["--gap", "0.01"][..],
+        &["--gap", "0.001", "--time-limit", "0.05"][..],
+    ] {
+        let mut args = vec!["edge", f, "--engine", "bound", "--json"];
+        args.extend_from_slice(limit);
+        let r = json(&edisc(&args));
+        if r["exact"] == true {
+            // The search finished within the limit: then the value is the exact one.
+            assert_eq!(rational(&r["value"]), exact, "{limit:?}");
+            continue;
+        }
+        let (lo, up) = (rational(&r["lower"]), rational(&r["upper"]));
+        assert_eq!(lo, rational(&r["value"]));
+        assert!(
+            lo <= exact && exact <= up,
+            "{limit:?}: {exact} not in [{lo}, {up}]"
+        );
+        if limit[0] == "--gap" && limit.len() == 2 {
+            let gap: BigRational = "1/100".parse().unwrap();
+            // The stop rule compares proven floats: the rational interval is within the gap
+            // up to the roundings of the bound (far below 1e-12).
+            let slack: BigRational = "1/1000000000000".parse().unwrap();
+            assert!(&up - &lo <= gap + slack, "[{lo}, {up}]");
+        }
+    }
+    // The text form says the interval.
+    let out = edisc(&["edge", f, "--engine", "bound", "--time-limit", "0"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("stopped early: D in ["), "{text}");
+}
+
+#[test]
+fn bound_only_flags_are_refused_elsewhere_and_checked() {
+    let file = points_file(10);
+    let f = file.to_str().unwrap();
+    for args in [
+        &["edge", f, "--engine", "sweep", "--time-limit", "1"][..],
+        &["edge", f, "--engine", "bound", "--gap=-1"][..],
+        &["edge", f, "--engine", "bound", "--time-limit", "nan"][..],
+    ] {
+        let out = edisc(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains("--time-limit") || err.contains("--gap"),
+            "{args:?}: {err}"
+        );
+    }
+}
