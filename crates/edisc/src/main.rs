@@ -45,8 +45,8 @@ enum Command {
         /// Memory limit of the dual engine in MiB (default: half the machine's memory).
         #[arg(long, value_name = "MIB")]
         memory_limit: Option<u64>,
-        /// Threads of the sweep engine (default: all cores); the answer and the certificate
-        /// do not depend on it.
+        /// Threads of the sweep and bound engines (default: all cores); the answer and the
+        /// certificate do not depend on it.
         #[arg(long)]
         threads: Option<usize>,
         /// Bound engine: stop after SECONDS with a certified interval `D in [lower, upper]`

@@ -1,18 +1,29 @@
 //! Times `bound` against the sweep on the benchmark patterns, with the work counters.
 //!
 //! `cargo run --release -p line-bound --example engines -- [--no-sweep] PATTERN:N ...`
-//! (patterns: uniform, jittered, halton, sobol, zaremba, dart, grid).
+//! (patterns: uniform, jittered, halton, sobol, zaremba, dart, grid; seed 1). Environment:
+//! `THREADS` (bound's threads, default all cores; the sweep runs on one), `LEAF`, `STALL`.
+//! Reports process CPU time (1/100 s resolution) and wall time.
 
 use geom_predicates::Point;
 use std::time::Instant;
 
-/// CPU time of this thread in seconds (Linux `/proc/thread-self/schedstat`: nanoseconds on a
-/// CPU), the honest clock on a shared machine; `NaN` elsewhere.
+/// CPU time of this process (all threads) in seconds, from Linux `/proc/self/stat` (user +
+/// system time in clock ticks of 1/100 s): the honest clock on a shared machine; `NaN`
+/// elsewhere.
 fn cpu_seconds() -> f64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
-        .map_or(f64::NAN, |ns| ns * 1e-9)
+    let Ok(s) = std::fs::read_to_string("/proc/self/stat") else {
+        return f64::NAN;
+    };
+    // Fields after the parenthesised command name; utime and stime are fields 14 and 15.
+    let rest = s.rsplit_once(')').map_or("", |(_, r)| r);
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let tick = |i: usize| {
+        f.get(i)
+            .and_then(|v| v.parse::<f64>().ok())
+            .unwrap_or(f64::NAN)
+    };
+    (tick(11) + tick(12)) / 100.0
 }
 
 fn pattern(name: &str, n: usize) -> Vec<Point> {
@@ -42,6 +53,9 @@ fn main() {
         let mut opts = line_bound::Options::default();
         if let Ok(v) = std::env::var("LEAF") {
             opts.leaf_size = v.parse().expect("LEAF");
+        }
+        if let Ok(v) = std::env::var("THREADS") {
+            opts.threads = v.parse().expect("THREADS");
         }
         if let Ok(v) = std::env::var("STALL") {
             opts.stall_splits = v.parse().expect("STALL");

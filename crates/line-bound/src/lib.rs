@@ -53,7 +53,7 @@ pub mod leaf;
 pub mod search;
 
 use cell::{Cell, Family};
-use edge_core::{EdgeDiscrepancy, EngineError};
+use edge_core::{EdgeDiscrepancy, EngineError, FilterStats};
 use geom_predicates::Point;
 use geom_predicates::exact::rational;
 use num_rational::BigRational;
@@ -63,7 +63,8 @@ pub use search::{BoundStats, Options};
 #[derive(Clone, Debug)]
 pub struct BoundOutcome {
     /// The best line found, with its exact value (a lower bound of `D`; `D` itself when
-    /// `upper` is `None`).
+    /// `upper` is `None`). Among lines of equal value, the canonical one
+    /// ([`search::canonical_key`]), whatever the thread count.
     pub result: EdgeDiscrepancy,
     /// `None` when the search finished (the value is exact); otherwise a proven upper bound of
     /// `D`, at least the value found.
@@ -72,7 +73,7 @@ pub struct BoundOutcome {
     pub stats: BoundStats,
 }
 
-/// The exact edge discrepancy by branch and bound. The same rational as
+/// The exact edge discrepancy by branch and bound, on all cores. The same rational as
 /// [`primal_sweep::sweep`].
 pub fn bound(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
     bound_with(points, &Options::default()).map(|o| o.result)
@@ -97,29 +98,24 @@ pub fn bound_cells(
         return Err(EngineError::EmptyInput);
     }
     let set = primal_sweep::Multiset::new(points);
-    let mut s = search::Search::new(set.distinct(), points, roots, opts);
-    let done = s.run();
-    let open = s.open_bound();
-    let mut tracker = s.tracker;
-    let best = std::mem::replace(&mut tracker.best, edge_core::BestLine::new(1));
-    let mut result = best.into_result()?;
-    tracker.stats.exact_evaluations = result.stats.exact_evaluations;
-    result.stats.candidates = tracker.stats.offered;
-    let upper = if done {
-        None
-    } else {
+    let out = search::search(set.distinct(), points, roots, opts)?;
+    let value = out.certificate.value.clone();
+    let upper = out.open.map(|open| {
         // Every d is at most 1.
         let one = BigRational::from_integer(1.into());
-        Some(
-            rational(open)
-                .min(one)
-                .max(result.certificate.value.clone()),
-        )
-    };
+        rational(open).min(one).max(value)
+    });
+    let stats = out.stats;
     Ok(BoundOutcome {
-        result,
+        result: EdgeDiscrepancy {
+            certificate: out.certificate,
+            stats: FilterStats {
+                candidates: stats.offered,
+                exact_evaluations: stats.exact_evaluations,
+            },
+        },
         upper,
-        stats: tracker.stats,
+        stats,
     })
 }
 

@@ -1,27 +1,55 @@
-//! The depth-first branch and bound over the cells of both families.
+//! The depth-first branch and bound over the cells of both families, on one or many threads.
 //!
-//! One stack of cells (both families), each cell with its undecided points in one arena
-//! ([`Soa`]) in stack order: a popped cell's points are the top of the live part of the arena,
-//! its children are classified into the space above and moved down, so memory is
-//! `O(depth * N)` and no cell allocates (the arena only grows, to its high-water mark). The child of higher bound is visited first (pushed last).
+//! One [`Search`] keeps a stack of cells, each with its undecided points in one arena ([`Soa`])
+//! in stack order: a popped cell's points are the top of the live part of the arena, its
+//! children are classified into the space above and moved down, so memory is `O(depth * N)`
+//! and no cell allocates (the arena only grows, to its high-water mark). The child of higher
+//! bound is visited first (pushed last).
 //!
 //! For a cell `C` with `below` the weight proven strictly below its lowest line `(u0, v0)` and
 //! `und` the weight of its undecided points, every line `L` of `C` has
 //! `d(L) <= UB(C) = max(A(u1, v1) - below/N, (below + und)/N - A(u0, v0))`
 //! (crate doc); [`upper_bound`] is a proven f64 upper bound of it. A cell is dropped when that
-//! bound is strictly below `best_lo`, a proven lower bound of the best exact `d` found.
+//! bound is strictly below `best_lo`, a proven lower bound of the best exact `d` found by any
+//! thread ([`Shared`]).
+//!
+//! # Threads
+//! A first search (one thread) descends to [`TASK_DEPTH`] halvings and hands out the cells it
+//! reaches as [`Task`]s, each with a copy of its points; `rayon` runs one search per task
+//! (work stealing), all sharing the proven lower bound through an atomic. Each search keeps its
+//! own [`Tracker`]; they are merged at the end.
+//!
+//! # The canonical line
+//! The value is the exact maximum whatever the order. The certificate is made independent of
+//! the order (and so of the thread count) by a canonical choice among lines of equal value: the
+//! smallest by [`canonical_key`] (the coordinates of the two points through it, then the
+//! counts). That this minimum is the same in every run follows from the strict drop rules: a
+//! cell is dropped only when its bound is *strictly* below a proven lower bound of the best
+//! value, and a line is skipped only when its enclosure is strictly below it; a line of the
+//! maximal value `D` has `d = D >= best_lo`, so neither rule ever removes it or a cell that
+//! holds it. The leaves themselves are fixed by the halving rule and the points (not by the
+//! bound), so every run offers exactly the same set of lines of value `D`, and keeps its minimum.
+//! The work counters do depend on the order (how early good lines are found).
 
 use crate::cell::{Cell, Half};
 use crate::classify::{Soa, keep_not_above, keep_not_below};
 use crate::leaf::Leaf;
+use edge_core::best::ExactLine;
 use edge_core::discrepancy::{d_enclosure, d_enclosure_from_area};
-use edge_core::{BestLine, Candidate, CandidateKind, SideCounts, count_left};
+use edge_core::{Candidate, CandidateKind, Certificate, EngineError, Side, SideCounts, count_left};
 use geom_predicates::area_uv::area_below_uv_enclosure;
 use geom_predicates::exact::U;
+use geom_predicates::filtered_max::{Contender, FilteredMax};
 use geom_predicates::{Enclosure, Point};
+use std::cmp::Ordering as Cmp;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
-/// How the search runs. The default is the exact engine.
+/// The depth (halvings of both sides together) at which the first search hands out tasks:
+/// at most `2^6 = 64` cells per family.
+pub const TASK_DEPTH: u8 = 6;
+
+/// How the search runs. The default is the exact engine on all cores.
 #[derive(Clone, Debug)]
 pub struct Options {
     /// Drop cells whose bound is below the best value (`false`: refine every cell to leaves,
@@ -35,6 +63,13 @@ pub struct Options {
     pub deadline: Option<Instant>,
     /// Stop once the proven upper bound is within this of the best value found.
     pub gap: Option<f64>,
+    /// Worker threads (`0`: rayon's default, all cores). Neither the value nor the
+    /// certificate depends on it.
+    pub threads: usize,
+    /// A proven lower bound of the value (for example another shard's result), used to drop
+    /// cells from the start. Must not exceed the true maximum over the cells searched, or the
+    /// search may find no line at all (it then reports the corner lines).
+    pub lower_bound: Option<f64>,
 }
 
 impl Default for Options {
@@ -45,6 +80,8 @@ impl Default for Options {
             stall_splits: 4,
             deadline: None,
             gap: None,
+            threads: 0,
+            lower_bound: None,
         }
     }
 }
@@ -52,7 +89,7 @@ impl Default for Options {
 /// What the search did.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct BoundStats {
-    /// Cells popped from the stack (split, dropped or made leaves).
+    /// Cells popped from the stacks (split, dropped, made leaves or handed out as tasks).
     pub cells: u64,
     /// Point-against-line classifications.
     pub classifications: u64,
@@ -66,31 +103,118 @@ pub struct BoundStats {
     pub exact_evaluations: u64,
 }
 
-/// The running best line and its proven f64 lower bound.
+impl BoundStats {
+    fn add(&mut self, o: &BoundStats) {
+        self.cells += o.cells;
+        self.classifications += o.classifications;
+        self.leaves += o.leaves;
+        self.leaf_lines += o.leaf_lines;
+        self.offered += o.offered;
+        self.exact_evaluations += o.exact_evaluations;
+    }
+}
+
+/// The total order that picks the canonical line among lines of equal value: the bits of the
+/// four coordinates of the two points through it (all non-negative, so the bit order is the
+/// numeric order), then the open and closed counts.
+pub fn canonical_key(c: &Candidate) -> [u64; 6] {
+    let [a, b] = c.through;
+    [
+        a.x().to_bits(),
+        a.y().to_bits(),
+        b.x().to_bits(),
+        b.y().to_bits(),
+        c.counts.open as u64,
+        c.counts.closed as u64,
+    ]
+}
+
+/// A candidate line that wins ties by [`canonical_key`].
+#[derive(Clone, Debug)]
+pub struct CanonicalLine(pub Candidate);
+
+impl Contender for CanonicalLine {
+    type Context = usize;
+    type Exact = ExactLine;
+
+    fn evaluate(&self, n: &usize) -> ExactLine {
+        self.0.evaluate(n)
+    }
+
+    fn value(exact: &ExactLine) -> &num_rational::BigRational {
+        exact.value()
+    }
+
+    fn wins_tie(&self, held: &Self) -> bool {
+        canonical_key(&self.0).cmp(&canonical_key(&held.0)) == Cmp::Less
+    }
+}
+
+/// What the threads share: the proven lower bound of the best value (the bits of a
+/// non-negative f64, whose bit order is its numeric order) and the stop rules.
 #[derive(Debug)]
-pub struct Tracker {
+pub struct Shared {
+    best_lo: AtomicU64,
+    deadline: Option<Instant>,
+    gap: Option<f64>,
+    /// The open bound of every task (f64 bits): its root bound before it starts, the largest
+    /// bound over its stack while it runs, 0 when finished.
+    open: Vec<AtomicU64>,
+}
+
+impl Shared {
+    fn new(opts: &Options) -> Shared {
+        Shared {
+            best_lo: AtomicU64::new(opts.lower_bound.unwrap_or(0.0).max(0.0).to_bits()),
+            deadline: opts.deadline,
+            gap: opts.gap,
+            open: Vec::new(),
+        }
+    }
+
+    /// The proven lower bound of the best value found by any thread.
+    #[inline]
+    pub fn best_lo(&self) -> f64 {
+        f64::from_bits(self.best_lo.load(Ordering::Relaxed))
+    }
+
+    fn raise(&self, lo: f64) {
+        if lo > 0.0 {
+            self.best_lo.fetch_max(lo.to_bits(), Ordering::Relaxed);
+        }
+    }
+
+    fn open_bound(&self) -> f64 {
+        self.open
+            .iter()
+            .map(|a| f64::from_bits(a.load(Ordering::Relaxed)))
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The running best line of one search, and its counters.
+#[derive(Debug)]
+pub struct Tracker<'s> {
     n: usize,
-    /// The exact maximum so far.
-    pub best: BestLine,
-    /// A proven lower bound of the best exact `d` so far (the lower end of its enclosure).
-    pub best_lo: f64,
+    max: FilteredMax<CanonicalLine>,
+    shared: &'s Shared,
     /// Counters.
     pub stats: BoundStats,
 }
 
-impl Tracker {
-    /// A tracker for `n` points.
-    pub fn new(n: usize) -> Tracker {
+impl<'s> Tracker<'s> {
+    fn new(n: usize, shared: &'s Shared) -> Tracker<'s> {
         Tracker {
             n,
-            best: BestLine::new(n),
-            best_lo: f64::NEG_INFINITY,
+            max: FilteredMax::new(n),
+            shared,
             stats: BoundStats::default(),
         }
     }
 
     /// Offers a line with its counts on the left of `through[0] -> through[1]`. Lines whose
-    /// proven upper bound is strictly below `best_lo` cannot be the maximum and are skipped.
+    /// proven upper bound is strictly below the shared lower bound cannot be the maximum and
+    /// are skipped.
     pub fn offer(&mut self, through: [Point; 2], counts: SideCounts, kind: CandidateKind) {
         let e = d_enclosure(through[0], through[1], counts, self.n);
         self.offer_enclosed(through, counts, kind, e);
@@ -117,21 +241,69 @@ impl Tracker {
         e: Enclosure,
     ) {
         self.stats.offered += 1;
-        if e.hi < self.best_lo {
+        if e.hi < self.shared.best_lo() {
             return;
         }
-        self.best.offer(Candidate {
+        let cand = Candidate {
             through,
             counts,
             kind,
-        });
-        if e.lo > self.best_lo {
-            self.best_lo = e.lo;
+        };
+        if self.max.offer(CanonicalLine(cand), e) {
+            self.shared.raise(e.lo);
         }
+    }
+
+    /// Offers a line whatever the shared bound (the corner lines, so that every search holds a
+    /// line even when given a lower bound above everything it sees).
+    fn offer_always(&mut self, through: [Point; 2], counts: SideCounts, kind: CandidateKind) {
+        self.stats.offered += 1;
+        let e = d_enclosure(through[0], through[1], counts, self.n);
+        let cand = Candidate {
+            through,
+            counts,
+            kind,
+        };
+        if self.max.offer(CanonicalLine(cand), e) {
+            self.shared.raise(e.lo);
+        }
+    }
+
+    fn merge(&mut self, other: Tracker<'_>) {
+        self.stats.add(&other.stats);
+        self.max.merge(other.max);
+    }
+
+    /// The certificate of the best line, with the counters (exact evaluations filled in).
+    pub fn finish(self) -> Result<(Certificate, BoundStats), EngineError> {
+        let n = self.n;
+        let mut stats = self.stats;
+        let (line, exact, evaluations) =
+            self.max.finish_counted().ok_or(EngineError::EmptyInput)?;
+        stats.exact_evaluations = evaluations;
+        let cand = line.0;
+        let closed = exact.closed_wins();
+        Ok((
+            Certificate {
+                n,
+                through: cand.through,
+                side: Side::Left,
+                count: if closed {
+                    cand.counts.closed
+                } else {
+                    cand.counts.open
+                },
+                counts_on_line: closed,
+                area: exact.area().clone(),
+                value: exact.value().clone(),
+                kind: cand.kind,
+            },
+            stats,
+        ))
     }
 }
 
-/// One cell on the stack: its points are `arena[off..off + len]`.
+/// One cell on a stack: its points are `arena[off..off + len]`.
 #[derive(Clone, Copy, Debug)]
 struct Frame {
     cell: Cell,
@@ -140,6 +312,19 @@ struct Frame {
     below: u64,
     und: u64,
     ub: f64,
+    stall: u8,
+}
+
+/// A cell handed out by the first search, with its own copy of its undecided points.
+#[derive(Clone, Debug)]
+pub struct Task {
+    /// The cell.
+    pub cell: Cell,
+    points: Soa,
+    below: u64,
+    und: u64,
+    /// Its proven upper bound.
+    pub ub: f64,
     stall: u8,
 }
 
@@ -154,108 +339,117 @@ pub fn upper_bound(cell: &Cell, below: u64, und: u64, nf: f64) -> f64 {
     (a_hi - b).max(c - a_lo) + 8.0 * U
 }
 
-/// The search state.
-pub struct Search<'a> {
+/// One depth-first search.
+struct Search<'a, 's> {
     opts: &'a Options,
     nf: f64,
     arena: Soa,
     stack: Vec<Frame>,
     leaf: Leaf,
-    /// The best line and counters.
-    pub tracker: Tracker,
+    tracker: Tracker<'s>,
+    /// Hand out cells at this depth as tasks instead of searching them.
+    emit_depth: Option<u8>,
+    tasks: Vec<Task>,
+    /// This search's slot in `Shared::open`.
+    slot: Option<usize>,
 }
 
-impl<'a> Search<'a> {
-    /// A search over `distinct` points (with multiplicities summing to `n`), both roots pushed.
-    /// The six lines through two corners are offered at once (counted over `all`).
-    pub fn new(
-        distinct: &[(Point, u32)],
-        all: &[Point],
-        roots: &[Cell],
-        opts: &'a Options,
-    ) -> Search<'a> {
-        let n = all.len();
-        let mut s = Search {
+impl<'a, 's> Search<'a, 's> {
+    fn new(n: usize, opts: &'a Options, shared: &'s Shared) -> Search<'a, 's> {
+        Search {
             opts,
             nf: n as f64,
             arena: Soa::default(),
             stack: Vec::new(),
             leaf: Leaf::default(),
-            tracker: Tracker::new(n),
-        };
-        let c = Point::CORNERS;
-        for (i, j) in [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)] {
-            let (a, b) = (c[i], c[j]);
-            s.tracker
-                .offer([a, b], count_left(all, a, b), CandidateKind::CornerPair);
+            tracker: Tracker::new(n, shared),
+            emit_depth: None,
+            tasks: Vec::new(),
+            slot: None,
         }
-        // Roots in reverse, so that the first is searched first.
-        for &cell in roots.iter().rev() {
-            if cell.is_clipped() {
-                continue;
-            }
-            let off = s.arena.len();
-            for &(p, w) in distinct {
-                let q = cell.family.frame(p);
-                s.arena.push(q.x(), q.y(), w);
-            }
-            let und = n as u64;
-            s.stack.push(Frame {
-                cell,
-                off,
-                len: distinct.len(),
-                below: 0,
-                und,
-                ub: upper_bound(&cell, 0, und, s.nf),
-                stall: 0,
-            });
-        }
-        s
     }
 
-    /// The largest proven upper bound over the cells not yet finished (`-inf` when none).
-    pub fn open_bound(&self) -> f64 {
-        self.stack
-            .iter()
-            .map(|f| f.ub)
-            .fold(f64::NEG_INFINITY, f64::max)
+    fn push_root(&mut self, cell: Cell, points: &Soa, below: u64, und: u64, stall: u8) {
+        let off = self.arena.len();
+        for i in 0..points.len() {
+            self.arena.push(points.xs[i], points.ys[i], points.ws[i]);
+        }
+        self.stack.push(Frame {
+            cell,
+            off,
+            len: points.len(),
+            below,
+            und,
+            ub: upper_bound(&cell, below, und, self.nf),
+            stall,
+        });
+    }
+
+    fn open_bound(&self) -> f64 {
+        self.stack.iter().map(|f| f.ub).fold(0.0, f64::max)
     }
 
     /// Runs until the stack is empty (returns `true`) or a stop rule fires (`false`).
-    pub fn run(&mut self) -> bool {
-        let mut since_check = 0u32;
+    fn run(&mut self) -> bool {
+        let mut since_check = u32::MAX - 1;
         while let Some(f) = self.stack.pop() {
-            since_check += 1;
+            since_check = since_check.wrapping_add(1);
             if since_check >= 256 {
                 since_check = 0;
-                if self.should_stop(&f) {
-                    self.stack.push(f);
+                self.stack.push(f);
+                if self.should_stop() {
                     return false;
                 }
+                self.stack.pop();
             }
             self.tracker.stats.cells += 1;
             self.step(f);
         }
+        if let Some(s) = self.slot {
+            self.tracker.shared.open[s].store(0, Ordering::Relaxed);
+        }
         true
     }
 
-    fn should_stop(&self, top: &Frame) -> bool {
-        if let Some(d) = self.opts.deadline
+    fn should_stop(&self) -> bool {
+        let shared = self.tracker.shared;
+        if let Some(s) = self.slot {
+            shared.open[s].store(self.open_bound().to_bits(), Ordering::Relaxed);
+        }
+        if let Some(d) = shared.deadline
             && Instant::now() >= d
         {
             return true;
         }
-        if let Some(g) = self.opts.gap {
-            let open = self.open_bound().max(top.ub);
-            // best_lo is a lower bound of the best: the real gap is at most this.
-            return open - self.tracker.best_lo <= g;
+        if let Some(g) = shared.gap
+            && self.slot.is_some()
+        {
+            // best_lo is a proven lower bound of the best: the real gap is at most this.
+            return shared.open_bound() - shared.best_lo() <= g;
         }
         false
     }
 
     fn step(&mut self, f: Frame) {
         let opts = self.opts;
-        if opts.prune && f.ub < self.tracker.best_lo {
+        if opts.prune && f.ub < self.tracker.shared.best_lo() {
+            return;
+        }
+        if let Some(d) = self.emit_depth
+            && f.cell.du + f.cell.dv >= d
+        {
+            let mut points = Soa::default();
+            for i in f.off..f.off + f.len {
+                points.push(self.arena.xs[i], self.arena.ys[i], self.arena.ws[i]);
+            }
+            self.tasks.push(Task {
+                cell: f.cell,
+                points,
+                below: f.below,
+                und: f.und,
+                ub: f.ub,
+                stall: f.stall,
+            });
             return;
         }
         let axis = f.cell.split_axis();
@@ -299,25 +493,135 @@ impl<'a> Search<'a> {
         let c_hi = child(hi, k_hi, f.below + below_w, f.und - below_w);
         let src_lo = o + k;
         let src_hi = o + k + k_lo;
-        let keep =
-            |c: &Frame| !(c.cell.is_clipped() || (opts.prune && c.ub < self.tracker.best_lo));
-        let mut kids: Vec<(Frame, usize)> = Vec::with_capacity(2);
-        for (c, src) in [(c_lo, src_lo), (c_hi, src_hi)] {
+        let best_lo = self.tracker.shared.best_lo();
+        let keep = |c: &Frame| !(c.cell.is_clipped() || (opts.prune && c.ub < best_lo));
+        let mut kids: [Option<(Frame, usize)>; 2] = [None, None];
+        for (slot, (c, src)) in kids.iter_mut().zip([(c_lo, src_lo), (c_hi, src_hi)]) {
             if keep(&c) {
-                kids.push((c, src));
+                *slot = Some((c, src));
             }
         }
-        // Lower bound first (pushed first, popped last); ties: the lower half first, so the
-        // upper half is searched first, a fixed rule.
-        if kids.len() == 2 && kids[0].0.ub > kids[1].0.ub {
+        // Lower bound first (pushed first, popped last); on ties the lower half is pushed
+        // first, a fixed rule.
+        if let [Some(a), Some(b)] = &kids
+            && a.0.ub > b.0.ub
+        {
             kids.swap(0, 1);
         }
         let mut top = o;
-        for (mut c, src) in kids {
+        for (mut c, src) in kids.into_iter().flatten() {
             self.arena.copy_within(src, c.len, top);
             c.off = top;
             top += c.len;
             self.stack.push(c);
         }
     }
+}
+
+/// The result of [`search`]: the best line, the counters, and the open bound (`None` when the
+/// search finished).
+pub struct Outcome {
+    /// The canonical best line.
+    pub certificate: Certificate,
+    /// Counters summed over all threads.
+    pub stats: BoundStats,
+    /// A proven upper bound of `d` over the lines not searched, when stopped early.
+    pub open: Option<f64>,
+}
+
+/// The search over `roots` for the distinct points `distinct` (multiplicities summing to
+/// `all.len()`); the six lines through two corners are offered first (counted over `all`).
+pub fn search(
+    distinct: &[(Point, u32)],
+    all: &[Point],
+    roots: &[Cell],
+    opts: &Options,
+) -> Result<Outcome, EngineError> {
+    let n = all.len();
+    if n == 0 {
+        return Err(EngineError::EmptyInput);
+    }
+    let mut shared = Shared::new(opts);
+    // Phase 1: one thread, down to TASK_DEPTH.
+    let (mut tracker_stats, max, tasks, stopped_open) = {
+        let mut first = Search::new(n, opts, &shared);
+        first.emit_depth = Some(TASK_DEPTH);
+        let c = Point::CORNERS;
+        for (i, j) in [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)] {
+            let (a, b) = (c[i], c[j]);
+            first
+                .tracker
+                .offer_always([a, b], count_left(all, a, b), CandidateKind::CornerPair);
+        }
+        for &cell in roots.iter().rev() {
+            if cell.is_clipped() {
+                continue;
+            }
+            let mut pts = Soa::default();
+            for &(p, w) in distinct {
+                let q = cell.family.frame(p);
+                pts.push(q.x(), q.y(), w);
+            }
+            first.push_root(cell, &pts, 0, n as u64, 0);
+        }
+        let done = first.run();
+        let open = (!done).then(|| first.open_bound());
+        (first.tracker.stats, first.tracker.max, first.tasks, open)
+    };
+    // Highest bound first (ties by the cell, a fixed order): good lines early.
+    let mut tasks = tasks;
+    tasks.sort_by(|a, b| {
+        b.ub.total_cmp(&a.ub)
+            .then_with(|| cell_key(&a.cell).cmp(&cell_key(&b.cell)))
+    });
+    shared.open = tasks
+        .iter()
+        .map(|t| AtomicU64::new(t.ub.to_bits()))
+        .collect();
+    let shared = &shared;
+    let run_task = |(i, t): (usize, Task)| {
+        let mut s = Search::new(n, opts, shared);
+        s.slot = Some(i);
+        s.push_root(t.cell, &t.points, t.below, t.und, t.stall);
+        drop(t);
+        let done = s.run();
+        let open = if done { 0.0 } else { s.open_bound() };
+        (s.tracker, open)
+    };
+    let results: Vec<(Tracker<'_>, f64)> = if opts.threads == 1 {
+        tasks.into_iter().enumerate().map(run_task).collect()
+    } else {
+        use rayon::prelude::*;
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(opts.threads)
+            .build()
+            .expect("a thread pool can be built");
+        pool.install(|| tasks.into_par_iter().enumerate().map(run_task).collect())
+    };
+    let mut merged = Tracker::new(n, shared);
+    merged.max = max;
+    let mut open = stopped_open.unwrap_or(0.0);
+    let mut stopped = stopped_open.is_some();
+    for (t, o) in results {
+        if o > 0.0 {
+            stopped = true;
+            open = open.max(o);
+        }
+        merged.merge(t);
+    }
+    tracker_stats.add(&merged.stats);
+    merged.stats = tracker_stats;
+    let (certificate, stats) = merged.finish()?;
+    Ok(Outcome {
+        certificate,
+        stats,
+        open: stopped.then_some(open),
+    })
+}
+
+/// A total order of cells for ties: family, then corners.
+fn cell_key(c: &Cell) -> (u8, [u64; 4]) {
+    // Corners lie in [-1, 2]: shift to non-negative so that the bit order is the numeric one.
+    let k = |v: f64| (v + 1.0).to_bits();
+    (c.family as u8, [k(c.u[0]), k(c.u[1]), k(c.v[0]), k(c.v[1])])
 }

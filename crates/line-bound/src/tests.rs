@@ -49,3 +49,35 @@ fn no_dropping_gives_the_same_value() {
         assert!(o.stats.leaves > 1);
     }
 }
+
+#[test]
+fn threads_change_neither_the_value_nor_the_certificate() {
+    // A grid has many lines of equal value: the canonical choice must pick the same one.
+    let mut grid = vec![];
+    for i in 0..=12 {
+        for j in 0..=12 {
+            grid.push(Point::new(f64::from(i) / 12.0, f64::from(j) / 12.0).unwrap());
+        }
+    }
+    for pts in [random(1500, 21), grid] {
+        let one = bound_with(
+            &pts,
+            &Options {
+                threads: 1,
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        for threads in [2, 3, 5] {
+            let many = bound_with(
+                &pts,
+                &Options {
+                    threads,
+                    ..Options::default()
+                },
+            )
+            .unwrap();
+            assert_eq!(many.result.certificate, one.result.certificate, "{threads}");
+        }
+    }
+}

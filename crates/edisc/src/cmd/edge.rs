@@ -68,6 +68,7 @@ pub fn bound_options(opts: &EdgeOptions) -> line_bound::Options {
             .time_limit
             .map(|s| Instant::now() + std::time::Duration::from_secs_f64(s)),
         gap: opts.gap,
+        threads: opts.threads,
         ..line_bound::Options::default()
     }
 }
