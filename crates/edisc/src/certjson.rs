@@ -75,6 +75,26 @@ pub struct EdgeJson {
     /// The work of the branch-and-bound search (the `bound` engine).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub search: Option<SearchStatsJson>,
+    /// The name of the point multiset (`line_bound::shard::points_hash`), written by the
+    /// `bound` engine so that `edisc merge` can refuse results of different point files.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points_hash: Option<String>,
+    /// For a shard (`edge --shard I/K`): which part of the line space; `value` and the
+    /// certificate are then the maximum over that part only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<ShardJson>,
+}
+
+/// Which shard a result is, in JSON.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ShardJson {
+    /// The shard's index, from 0.
+    pub index: usize,
+    /// The number of shards.
+    pub count: usize,
+    /// The `--lower-bound` the shard pruned with, `"p/q"`, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower_bound: Option<String>,
 }
 
 /// The work counters of the `bound` engine in JSON.
@@ -165,6 +185,8 @@ impl EdgeJson {
             lower: None,
             upper: None,
             search: None,
+            points_hash: None,
+            shard: None,
         }
     }
 

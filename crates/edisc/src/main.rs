@@ -56,6 +56,24 @@ enum Command {
         /// Bound engine: stop once the proven interval is at most G wide.
         #[arg(long, value_name = "G")]
         gap: Option<f64>,
+        /// Bound engine: solve only part I of K of the line space (I from 0 to K-1, K at most
+        /// 128); combine the K results with `edisc merge`.
+        #[arg(long, value_name = "I/K", value_parser = cmd::edge::parse_shard)]
+        shard: Option<(usize, usize)>,
+        /// Bound engine: a known lower bound p/q of the edge discrepancy (for example from a
+        /// faster run) to prune with; a wrong (too large) bound is detected by `edisc merge`.
+        #[arg(long, value_name = "p/q", value_parser = parse_lower_bound)]
+        lower_bound: Option<num_rational::BigRational>,
+    },
+    /// Combine `edge --engine bound --shard I/K --json` results into one `edge --json` result.
+    ///
+    /// Every shard 0..K-1 of one point file must be given once; the value is the exact maximum
+    /// of theirs, with the certificate a single run would give (check it with `edisc verify`).
+    /// Results of different point files (by the points hash they record) are refused.
+    Merge {
+        /// The shard results (JSON files).
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
     },
     /// Build the dual arrangement of a point file and print its counts and level range.
     ///
@@ -198,6 +216,10 @@ fn default_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
+fn parse_lower_bound(s: &str) -> Result<num_rational::BigRational, String> {
+    edisc::certjson::parse_rational("--lower-bound", s).map_err(|e| e.to_string())
+}
+
 fn parse_generator(s: &str) -> Result<[u64; 2], String> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     match parts.as_slice() {
@@ -221,6 +243,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
             threads,
             time_limit,
             gap,
+            shard,
+            lower_bound,
         } => {
             let points = match &file {
                 Some(path) => cmd::read_points(path)?,
@@ -237,6 +261,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     threads: threads.unwrap_or_else(default_threads).max(1),
                     time_limit,
                     gap,
+                    shard,
+                    lower_bound,
                     title: match &file {
                         None => "built-in default: 256-point Zaremba".into(),
                         Some(f) if f.as_os_str() == "-" => "standard input".into(),
@@ -340,6 +366,13 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 dual_max,
                 progress: !quiet,
             })
+        }
+        Command::Merge { shards } => {
+            let mut texts = Vec::new();
+            for path in &shards {
+                texts.push((path.display().to_string(), cmd::read_text(path)?));
+            }
+            cmd::merge::merge(&texts)
         }
         Command::Verify { points, cert } => {
             let pts = cmd::read_points(&points)?;

@@ -118,3 +118,108 @@ fn bound_only_flags_are_refused_elsewhere_and_checked() {
         );
     }
 }
+
+#[test]
+fn four_shards_as_separate_processes_merge_into_the_single_run() {
+    let file = points_file(600);
+    let f = file.to_str().unwrap();
+    let single = json(&edisc(&["edge", f, "--engine", "bound", "--json"]));
+    let children: Vec<_> = (0..4)
+        .map(|i| {
+            Command::new(env!("CARGO_BIN_EXE_edisc"))
+                .args(["edge", f, "--engine", "bound", "--json", "--threads", "1"])
+                .arg("--shard")
+                .arg(format!("{i}/4"))
+                .stdout(std::process::Stdio::piped())
+                .spawn()
+                .expect("the binary runs")
+        })
+        .collect();
+    let mut paths = vec![];
+    for (i, c) in children.into_iter().enumerate() {
+        let out = c.wait_with_output().unwrap();
+        let v = json(&out);
+        assert_eq!(v["shard"]["index"], i);
+        let path = file.with_extension(format!("shard{i}.json"));
+        std::fs::write(&path, &out.stdout).unwrap();
+        paths.push(path);
+    }
+    let args: Vec<&str> = std::iter::once("merge")
+        .chain(paths.iter().map(|p| p.to_str().unwrap()))
+        .collect();
+    let merged = json(&edisc(&args));
+    assert_eq!(merged["value"], single["value"]);
+    assert_eq!(merged["certificate"], single["certificate"]);
+    assert_eq!(merged["exact"], true);
+    assert!(merged.get("shard").is_none());
+    let cert = file.with_extension("merged.json");
+    std::fs::write(&cert, serde_json::to_string(&merged).unwrap()).unwrap();
+    let v = edisc(&["verify", f, cert.to_str().unwrap()]);
+    assert!(v.status.success(), "{}", String::from_utf8_lossy(&v.stderr));
+
+    // A missing shard, a repeated one and a shard of another point file are refused.
+    let other = points_file(599);
+    let o = edisc(&[
+        "edge",
+        other.to_str().unwrap(),
+        "--engine",
+        "bound",
+        "--json",
+        "--shard",
+        "3/4",
+    ]);
+    let other_shard = file.with_extension("other3.json");
+    std::fs::write(&other_shard, &o.stdout).unwrap();
+    let p = |i: usize| paths[i].to_str().unwrap();
+    for (args, message) in [
+        (vec!["merge", p(0), p(1), p(2)], "missing shard(s) 3 of 4"),
+        (vec!["merge", p(0), p(1), p(2), p(2)], "given twice"),
+        (
+            vec!["merge", p(0), p(1), p(2), other_shard.to_str().unwrap()],
+            "different point files",
+        ),
+        (vec!["merge", f], "not an `edge --json` result"),
+    ] {
+        let out = edisc(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(message), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn a_lower_bound_prunes_and_a_wrong_one_is_caught_by_the_merge() {
+    let file = points_file(400);
+    let f = file.to_str().unwrap();
+    let single = json(&edisc(&["edge", f, "--engine", "bound", "--json"]));
+    let value = single["value"].as_str().unwrap().to_string();
+    // With the exact value as the bound, the shards still find the line.
+    let run = |lb: &str, i: usize| {
+        let out = edisc(&[
+            "edge",
+            f,
+            "--engine",
+            "bound",
+            "--json",
+            "--lower-bound",
+            lb,
+            "--shard",
+            &format!("{i}/2"),
+        ]);
+        let path = file.with_extension(format!("lb{i}-{}.json", lb.len()));
+        std::fs::write(&path, &out.stdout).unwrap();
+        path
+    };
+    let a = [run(&value, 0), run(&value, 1)];
+    let merged = json(&edisc(&[
+        "merge",
+        a[0].to_str().unwrap(),
+        a[1].to_str().unwrap(),
+    ]));
+    assert_eq!(merged["value"], single["value"]);
+    let b = [run("1/2", 0), run("1/2", 1)];
+    let out = edisc(&["merge", b[0].to_str().unwrap(), b[1].to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("the bound was above"));
+}

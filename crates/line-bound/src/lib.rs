@@ -51,6 +51,7 @@ pub mod cell;
 pub mod classify;
 pub mod leaf;
 pub mod search;
+pub mod shard;
 
 use cell::{Cell, Family};
 use edge_core::{EdgeDiscrepancy, EngineError, FilterStats};

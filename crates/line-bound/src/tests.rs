@@ -81,3 +81,29 @@ fn threads_change_neither_the_value_nor_the_certificate() {
         }
     }
 }
+
+#[test]
+fn shards_of_any_count_merge_into_the_single_run() {
+    use crate::bound_cells;
+    use crate::shard::shard_cells;
+    let pts = random(300, 31);
+    let whole = bound(&pts).unwrap().certificate;
+    for k in [1, 2, 3, 7, 128] {
+        let best = (0..k)
+            .map(|i| {
+                bound_cells(&pts, &shard_cells(i, k).unwrap(), &Options::default())
+                    .unwrap()
+                    .result
+                    .certificate
+            })
+            .max_by(|a, b| {
+                let key = |c: &edge_core::Certificate| {
+                    let [p, q] = c.through;
+                    [p.x(), p.y(), q.x(), q.y()].map(f64::to_bits)
+                };
+                a.value.cmp(&b.value).then_with(|| key(b).cmp(&key(a)))
+            })
+            .unwrap();
+        assert_eq!(best, whole, "{k} shards");
+    }
+}

@@ -1,10 +1,11 @@
 //! `edisc edge`: the exact edge discrepancy of a point set and its certificate.
 
 use super::Failure;
-use crate::certjson::{EdgeJson, SearchStatsJson, rational_string};
+use crate::certjson::{EdgeJson, SearchStatsJson, ShardJson, rational_string};
 use edge_core::{Certificate, EdgeDiscrepancy, EngineError, FilterStats, Side};
 use geom_predicates::Point;
 use geom_predicates::exact::{rational, to_f64};
+use num_rational::BigRational;
 use std::fmt::Write as _;
 use std::io::IsTerminal;
 use std::time::Instant;
@@ -59,6 +60,23 @@ pub struct EdgeOptions {
     pub time_limit: Option<f64>,
     /// The bound engine stops once its proven interval is at most this wide.
     pub gap: Option<f64>,
+    /// The bound engine solves only shard `I` of `K` of the line space.
+    pub shard: Option<(usize, usize)>,
+    /// A known lower bound of the value that the bound engine prunes with.
+    pub lower_bound: Option<BigRational>,
+}
+
+/// Parses `I/K` (indices from 0).
+pub fn parse_shard(s: &str) -> Result<(usize, usize), String> {
+    let (i, k) = s
+        .split_once('/')
+        .ok_or_else(|| format!("`{s}` is not of the form `I/K`"))?;
+    let (i, k) = match (i.trim().parse(), k.trim().parse()) {
+        (Ok(i), Ok(k)) => (i, k),
+        _ => return Err(format!("`{s}` is not two whole numbers `I/K`")),
+    };
+    line_bound::shard::shard_cells(i, k).map_err(|e| e.to_string())?;
+    Ok((i, k))
 }
 
 /// The bound engine's options from the command line's.
@@ -69,12 +87,50 @@ pub fn bound_options(opts: &EdgeOptions) -> line_bound::Options {
             .map(|s| Instant::now() + std::time::Duration::from_secs_f64(s)),
         gap: opts.gap,
         threads: opts.threads,
+        // A proven lower bound: the f64 below the rational (to_f64 is within one ulp).
+        lower_bound: opts.lower_bound.as_ref().map(|r| to_f64(r).next_down()),
         ..line_bound::Options::default()
+    }
+}
+
+/// Runs the bound engine, over the whole line space or one shard of it.
+pub fn run_bound(
+    points: &[Point],
+    opts: &EdgeOptions,
+) -> Result<line_bound::BoundOutcome, EngineError> {
+    let o = bound_options(opts);
+    match opts.shard {
+        None => line_bound::bound_with(points, &o),
+        Some((i, k)) => {
+            let cells = line_bound::shard::shard_cells(i, k).expect("checked when parsed");
+            line_bound::bound_cells(points, &cells, &o)
+        }
     }
 }
 
 /// Checks the flags that apply to one engine only.
 fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
+    if opts.engine != Engine::Bound {
+        for (name, set) in [
+            ("--shard", opts.shard.is_some()),
+            ("--lower-bound", opts.lower_bound.is_some()),
+        ] {
+            if set {
+                return Err(Failure::BadInput(format!(
+                    "{name} applies only to --engine bound"
+                )));
+            }
+        }
+    }
+    if let Some(lb) = &opts.lower_bound {
+        use num_traits::{One, Zero};
+        if *lb < BigRational::zero() || *lb > BigRational::one() {
+            return Err(Failure::BadInput(format!(
+                "--lower-bound: {} is outside [0, 1]",
+                rational_string(lb)
+            )));
+        }
+    }
     for (name, v) in [("--time-limit", opts.time_limit), ("--gap", opts.gap)] {
         let Some(v) = v else { continue };
         if opts.engine != Engine::Bound {
@@ -103,7 +159,7 @@ pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepanc
             },
         ),
         Engine::Float => float_as_result(points),
-        Engine::Bound => line_bound::bound_with(points, &bound_options(opts)).map(|o| o.result),
+        Engine::Bound => run_bound(points, opts).map(|o| o.result),
         Engine::Sweep => {
             let show = progress && points.len() >= 2000 && std::io::stderr().is_terminal();
             let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
@@ -124,7 +180,7 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
     check_flags(opts)?;
     let t = Instant::now();
     let (r, outcome) = if opts.engine == Engine::Bound {
-        let o = line_bound::bound_with(points, &bound_options(opts))
+        let o = run_bound(points, opts)
             .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
         (o.result.clone(), Some(o))
     } else {
@@ -146,6 +202,12 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
         }
         if let Some(o) = &outcome {
             add_bound_fields(&mut json, o);
+            json.points_hash = Some(line_bound::shard::points_hash(points));
+            json.shard = opts.shard.map(|(index, count)| ShardJson {
+                index,
+                count,
+                lower_bound: opts.lower_bound.as_ref().map(rational_string),
+            });
         }
         let mut s =
             serde_json::to_string_pretty(&json).expect("serialising plain data cannot fail");
@@ -157,6 +219,13 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
         if o.upper.is_some() {
             // Not the exact value: the line found proves a lower bound.
             s = s.replacen("\n  D = ", "\n  D >= ", 1);
+        }
+        if let Some((i, k)) = opts.shard {
+            s = s.replacen(
+                "\n  D ",
+                &format!("\n  shard {i} of {k}: the maximum over its part of the line space\n  D "),
+                1,
+            );
         }
         s.push_str(&describe_bound(o));
     }

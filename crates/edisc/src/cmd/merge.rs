@@ -1,0 +1,176 @@
+//! `edisc merge`: shard results of `edge --engine bound --shard I/K --json` combined exactly.
+//!
+//! The shards cover disjoint parts of the line space (`line_bound::shard`), so the edge
+//! discrepancy is the exact maximum of their values, and the certificate the canonical line of
+//! that maximum (the smallest coordinates of the two points through it, the rule the engine
+//! itself applies), which is what one run over the whole space returns. The merge refuses
+//! inputs that are not one complete set of shards of one point file: different points hashes,
+//! point counts or shard counts, a missing or repeated shard. When a shard stopped early the
+//! result is an interval (`"exact": false`); when a shard pruned with a `--lower-bound` above
+//! the merged value, that bound was wrong and the merge says so.
+
+use super::Failure;
+use crate::certjson::{EdgeJson, SearchStatsJson, StatsJson, parse_rational, rational_string};
+use edge_core::Certificate;
+use num_rational::BigRational;
+
+/// One shard file, read and checked.
+struct Shard {
+    name: String,
+    json: EdgeJson,
+    cert: Certificate,
+    index: usize,
+}
+
+/// Merges the shard results `(file name, JSON text)` into the JSON text of one result.
+pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
+    let bad = |name: &str, m: String| Failure::BadInput(format!("{name}: {m}"));
+    let mut shards = Vec::new();
+    for (name, text) in files {
+        let json: EdgeJson = serde_json::from_str(text)
+            .map_err(|e| bad(name, format!("not an `edge --json` result: {e}")))?;
+        let Some(shard) = json.shard.clone() else {
+            return Err(bad(
+                name,
+                "not a shard result (made without `--shard I/K`)".into(),
+            ));
+        };
+        if json.points_hash.is_none() {
+            return Err(bad(name, "records no points hash".into()));
+        }
+        let cert = json
+            .to_certificate()
+            .map_err(|e| bad(name, e.to_string()))?;
+        shards.push(Shard {
+            name: name.clone(),
+            json,
+            cert,
+            index: shard.index,
+        });
+    }
+    let first = &shards[0];
+    let count = first.json.shard.as_ref().map_or(0, |s| s.count);
+    for s in &shards[1..] {
+        let same_points = s.json.points_hash == first.json.points_hash && s.json.n == first.json.n;
+        if !same_points {
+            return Err(Failure::BadInput(format!(
+                "{} and {} are results for different point files (points hash {} with {} points, {} with {})",
+                first.name,
+                s.name,
+                first.json.points_hash.as_deref().unwrap_or("?"),
+                first.json.n,
+                s.json.points_hash.as_deref().unwrap_or("?"),
+                s.json.n
+            )));
+        }
+        let k = s.json.shard.as_ref().map_or(0, |s| s.count);
+        if k != count {
+            return Err(Failure::BadInput(format!(
+                "{} is a shard of {count} but {} of {k}",
+                first.name, s.name
+            )));
+        }
+    }
+    let mut seen = vec![None; count];
+    for s in &shards {
+        match seen.get_mut(s.index) {
+            None => {
+                return Err(bad(
+                    &s.name,
+                    format!("shard index {} is not below {count}", s.index),
+                ));
+            }
+            Some(Some(other)) => {
+                return Err(Failure::BadInput(format!(
+                    "shard {} of {count} is given twice: {other} and {}",
+                    s.index, s.name
+                )));
+            }
+            Some(slot) => *slot = Some(s.name.clone()),
+        }
+    }
+    let missing: Vec<String> = (0..count)
+        .filter(|&i| seen[i].is_none())
+        .map(|i| i.to_string())
+        .collect();
+    if !missing.is_empty() {
+        return Err(Failure::BadInput(format!(
+            "missing shard(s) {} of {count}",
+            missing.join(", ")
+        )));
+    }
+    // The exact maximum; ties by the canonical key (the through points' coordinates).
+    let key = |c: &Certificate| {
+        let [a, b] = c.through;
+        [a.x(), a.y(), b.x(), b.y()].map(f64::to_bits)
+    };
+    let best = shards
+        .iter()
+        .max_by(|a, b| {
+            a.cert
+                .value
+                .cmp(&b.cert.value)
+                .then_with(|| key(&b.cert).cmp(&key(&a.cert)))
+        })
+        .expect("at least one shard");
+    let value = best.cert.value.clone();
+    for s in &shards {
+        if let Some(lb) = s.json.shard.as_ref().and_then(|x| x.lower_bound.as_ref()) {
+            let lb =
+                parse_rational("shard.lower_bound", lb).map_err(|e| bad(&s.name, e.to_string()))?;
+            if lb > value {
+                return Err(Failure::Rejected(format!(
+                    "{} pruned with --lower-bound {} but the merged value is {}: the bound was above the edge discrepancy, so the shards may have dropped its line; rerun without it",
+                    s.name,
+                    rational_string(&lb),
+                    rational_string(&value)
+                )));
+            }
+        }
+    }
+    let mut upper: Option<BigRational> = None;
+    for s in &shards {
+        if s.json.exact != Some(true) {
+            let u = match &s.json.upper {
+                Some(u) => parse_rational("upper", u).map_err(|e| bad(&s.name, e.to_string()))?,
+                None => return Err(bad(&s.name, "neither exact nor with an upper bound".into())),
+            };
+            upper = Some(upper.map_or(u.clone(), |v: BigRational| v.max(u)));
+        }
+    }
+    let upper = upper.map(|u| u.max(value.clone()));
+    let mut out = best.json.clone();
+    out.shard = None;
+    out.seconds = None;
+    out.exact = Some(upper.is_none());
+    out.lower = upper.as_ref().map(|_| rational_string(&value));
+    out.upper = upper.as_ref().map(rational_string);
+    let sum = |f: fn(&StatsJson) -> u64| -> u64 {
+        shards
+            .iter()
+            .filter_map(|s| s.json.stats.as_ref())
+            .map(f)
+            .sum()
+    };
+    out.stats = Some(StatsJson {
+        candidates: sum(|s| s.candidates),
+        exact_evaluations: sum(|s| s.exact_evaluations),
+    });
+    let ssum = |f: fn(&SearchStatsJson) -> u64| -> u64 {
+        shards
+            .iter()
+            .filter_map(|s| s.json.search.as_ref())
+            .map(f)
+            .sum()
+    };
+    out.search = Some(SearchStatsJson {
+        cells_visited: ssum(|s| s.cells_visited),
+        point_classifications: ssum(|s| s.point_classifications),
+        leaves: ssum(|s| s.leaves),
+        leaf_lines: ssum(|s| s.leaf_lines),
+        exact_evaluations: ssum(|s| s.exact_evaluations),
+    });
+    let mut s = serde_json::to_string_pretty(&out).expect("serialising plain data cannot fail");
+    s.push('\n');
+    Ok(s)
+}

@@ -1,0 +1,168 @@
+//! Disjoint parts of the line space for many machines, and a hash that names a point set.
+//!
+//! The line space is cut into the cells at depth [`SHARD_DEPTH`] per side of both roots
+//! (`2 * 8 * 8 = 128` cells, in the order family, `u` index, `v` index); shard `I` of `K`
+//! takes the cells whose position in that order is `I mod K`. The parts are disjoint up to
+//! their shared boundaries (a line on a boundary is in two cells, which only evaluates it
+//! twice) and together cover both roots, so the exact maximum over the shards' results (the
+//! rule of [`FilteredMax`](geom_predicates::filtered_max::FilteredMax), with the canonical
+//! choice among equal lines) is the edge discrepancy, with the certificate a single run gives.
+
+use crate::cell::{Cell, Family};
+use geom_predicates::Point;
+use std::fmt;
+
+/// Halvings of each side of a root for the shard cells: `8 x 8` cells per family.
+pub const SHARD_DEPTH: u8 = 3;
+
+/// The number of shard cells, an upper bound on a useful shard count.
+pub const SHARD_CELLS: usize = 2 << (2 * SHARD_DEPTH);
+
+/// A shard specification that does not name a part of the line space.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShardError {
+    /// `count` is 0 or above [`SHARD_CELLS`].
+    Count(usize),
+    /// `index` is not below `count`.
+    Index {
+        /// The index given.
+        index: usize,
+        /// The shard count.
+        count: usize,
+    },
+}
+
+impl fmt::Display for ShardError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ShardError::Count(k) => write!(
+                f,
+                "a shard count must be between 1 and {SHARD_CELLS}, not {k}"
+            ),
+            ShardError::Index { index, count } => write!(
+                f,
+                "shard index {index} is not below the shard count {count} (indices run from 0 to {})",
+                count.saturating_sub(1)
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ShardError {}
+
+/// Every shard cell in the fixed order: family, then `u` index, then `v` index.
+pub fn all_cells() -> Vec<Cell> {
+    let side = 1usize << SHARD_DEPTH;
+    let w = 3.0 / side as f64;
+    let mut out = Vec::with_capacity(SHARD_CELLS);
+    for family in Family::BOTH {
+        for i in 0..side {
+            for j in 0..side {
+                // Exact: multiples of 3/8 added to -1.
+                let u0 = -1.0 + w * i as f64;
+                let v0 = -1.0 + w * j as f64;
+                out.push(Cell {
+                    family,
+                    u: [u0, u0 + w],
+                    v: [v0, v0 + w],
+                    du: SHARD_DEPTH,
+                    dv: SHARD_DEPTH,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// The root cells of shard `index` of `count` (indices from 0).
+///
+/// ```
+/// use line_bound::shard::{shard_cells, SHARD_CELLS};
+/// let all: usize = (0..3).map(|i| shard_cells(i, 3).unwrap().len()).sum();
+/// assert_eq!(all, SHARD_CELLS);
+/// assert!(shard_cells(3, 3).is_err());
+/// ```
+pub fn shard_cells(index: usize, count: usize) -> Result<Vec<Cell>, ShardError> {
+    if count == 0 || count > SHARD_CELLS {
+        return Err(ShardError::Count(count));
+    }
+    if index >= count {
+        return Err(ShardError::Index { index, count });
+    }
+    Ok(all_cells()
+        .into_iter()
+        .enumerate()
+        .filter(|(k, _)| k % count == index)
+        .map(|(_, c)| c)
+        .collect())
+}
+
+/// A 128-bit name of a point multiset (32 hex digits): two FNV-1a hashes (different offsets)
+/// of the count and the sorted coordinates' bits. Equal multisets have equal hashes; it
+/// guards against merging results of different point files, it is not a cryptographic hash.
+///
+/// ```
+/// use geom_predicates::Point;
+/// use line_bound::shard::points_hash;
+/// let p = |x, y| Point::new(x, y).unwrap();
+/// assert_eq!(points_hash(&[p(0.1, 0.2), p(0.3, 0.4)]), points_hash(&[p(0.3, 0.4), p(0.1, 0.2)]));
+/// assert_ne!(points_hash(&[p(0.1, 0.2)]), points_hash(&[p(0.1, 0.25)]));
+/// ```
+pub fn points_hash(points: &[Point]) -> String {
+    let mut sorted = points.to_vec();
+    sorted.sort_unstable();
+    let mut h = [0xcbf2_9ce4_8422_2325u64, 0x6c62_272e_07bb_0142u64];
+    let mut feed = |v: u64| {
+        for byte in v.to_le_bytes() {
+            for x in &mut h {
+                *x ^= u64::from(byte);
+                *x = x.wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        }
+    };
+    feed(points.len() as u64);
+    for p in &sorted {
+        feed(p.x().to_bits());
+        feed(p.y().to_bits());
+    }
+    format!("{:016x}{:016x}", h[0], h[1])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shard_cells_tile_both_roots() {
+        let cells = all_cells();
+        assert_eq!(cells.len(), SHARD_CELLS);
+        for family in Family::BOTH {
+            let area: f64 = cells
+                .iter()
+                .filter(|c| c.family == family)
+                .map(|c| (c.u[1] - c.u[0]) * (c.v[1] - c.v[0]))
+                .sum();
+            assert_eq!(area, 9.0);
+        }
+        // The same cells as halving the root three times per side.
+        let root = Cell::root(Family::Shallow);
+        let mut c = root;
+        for _ in 0..SHARD_DEPTH {
+            c = c.half(true, crate::cell::Half::Low);
+            c = c.half(false, crate::cell::Half::Low);
+        }
+        assert_eq!(c, cells[0]);
+    }
+
+    #[test]
+    fn shards_partition_the_cells() {
+        for k in [1, 2, 5, 128] {
+            let mut all: Vec<Cell> = (0..k).flat_map(|i| shard_cells(i, k).unwrap()).collect();
+            assert_eq!(all.len(), SHARD_CELLS);
+            all.dedup();
+            assert_eq!(all.len(), SHARD_CELLS);
+        }
+        assert_eq!(shard_cells(0, 0), Err(ShardError::Count(0)));
+        assert_eq!(shard_cells(0, 129), Err(ShardError::Count(129)));
+    }
+}
