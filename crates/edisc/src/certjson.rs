@@ -110,6 +110,9 @@ pub struct SearchStatsJson {
     pub leaf_lines: u64,
     /// Exact (big rational) evaluations of `d`.
     pub exact_evaluations: u64,
+    /// Whether the search gave up for the exact sweep (points on very few lines).
+    #[serde(default)]
+    pub sweep_fallback: bool,
 }
 
 /// A rational as `"p/q"` with `q > 0`, in lowest terms.

@@ -1,7 +1,8 @@
 //! Times `bound` against the sweep on the benchmark patterns, with the work counters.
 //!
 //! `cargo run --release -p line-bound --example engines -- [--no-sweep] PATTERN:N ...`
-//! (patterns: uniform, jittered, halton, sobol, zaremba, dart, grid; seed 1). Environment:
+//! (patterns: uniform, jittered, halton, sobol, zaremba, dart, grid, diagonal, rows,
+//! fibonacci (N = the Fibonacci index); seed 1). Environment:
 //! `THREADS` (bound's threads, default all cores; the sweep runs on one), `LEAF`, `STALL`.
 //! Reports process CPU time (1/100 s resolution) and wall time.
 
@@ -36,6 +37,17 @@ fn pattern(name: &str, n: usize) -> Vec<Point> {
         "zaremba" => sp::zaremba(n),
         "dart" => sp::dart_throwing(n, sp::DEFAULT_RELATIVE_RADIUS, 100_000_000, 1).expect("dart"),
         "grid" => sp::grid((n as f64).sqrt().round() as usize),
+        // Worst cases for pruning: all points on one line, or on four lines.
+        "diagonal" => (0..n)
+            .map(|i| {
+                let t = i as f64 / n as f64;
+                Point::new(t, t).unwrap()
+            })
+            .collect(),
+        "rows" => (0..n)
+            .map(|i| Point::new(i as f64 / n as f64, ((i % 4) as f64 + 0.5) / 4.0).unwrap())
+            .collect(),
+        "fibonacci" => sp::fibonacci_lattice(n as u32).expect("a Fibonacci index"),
         other => panic!("unknown pattern {other}"),
     }
 }

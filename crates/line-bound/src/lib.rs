@@ -37,6 +37,17 @@
 //! every line of the cell). [`BestLine`](edge_core::BestLine) keeps the exact
 //! maximum. So the result is `d(L*)`, the same rational as the sweep's.
 //!
+//! # When pruning does not pay
+//! On points on very few lines (all on one line, a handful of rows) the undecided sets stop
+//! shrinking and the leaves hold most of the points: leaf work `sum k^2` over leaves of `k`
+//! points then approaches the sweep's `N^2`. The search counts it, and once it exceeds `m^2`
+//! (`m` distinct points), or one leaf alone holds half the points (`k^2 > m^2 / 4`), it stops
+//! and runs the exact sweep ([`primal_sweep::sweep_threads`]) instead, so such inputs cost at
+//! most about two sweeps, and those with one dominant line about one
+//! ([`BoundStats::sweep_fallback`] says so). The fallback's certificate is the sweep's (it does
+//! not depend on the thread count either, but it is not the canonical line of
+//! [`search::canonical_key`]), and it ignores the time limit.
+//!
 //! ```
 //! use geom_predicates::Point;
 //! let pts: Vec<Point> = (0..200u32)
@@ -89,17 +100,62 @@ pub fn bound_with(points: &[Point], opts: &Options) -> Result<BoundOutcome, Engi
 
 /// The search over the given root cells only: the exact maximum of `d` over the candidate lines
 /// in them and the six lines through two corners (a lower bound of `D`; `D` itself when the
-/// cells cover both roots).
+/// cells cover both roots). Among equal lines it keeps the canonical one of the lines it saw,
+/// which need not be the whole run's (use [`bound_shard`] for parts that merge into it).
 pub fn bound_cells(
     points: &[Point],
     roots: &[Cell],
     opts: &Options,
 ) -> Result<BoundOutcome, EngineError> {
+    run(points, roots, opts, None)
+}
+
+/// Shard `index` of `count` of the line space ([`shard`]): the exact maximum over the
+/// candidate lines of its cells (and a few more that every shard sees), with the canonical
+/// line among equal ones. The exact maximum of all shards' results, ties to the smaller
+/// canonical key, is the whole run's result, certificate included.
+pub fn bound_shard(
+    points: &[Point],
+    index: usize,
+    count: usize,
+    opts: &Options,
+) -> Result<BoundOutcome, ShardOrEngineError> {
+    shard::shard_cells(index, count).map_err(ShardOrEngineError::Shard)?;
+    let roots = Family::BOTH.map(Cell::root);
+    run(points, &roots, opts, Some((index, count))).map_err(ShardOrEngineError::Engine)
+}
+
+/// Why a shard could not run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShardOrEngineError {
+    /// The shard does not exist.
+    Shard(shard::ShardError),
+    /// The engine failed (no points).
+    Engine(EngineError),
+}
+
+impl std::fmt::Display for ShardOrEngineError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ShardOrEngineError::Shard(e) => e.fmt(f),
+            ShardOrEngineError::Engine(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for ShardOrEngineError {}
+
+fn run(
+    points: &[Point],
+    roots: &[Cell],
+    opts: &Options,
+    shard: Option<(usize, usize)>,
+) -> Result<BoundOutcome, EngineError> {
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
     let set = primal_sweep::Multiset::new(points);
-    let out = search::search(set.distinct(), points, roots, opts)?;
+    let out = search::search(set.distinct(), points, roots, opts, shard)?;
     let value = out.certificate.value.clone();
     let upper = out.open.map(|open| {
         // Every d is at most 1.

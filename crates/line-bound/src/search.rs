@@ -42,7 +42,7 @@ use geom_predicates::exact::U;
 use geom_predicates::filtered_max::{Contender, FilteredMax};
 use geom_predicates::{Enclosure, Point};
 use std::cmp::Ordering as Cmp;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::Instant;
 
 /// The depth (halvings of both sides together) at which the first search hands out tasks:
@@ -101,6 +101,8 @@ pub struct BoundStats {
     pub offered: u64,
     /// Exact (big rational) evaluations of `d`.
     pub exact_evaluations: u64,
+    /// Whether the search gave up for the sweep (module doc of [`crate`]).
+    pub sweep_fallback: bool,
 }
 
 impl BoundStats {
@@ -111,6 +113,7 @@ impl BoundStats {
         self.leaf_lines += o.leaf_lines;
         self.offered += o.offered;
         self.exact_evaluations += o.exact_evaluations;
+        self.sweep_fallback |= o.sweep_fallback;
     }
 }
 
@@ -160,6 +163,12 @@ pub struct Shared {
     /// The open bound of every task (f64 bits): its root bound before it starts, the largest
     /// bound over its stack while it runs, 0 when finished.
     open: Vec<AtomicU64>,
+    /// The leaf work so far, the sum of `k^2` over the leaves of `k` points.
+    leaf_work: AtomicU64,
+    /// The leaf work beyond which the search gives up for the sweep.
+    leaf_budget: u64,
+    /// Set when the budget is exceeded: every search stops.
+    give_up: AtomicBool,
 }
 
 impl Shared {
@@ -169,6 +178,9 @@ impl Shared {
             deadline: opts.deadline,
             gap: opts.gap,
             open: Vec::new(),
+            leaf_work: AtomicU64::new(0),
+            leaf_budget: u64::MAX,
+            give_up: AtomicBool::new(false),
         }
     }
 
@@ -393,6 +405,9 @@ impl<'a, 's> Search<'a, 's> {
     fn run(&mut self) -> bool {
         let mut since_check = u32::MAX - 1;
         while let Some(f) = self.stack.pop() {
+            if self.tracker.shared.give_up.load(Ordering::Relaxed) {
+                return false;
+            }
             since_check = since_check.wrapping_add(1);
             if since_check >= 256 {
                 since_check = 0;
@@ -457,8 +472,16 @@ impl<'a, 's> Search<'a, 's> {
             axis,
             f.len <= opts.leaf_size || f.stall >= opts.stall_splits,
         ) else {
-            self.tracker.stats.leaves += 1;
             let (o, k) = (f.off, f.len);
+            let shared = self.tracker.shared;
+            let work = (k * k) as u64;
+            let total = shared.leaf_work.fetch_add(work, Ordering::Relaxed) + work;
+            if total > shared.leaf_budget || 4 * work > shared.leaf_budget {
+                shared.give_up.store(true, Ordering::Relaxed);
+                self.stack.push(f);
+                return;
+            }
+            self.tracker.stats.leaves += 1;
             self.leaf.evaluate(
                 &f.cell,
                 &self.arena.xs[o..o + k],
@@ -531,17 +554,30 @@ pub struct Outcome {
 
 /// The search over `roots` for the distinct points `distinct` (multiplicities summing to
 /// `all.len()`); the six lines through two corners are offered first (counted over `all`).
+///
+/// With `shard = Some((i, k))` only the tasks in the shard cells of shard `i` of `k`
+/// ([`crate::shard`]) are searched after the first phase (which every shard runs in full, so
+/// that the cells, their points and their leaves are exactly those of a whole run: the shards'
+/// canonical lines merge into the whole run's).
 pub fn search(
     distinct: &[(Point, u32)],
     all: &[Point],
     roots: &[Cell],
     opts: &Options,
+    shard: Option<(usize, usize)>,
 ) -> Result<Outcome, EngineError> {
     let n = all.len();
     if n == 0 {
         return Err(EngineError::EmptyInput);
     }
     let mut shared = Shared::new(opts);
+    if opts.prune {
+        // A sweep visits about m^2 lines for m distinct points; a leaf of k points costs about
+        // k^2 lines. When the leaves add up to m^2, or one leaf alone to m^2 / 4 (it holds half
+        // the points), the sweep is used.
+        let m = distinct.len() as u64;
+        shared.leaf_budget = (m * m).max(4096);
+    }
     // Phase 1: one thread, down to TASK_DEPTH.
     let (mut tracker_stats, max, tasks, stopped_open) = {
         let mut first = Search::new(n, opts, &shared);
@@ -570,6 +606,9 @@ pub fn search(
     };
     // Highest bound first (ties by the cell, a fixed order): good lines early.
     let mut tasks = tasks;
+    if let Some((i, k)) = shard {
+        tasks.retain(|t| crate::shard::shard_of(&t.cell, k) == Some(i));
+    }
     tasks.sort_by(|a, b| {
         b.ub.total_cmp(&a.ub)
             .then_with(|| cell_key(&a.cell).cmp(&cell_key(&b.cell)))
@@ -611,12 +650,34 @@ pub fn search(
     }
     tracker_stats.add(&merged.stats);
     merged.stats = tracker_stats;
+    if shared.give_up.load(Ordering::Relaxed) {
+        // Pruning does not pay on this input (points on few lines): the exact sweep instead.
+        let r = primal_sweep::sweep_threads(all, rayon_threads(opts.threads), |_, _| {})?;
+        let mut stats = merged.stats;
+        stats.sweep_fallback = true;
+        stats.exact_evaluations += r.stats.exact_evaluations;
+        stats.offered += r.stats.candidates;
+        return Ok(Outcome {
+            certificate: r.certificate,
+            stats,
+            open: None,
+        });
+    }
     let (certificate, stats) = merged.finish()?;
     Ok(Outcome {
         certificate,
         stats,
         open: stopped.then_some(open),
     })
+}
+
+/// The thread count `0` (all cores) made explicit.
+fn rayon_threads(threads: usize) -> usize {
+    if threads == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        threads
+    }
 }
 
 /// A total order of cells for ties: family, then corners.

@@ -2,7 +2,10 @@
 //!
 //! The line space is cut into the cells at depth [`SHARD_DEPTH`] per side of both roots
 //! (`2 * 8 * 8 = 128` cells, in the order family, `u` index, `v` index); shard `I` of `K`
-//! takes the cells whose position in that order is `I mod K`. The parts are disjoint up to
+//! takes the cells whose position in that order is `I mod K`. These are the cells the first,
+//! single-threaded phase of the search hands out as tasks (`search::TASK_DEPTH` = 6 halvings,
+//! alternating sides); every shard runs that phase in full (it is cheap, `O(N)` per level) and
+//! then only its own tasks, so its cells, points and leaves are exactly those of a whole run. The parts are disjoint up to
 //! their shared boundaries (a line on a boundary is in two cells, which only evaluates it
 //! twice) and together cover both roots, so the exact maximum over the shards' results (the
 //! rule of [`FilteredMax`](geom_predicates::filtered_max::FilteredMax), with the canonical
@@ -97,6 +100,24 @@ pub fn shard_cells(index: usize, count: usize) -> Result<Vec<Cell>, ShardError> 
         .collect())
 }
 
+/// The shard (of `count`) that owns a cell at depth [`SHARD_DEPTH`] per side, by its position
+/// in [`all_cells`]; `None` for a cell at another depth.
+pub fn shard_of(cell: &Cell, count: usize) -> Option<usize> {
+    if cell.du != SHARD_DEPTH || cell.dv != SHARD_DEPTH || count == 0 {
+        return None;
+    }
+    let side = 1usize << SHARD_DEPTH;
+    let w = 3.0 / side as f64;
+    // Exact: the corners are -1 + w i.
+    let i = ((cell.u[0] + 1.0) / w) as usize;
+    let j = ((cell.v[0] + 1.0) / w) as usize;
+    let f = match cell.family {
+        Family::Shallow => 0,
+        Family::Steep => 1,
+    };
+    Some(((f * side + i) * side + j) % count)
+}
+
 /// A 128-bit name of a point multiset (32 hex digits): two FNV-1a hashes (different offsets)
 /// of the count and the sorted coordinates' bits. Equal multisets have equal hashes; it
 /// guards against merging results of different point files, it is not a cryptographic hash.
@@ -161,6 +182,9 @@ mod tests {
             assert_eq!(all.len(), SHARD_CELLS);
             all.dedup();
             assert_eq!(all.len(), SHARD_CELLS);
+        }
+        for (pos, c) in all_cells().iter().enumerate() {
+            assert_eq!(shard_of(c, 128), Some(pos));
         }
         assert_eq!(shard_cells(0, 0), Err(ShardError::Count(0)));
         assert_eq!(shard_cells(0, 129), Err(ShardError::Count(129)));

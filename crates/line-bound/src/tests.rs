@@ -84,14 +84,13 @@ fn threads_change_neither_the_value_nor_the_certificate() {
 
 #[test]
 fn shards_of_any_count_merge_into_the_single_run() {
-    use crate::bound_cells;
-    use crate::shard::shard_cells;
+    use crate::bound_shard;
     let pts = random(300, 31);
     let whole = bound(&pts).unwrap().certificate;
     for k in [1, 2, 3, 7, 128] {
         let best = (0..k)
             .map(|i| {
-                bound_cells(&pts, &shard_cells(i, k).unwrap(), &Options::default())
+                bound_shard(&pts, i, k, &Options::default())
                     .unwrap()
                     .result
                     .certificate
@@ -106,4 +105,25 @@ fn shards_of_any_count_merge_into_the_single_run() {
             .unwrap();
         assert_eq!(best, whole, "{k} shards");
     }
+}
+
+#[test]
+fn points_on_one_line_fall_back_to_the_sweep_with_the_same_value() {
+    let diagonal: Vec<Point> = (0..400)
+        .map(|i| {
+            let t = f64::from(i) / 400.0;
+            Point::new(t, t).unwrap()
+        })
+        .collect();
+    let o = bound_with(&diagonal, &Options::default()).unwrap();
+    assert!(o.stats.sweep_fallback);
+    let want = primal_sweep::sweep(&diagonal).unwrap().certificate.value;
+    assert_eq!(o.result.certificate.value, want);
+    // Random points do not fall back.
+    assert!(
+        !bound_with(&random(400, 5), &Options::default())
+            .unwrap()
+            .stats
+            .sweep_fallback
+    );
 }

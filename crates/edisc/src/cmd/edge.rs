@@ -101,10 +101,12 @@ pub fn run_bound(
     let o = bound_options(opts);
     match opts.shard {
         None => line_bound::bound_with(points, &o),
-        Some((i, k)) => {
-            let cells = line_bound::shard::shard_cells(i, k).expect("checked when parsed");
-            line_bound::bound_cells(points, &cells, &o)
-        }
+        Some((i, k)) => line_bound::bound_shard(points, i, k, &o).map_err(|e| match e {
+            line_bound::ShardOrEngineError::Engine(e) => e,
+            line_bound::ShardOrEngineError::Shard(e) => {
+                panic!("bug: shard checked when parsed: {e}")
+            }
+        }),
     }
 }
 
@@ -313,6 +315,7 @@ pub fn add_bound_fields(json: &mut EdgeJson, o: &line_bound::BoundOutcome) {
         leaves: s.leaves,
         leaf_lines: s.leaf_lines,
         exact_evaluations: s.exact_evaluations,
+        sweep_fallback: s.sweep_fallback,
     });
 }
 

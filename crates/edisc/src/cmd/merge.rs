@@ -169,6 +169,9 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
         leaves: ssum(|s| s.leaves),
         leaf_lines: ssum(|s| s.leaf_lines),
         exact_evaluations: ssum(|s| s.exact_evaluations),
+        sweep_fallback: shards
+            .iter()
+            .any(|s| s.json.search.as_ref().is_some_and(|x| x.sweep_fallback)),
     });
     let mut s = serde_json::to_string_pretty(&out).expect("serialising plain data cannot fail");
     s.push('\n');
