@@ -191,6 +191,32 @@ enum Command {
 
 #[derive(Subcommand, Debug)]
 enum BenchCommand {
+    /// The bound engine against the one-thread sweep on the benchmark patterns, with its work
+    /// counters (cells, classifications, leaves, leaf lines); prints a markdown table.
+    Engines {
+        /// Point counts (comma-separated; the grid uses the nearest square).
+        #[arg(long, value_delimiter = ',', default_values_t = [1600, 6400, 25600])]
+        sizes: Vec<usize>,
+        /// Patterns (comma-separated).
+        #[arg(long, value_delimiter = ',', value_enum,
+              default_values_t = [cmd::generate::Pattern::Uniform, cmd::generate::Pattern::Jittered,
+                  cmd::generate::Pattern::Halton, cmd::generate::Pattern::Sobol,
+                  cmd::generate::Pattern::Zaremba, cmd::generate::Pattern::Dart,
+                  cmd::generate::Pattern::Grid])]
+        patterns: Vec<cmd::generate::Pattern>,
+        /// Threads of the bound engine (default 1; 0 for all cores).
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
+        /// The largest N at which the sweep runs too.
+        #[arg(long, default_value_t = 25600)]
+        sweep_max: usize,
+        /// Seed of the random patterns.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// No progress on stderr.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Time and error of the float engine, random lines and pivot subsets beside the exact
     /// engines, on jittered, Poisson and Zaremba patterns; prints a markdown table.
     SpeedError {
@@ -367,6 +393,24 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 progress: !quiet,
             })
         }
+        Command::Bench {
+            which:
+                BenchCommand::Engines {
+                    sizes,
+                    patterns,
+                    threads,
+                    sweep_max,
+                    seed,
+                    quiet,
+                },
+        } => cmd::bench_engines::engines(&cmd::bench_engines::EnginesOptions {
+            sizes,
+            patterns,
+            threads,
+            sweep_max,
+            seed,
+            progress: !quiet,
+        }),
         Command::Merge { shards } => {
             let mut texts = Vec::new();
             for path in &shards {

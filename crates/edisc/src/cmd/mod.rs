@@ -5,6 +5,7 @@
 
 pub mod arrangement;
 pub mod bench;
+pub mod bench_engines;
 pub mod edge;
 pub mod generate;
 pub mod merge;

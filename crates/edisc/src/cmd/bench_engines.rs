@@ -1,0 +1,113 @@
+//! `edisc bench engines`: the `bound` engine against the sweep, with the work counters.
+//!
+//! For each pattern and size: the bound engine's wall and process CPU time (Linux
+//! `/proc/self/stat`, 1/100 s resolution; the honest clock on a shared machine), its counters,
+//! and, up to `--sweep-max`, the one-thread sweep's time and the speed-up, after checking that
+//! both engines return the same exact rational.
+
+use super::Failure;
+use super::generate::{Pattern, PatternOptions, generate};
+use std::fmt::Write as _;
+use std::time::Instant;
+
+/// Options of the engine benchmark.
+#[derive(Clone, Debug)]
+pub struct EnginesOptions {
+    /// Point counts (the grid uses the nearest square).
+    pub sizes: Vec<usize>,
+    /// Patterns.
+    pub patterns: Vec<Pattern>,
+    /// Threads of the bound engine (`0`: all cores).
+    pub threads: usize,
+    /// The largest N at which the sweep runs too.
+    pub sweep_max: usize,
+    /// Seed of the random patterns.
+    pub seed: u64,
+    /// Progress on stderr.
+    pub progress: bool,
+}
+
+/// Process CPU seconds (user + system, all threads) on Linux, `NaN` elsewhere.
+fn cpu_seconds() -> f64 {
+    let Ok(s) = std::fs::read_to_string("/proc/self/stat") else {
+        return f64::NAN;
+    };
+    // utime and stime are fields 14 and 15; the fields after the command name start at 3.
+    let rest = s.rsplit_once(')').map_or("", |(_, r)| r);
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let tick = |i: usize| {
+        f.get(i)
+            .and_then(|v| v.parse::<f64>().ok())
+            .unwrap_or(f64::NAN)
+    };
+    (tick(11) + tick(12)) / 100.0
+}
+
+/// Runs the benchmark and returns its markdown table.
+pub fn engines(opts: &EnginesOptions) -> Result<String, Failure> {
+    let mut out = String::from(
+        "| pattern | N | bound wall s | bound CPU s | sweep CPU s | speed-up (CPU) | cells | classifications | leaves | leaf lines | exact evaluations | fallback |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    let popts = PatternOptions {
+        radius: sampling_patterns::DEFAULT_RELATIVE_RADIUS,
+        max_attempts: 100_000_000,
+        generator: None,
+        candidates: 10,
+        iterations: 0,
+    };
+    for &n in &opts.sizes {
+        for &pattern in &opts.patterns {
+            let n = if pattern == Pattern::Grid {
+                let k = (n as f64).sqrt().round() as usize;
+                k * k
+            } else {
+                n
+            };
+            let points = generate(pattern, n, opts.seed, &popts)?;
+            let name = format!("{pattern:?}").to_lowercase();
+            if opts.progress {
+                eprintln!("bench engines: {name} N = {n}");
+            }
+            let bopts = line_bound::Options {
+                threads: opts.threads,
+                ..line_bound::Options::default()
+            };
+            let (t, c) = (Instant::now(), cpu_seconds());
+            let b = line_bound::bound_with(&points, &bopts)
+                .map_err(|e| Failure::BadInput(e.to_string()))?;
+            let (wall, cpu) = (t.elapsed().as_secs_f64(), cpu_seconds() - c);
+            let (sweep, ratio) = if n <= opts.sweep_max {
+                let c = cpu_seconds();
+                let s =
+                    primal_sweep::sweep(&points).map_err(|e| Failure::BadInput(e.to_string()))?;
+                let sc = cpu_seconds() - c;
+                if s.certificate.value != b.result.certificate.value {
+                    return Err(Failure::Rejected(format!(
+                        "bug: bound and sweep disagree on {name} N = {n}"
+                    )));
+                }
+                // Below a few clock ticks the ratio means nothing.
+                let ratio = if cpu >= 0.03 && sc >= 0.03 {
+                    format!("{:.1}x", sc / cpu)
+                } else {
+                    "-".into()
+                };
+                (format!("{sc:.2}"), ratio)
+            } else {
+                ("-".into(), "-".into())
+            };
+            let s = b.stats;
+            let _ = writeln!(
+                out,
+                "| {name} | {n} | {wall:.3} | {cpu:.2} | {sweep} | {ratio} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {} | {} |",
+                s.cells as f64,
+                s.classifications as f64,
+                s.leaves as f64,
+                s.leaf_lines as f64,
+                s.exact_evaluations,
+                if s.sweep_fallback { "sweep" } else { "-" }
+            );
+        }
+    }
+    Ok(out)
+}
