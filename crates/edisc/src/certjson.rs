@@ -77,7 +77,9 @@ pub struct EdgeJson {
     pub n: usize,
     /// The engine that computed it.
     pub engine: String,
-    /// Whether `value` and the certificate are exact (false for the float engine). Read as
+    /// Whether `value` is the exact edge discrepancy: false for the float engine (no exact
+    /// value, no certificate), and for a `bound` search that stopped early (then `value` is
+    /// `lower`, the certificate's exact value, and `upper` a proven upper bound). Read as
     /// `true` when absent (files written before the field existed came from exact engines).
     #[serde(default = "yes")]
     pub exact: bool,
@@ -98,6 +100,54 @@ pub struct EdgeJson {
     /// Wall-clock seconds of the computation.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seconds: Option<f64>,
+    /// A proven lower bound of the edge discrepancy, `"p/q"` (the value of the certificate's
+    /// line), when the search stopped early.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower: Option<String>,
+    /// A proven upper bound of the edge discrepancy, `"p/q"`, when the search stopped early.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub upper: Option<String>,
+    /// The work of the branch-and-bound search (the `bound` engine).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub search: Option<SearchStatsJson>,
+    /// The name of the point multiset (`line_bound::shard::points_hash`), written by the
+    /// `bound` engine so that `edisc merge` can refuse results of different point files.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points_hash: Option<String>,
+    /// For a shard (`edge --shard I/K`): which part of the line space; `value` and the
+    /// certificate are then the maximum over that part only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<ShardJson>,
+}
+
+/// Which shard a result is, in JSON.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ShardJson {
+    /// The shard's index, from 0.
+    pub index: usize,
+    /// The number of shards.
+    pub count: usize,
+    /// The `--lower-bound` the shard pruned with, `"p/q"`, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower_bound: Option<String>,
+}
+
+/// The work counters of the `bound` engine in JSON.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SearchStatsJson {
+    /// Cells of the line space visited.
+    pub cells_visited: u64,
+    /// Point-against-line classifications.
+    pub point_classifications: u64,
+    /// Leaf cells evaluated exactly.
+    pub leaves: u64,
+    /// Candidate lines visited at the leaves.
+    pub leaf_lines: u64,
+    /// Exact (big rational) evaluations of `d`.
+    pub exact_evaluations: u64,
+    /// Whether the search gave up for the exact sweep (points on very few lines).
+    #[serde(default)]
+    pub sweep_fallback: bool,
 }
 
 /// A rational as `"p/q"` with `q > 0`, in lowest terms.
@@ -127,7 +177,7 @@ pub fn rational_display(r: &BigRational) -> String {
 pub enum CertError {
     /// The text is not the JSON of `edisc edge --json` (the parser's message).
     Json(String),
-    /// The JSON is an inexact engine's output (`"exact": false`), which has no certificate.
+    /// The JSON is an inexact engine's output (`"exact": false` and no `certificate`).
     NotExact {
         /// The engine that wrote it.
         engine: String,
@@ -179,7 +229,7 @@ impl fmt::Display for CertError {
             CertError::NotExact { engine } => write!(
                 f,
                 "exact: false: the {engine} engine's output is not exact and has no \
-                 certificate to verify (run an exact engine: sweep, dual or naive)"
+                 certificate to verify (run an exact engine: sweep, bound, dual or naive)"
             ),
             CertError::Missing(field) => write!(f, "{field}: missing"),
             CertError::NotRational { field, text } => {
@@ -262,6 +312,11 @@ impl EdgeJson {
                 exact_evaluations: r.stats.exact_evaluations,
             }),
             seconds,
+            lower: None,
+            upper: None,
+            search: None,
+            points_hash: None,
+            shard: None,
         }
     }
 
@@ -284,15 +339,22 @@ impl EdgeJson {
             }),
             stats: None,
             seconds,
+            lower: None,
+            upper: None,
+            search: None,
+            points_hash: None,
+            shard: None,
         }
     }
 
     /// The certificate this JSON claims, validated field by field.
     ///
     /// # Errors
-    /// [`CertError::NotExact`] for an inexact engine's output, else the first field at fault.
+    /// [`CertError::NotExact`] for an inexact engine's output (no certificate: the float
+    /// engine), else the first field at fault. A `bound` run that stopped early is not exact
+    /// either, but its certificate (the best line found, whose value is `lower`) is one.
     pub fn to_certificate(&self) -> Result<Certificate, CertError> {
-        if !self.exact {
+        if !self.exact && self.certificate.is_none() {
             return Err(CertError::NotExact {
                 engine: self.engine.clone(),
             });

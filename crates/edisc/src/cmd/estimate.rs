@@ -15,7 +15,9 @@ pub fn seconds(engine: Engine, n: usize, threads: usize) -> f64 {
     let n = n as f64;
     let log_growth = (n.max(2.0).log2() / 6400f64.log2()).max(0.5);
     match engine {
-        Engine::Sweep => 80e-9 * n * n * log_growth / threads.max(1) as f64,
+        // The bound engine is output-sensitive: its time does not follow from N. It is at most
+        // about the sweep's (it falls back to the sweep where pruning fails), usually far less.
+        Engine::Sweep | Engine::Bound => 80e-9 * n * n * log_growth / threads.max(1) as f64,
         Engine::Float => 80e-9 * n * n * log_growth,
         Engine::Naive => 2.0e-9 * n * n * n,
         Engine::Dual => 0.45e-6 * n * n,
@@ -41,7 +43,8 @@ pub fn human(seconds: f64) -> String {
 /// engine when there is one.
 pub fn warning(engine: Engine, n: usize, threads: usize) -> Option<String> {
     let t = seconds(engine, n, threads);
-    if t < 60.0 {
+    // The bound engine's estimate is only an upper bound: no warning from it.
+    if t < 60.0 || engine == Engine::Bound {
         return None;
     }
     let mut s = format!(
@@ -51,6 +54,7 @@ pub fn warning(engine: Engine, n: usize, threads: usize) -> Option<String> {
         human(t)
     );
     if engine != Engine::Sweep && engine != Engine::Float {
+        // (Engine::Bound never gets here.)
         let cores = super::flags::cores();
         let _ = std::fmt::Write::write_fmt(
             &mut s,

@@ -5,10 +5,12 @@
 
 pub mod arrangement;
 pub mod bench;
+pub mod bench_engines;
 pub mod edge;
 pub mod estimate;
 pub mod flags;
 pub mod generate;
+pub mod merge;
 pub mod reproduce;
 pub mod star;
 pub mod verify;

@@ -1,0 +1,688 @@
+//! The depth-first branch and bound over the cells of both families, on one or many threads.
+//!
+//! One [`Search`] keeps a stack of cells, each with its undecided points in one arena ([`Soa`])
+//! in stack order: a popped cell's points are the top of the live part of the arena, its
+//! children are classified into the space above and moved down, so memory is `O(depth * N)`
+//! and no cell allocates (the arena only grows, to its high-water mark). The child of higher
+//! bound is visited first (pushed last).
+//!
+//! For a cell `C` with `below` the weight proven strictly below its lowest line `(u0, v0)` and
+//! `und` the weight of its undecided points, every line `L` of `C` has
+//! `d(L) <= UB(C) = max(A(u1, v1) - below/N, (below + und)/N - A(u0, v0))`
+//! (crate doc); [`upper_bound`] is a proven f64 upper bound of it. A cell is dropped when that
+//! bound is strictly below `best_lo`, a proven lower bound of the best exact `d` found by any
+//! thread ([`Shared`]).
+//!
+//! # Threads
+//! A first search (one thread) descends to [`TASK_DEPTH`] halvings and hands out the cells it
+//! reaches as [`Task`]s, each with a copy of its points; `rayon` runs one search per task
+//! (work stealing), all sharing the proven lower bound through an atomic. Each search keeps its
+//! own [`Tracker`]; they are merged at the end.
+//!
+//! # The canonical line
+//! The value is the exact maximum whatever the order. The certificate is made independent of
+//! the order (and so of the thread count) by a canonical choice among lines of equal value: the
+//! smallest by [`canonical_key`] (the coordinates of the two points through it, then the
+//! counts). That this minimum is the same in every run follows from the strict drop rules: a
+//! cell is dropped only when its bound is *strictly* below a proven lower bound of the best
+//! value, and a line is skipped only when its enclosure is strictly below it; a line of the
+//! maximal value `D` has `d = D >= best_lo`, so neither rule ever removes it or a cell that
+//! holds it. The leaves themselves are fixed by the halving rule and the points (not by the
+//! bound), so every run offers exactly the same set of lines of value `D`, and keeps its minimum.
+//! The work counters do depend on the order (how early good lines are found).
+
+use crate::cell::{Cell, Half};
+use crate::classify::{Soa, keep_not_above, keep_not_below};
+use crate::leaf::Leaf;
+use edge_core::best::ExactLine;
+use edge_core::discrepancy::{d_enclosure, d_enclosure_from_area};
+use edge_core::{Candidate, CandidateKind, Certificate, EngineError, Side, SideCounts, count_left};
+use geom_predicates::area_uv::area_below_uv_enclosure;
+use geom_predicates::exact::U;
+use geom_predicates::filtered_max::{Contender, FilteredMax};
+use geom_predicates::{Enclosure, Point};
+use std::cmp::Ordering as Cmp;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::time::Instant;
+
+/// The depth (halvings of both sides together) at which the first search hands out tasks:
+/// at most `2^6 = 64` cells per family.
+pub const TASK_DEPTH: u8 = 6;
+
+/// How the search runs. The default is the exact engine on all cores.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Drop cells whose bound is below the best value (`false`: refine every cell to leaves,
+    /// the check that the pruning rule, not luck, gives the answer).
+    pub prune: bool,
+    /// A cell with at most this many undecided distinct points is a leaf.
+    pub leaf_size: usize,
+    /// A cell whose undecided set did not shrink over this many splits in a row is a leaf.
+    pub stall_splits: u8,
+    /// Stop at this instant with a certified interval instead of the exact value.
+    pub deadline: Option<Instant>,
+    /// Stop once the proven upper bound is within this of the best value found.
+    pub gap: Option<f64>,
+    /// Worker threads (`0`: rayon's default, all cores). Neither the value nor the
+    /// certificate depends on it.
+    pub threads: usize,
+    /// A proven lower bound of the value (for example another shard's result), used to drop
+    /// cells from the start. Must not exceed the true maximum over the cells searched, or the
+    /// search may find no line at all (it then reports the corner lines).
+    pub lower_bound: Option<f64>,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            prune: true,
+            leaf_size: 4,
+            stall_splits: 4,
+            deadline: None,
+            gap: None,
+            threads: 0,
+            lower_bound: None,
+        }
+    }
+}
+
+/// What the search did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BoundStats {
+    /// Cells popped from the stacks (split, dropped, made leaves or handed out as tasks).
+    pub cells: u64,
+    /// Point-against-line classifications.
+    pub classifications: u64,
+    /// Leaf cells evaluated.
+    pub leaves: u64,
+    /// Lines visited at leaves (before the membership test).
+    pub leaf_lines: u64,
+    /// Lines in their cell whose value was compared with the best.
+    pub offered: u64,
+    /// Exact (big rational) evaluations of `d`.
+    pub exact_evaluations: u64,
+    /// Whether the search gave up for the sweep (module doc of [`crate`]).
+    pub sweep_fallback: bool,
+}
+
+impl BoundStats {
+    fn add(&mut self, o: &BoundStats) {
+        self.cells += o.cells;
+        self.classifications += o.classifications;
+        self.leaves += o.leaves;
+        self.leaf_lines += o.leaf_lines;
+        self.offered += o.offered;
+        self.exact_evaluations += o.exact_evaluations;
+        self.sweep_fallback |= o.sweep_fallback;
+    }
+}
+
+/// The total order that picks the canonical line among lines of equal value: the bits of the
+/// four coordinates of the two points through it (all non-negative, so the bit order is the
+/// numeric order), then the open and closed counts.
+pub fn canonical_key(c: &Candidate) -> [u64; 6] {
+    let [a, b] = c.through;
+    [
+        a.x().to_bits(),
+        a.y().to_bits(),
+        b.x().to_bits(),
+        b.y().to_bits(),
+        c.counts.open as u64,
+        c.counts.closed as u64,
+    ]
+}
+
+/// A candidate line that wins ties by [`canonical_key`].
+#[derive(Clone, Debug)]
+pub struct CanonicalLine(pub Candidate);
+
+impl Contender for CanonicalLine {
+    type Context = usize;
+    type Exact = ExactLine;
+
+    fn evaluate(&self, n: &usize) -> ExactLine {
+        self.0.evaluate(n)
+    }
+
+    fn value(exact: &ExactLine) -> &num_rational::BigRational {
+        exact.value()
+    }
+
+    fn wins_tie(&self, held: &Self) -> bool {
+        canonical_key(&self.0).cmp(&canonical_key(&held.0)) == Cmp::Less
+    }
+}
+
+/// What the threads share: the proven lower bound of the best value (the bits of a
+/// non-negative f64, whose bit order is its numeric order) and the stop rules.
+#[derive(Debug)]
+pub struct Shared {
+    best_lo: AtomicU64,
+    deadline: Option<Instant>,
+    gap: Option<f64>,
+    /// The open bound of every task (f64 bits): its root bound before it starts, the largest
+    /// bound over its stack while it runs, 0 when finished.
+    open: Vec<AtomicU64>,
+    /// The leaf work so far, the sum of `k^2` over the leaves of `k` points.
+    leaf_work: AtomicU64,
+    /// The leaf work beyond which the search gives up for the sweep.
+    leaf_budget: u64,
+    /// Set when the budget is exceeded: every search stops.
+    give_up: AtomicBool,
+}
+
+impl Shared {
+    fn new(opts: &Options) -> Shared {
+        Shared {
+            best_lo: AtomicU64::new(opts.lower_bound.unwrap_or(0.0).max(0.0).to_bits()),
+            deadline: opts.deadline,
+            gap: opts.gap,
+            open: Vec::new(),
+            leaf_work: AtomicU64::new(0),
+            leaf_budget: u64::MAX,
+            give_up: AtomicBool::new(false),
+        }
+    }
+
+    /// The proven lower bound of the best value found by any thread.
+    #[inline]
+    pub fn best_lo(&self) -> f64 {
+        f64::from_bits(self.best_lo.load(Ordering::Relaxed))
+    }
+
+    fn raise(&self, lo: f64) {
+        if lo > 0.0 {
+            self.best_lo.fetch_max(lo.to_bits(), Ordering::Relaxed);
+        }
+    }
+
+    fn open_bound(&self) -> f64 {
+        self.open
+            .iter()
+            .map(|a| f64::from_bits(a.load(Ordering::Relaxed)))
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The running best line of one search, and its counters.
+#[derive(Debug)]
+pub struct Tracker<'s> {
+    n: usize,
+    max: FilteredMax<CanonicalLine>,
+    shared: &'s Shared,
+    /// Counters.
+    pub stats: BoundStats,
+}
+
+impl<'s> Tracker<'s> {
+    fn new(n: usize, shared: &'s Shared) -> Tracker<'s> {
+        Tracker {
+            n,
+            max: FilteredMax::new(n),
+            shared,
+            stats: BoundStats::default(),
+        }
+    }
+
+    /// Offers a line with its counts on the left of `through[0] -> through[1]`. Lines whose
+    /// proven upper bound is strictly below the shared lower bound cannot be the maximum and
+    /// are skipped.
+    pub fn offer(&mut self, through: [Point; 2], counts: SideCounts, kind: CandidateKind) {
+        let e = d_enclosure(through[0], through[1], counts, self.n);
+        self.offer_enclosed(through, counts, kind, e);
+    }
+
+    /// [`offer`](Self::offer) with a proven enclosure of the line's area on the counted side,
+    /// from which a proven enclosure of its `d` follows (`d` is 1-Lipschitz in the area).
+    pub fn offer_with_area(
+        &mut self,
+        through: [Point; 2],
+        counts: SideCounts,
+        kind: CandidateKind,
+        area: Enclosure,
+    ) {
+        let e = d_enclosure_from_area(area, counts, self.n);
+        self.offer_enclosed(through, counts, kind, e);
+    }
+
+    fn offer_enclosed(
+        &mut self,
+        through: [Point; 2],
+        counts: SideCounts,
+        kind: CandidateKind,
+        e: Enclosure,
+    ) {
+        self.stats.offered += 1;
+        if e.hi < self.shared.best_lo() {
+            return;
+        }
+        let cand = Candidate {
+            through,
+            counts,
+            kind,
+        };
+        if self.max.offer(CanonicalLine(cand), e) {
+            self.shared.raise(e.lo);
+        }
+    }
+
+    /// Offers a line whatever the shared bound (the corner lines, so that every search holds a
+    /// line even when given a lower bound above everything it sees).
+    fn offer_always(&mut self, through: [Point; 2], counts: SideCounts, kind: CandidateKind) {
+        self.stats.offered += 1;
+        let e = d_enclosure(through[0], through[1], counts, self.n);
+        let cand = Candidate {
+            through,
+            counts,
+            kind,
+        };
+        if self.max.offer(CanonicalLine(cand), e) {
+            self.shared.raise(e.lo);
+        }
+    }
+
+    fn merge(&mut self, other: Tracker<'_>) {
+        self.stats.add(&other.stats);
+        self.max.merge(other.max);
+    }
+
+    /// The certificate of the best line, with the counters (exact evaluations filled in).
+    pub fn finish(self) -> Result<(Certificate, BoundStats), EngineError> {
+        let n = self.n;
+        let mut stats = self.stats;
+        let (line, exact, evaluations) =
+            self.max.finish_counted().ok_or(EngineError::EmptyInput)?;
+        stats.exact_evaluations = evaluations;
+        let cand = line.0;
+        let closed = exact.closed_wins();
+        Ok((
+            Certificate {
+                n,
+                through: cand.through,
+                side: Side::Left,
+                count: if closed {
+                    cand.counts.closed
+                } else {
+                    cand.counts.open
+                },
+                counts_on_line: closed,
+                area: exact.area().clone(),
+                value: exact.value().clone(),
+                kind: cand.kind,
+            },
+            stats,
+        ))
+    }
+}
+
+/// One cell on a stack: its points are `arena[off..off + len]`.
+#[derive(Clone, Copy, Debug)]
+struct Frame {
+    cell: Cell,
+    off: usize,
+    len: usize,
+    below: u64,
+    und: u64,
+    ub: f64,
+    stall: u8,
+}
+
+/// A cell handed out by the first search, with its own copy of its undecided points.
+#[derive(Clone, Debug)]
+pub struct Task {
+    /// The cell.
+    pub cell: Cell,
+    points: Soa,
+    below: u64,
+    und: u64,
+    /// Its proven upper bound.
+    pub ub: f64,
+    stall: u8,
+}
+
+/// A proven f64 upper bound of `UB(C)`: the area enclosures are outward, `k / N` is within `u`
+/// of its value (both integers are exact in f64 below 2^53), each subtraction adds at most `2u`
+/// (operands at most 2), and the final `+ 8u` covers these and its own rounding.
+pub fn upper_bound(cell: &Cell, below: u64, und: u64, nf: f64) -> f64 {
+    let a_hi = area_below_uv_enclosure(cell.u[1], cell.v[1]).hi;
+    let a_lo = area_below_uv_enclosure(cell.u[0], cell.v[0]).lo;
+    let b = below as f64 / nf;
+    let c = (below + und) as f64 / nf;
+    (a_hi - b).max(c - a_lo) + 8.0 * U
+}
+
+/// One depth-first search.
+struct Search<'a, 's> {
+    opts: &'a Options,
+    nf: f64,
+    arena: Soa,
+    stack: Vec<Frame>,
+    leaf: Leaf,
+    tracker: Tracker<'s>,
+    /// Hand out cells at this depth as tasks instead of searching them.
+    emit_depth: Option<u8>,
+    tasks: Vec<Task>,
+    /// This search's slot in `Shared::open`.
+    slot: Option<usize>,
+}
+
+impl<'a, 's> Search<'a, 's> {
+    fn new(n: usize, opts: &'a Options, shared: &'s Shared) -> Search<'a, 's> {
+        Search {
+            opts,
+            nf: n as f64,
+            arena: Soa::default(),
+            stack: Vec::new(),
+            leaf: Leaf::default(),
+            tracker: Tracker::new(n, shared),
+            emit_depth: None,
+            tasks: Vec::new(),
+            slot: None,
+        }
+    }
+
+    fn push_root(&mut self, cell: Cell, points: &Soa, below: u64, und: u64, stall: u8) {
+        let off = self.arena.len();
+        for i in 0..points.len() {
+            self.arena.push(points.xs[i], points.ys[i], points.ws[i]);
+        }
+        self.stack.push(Frame {
+            cell,
+            off,
+            len: points.len(),
+            below,
+            und,
+            ub: upper_bound(&cell, below, und, self.nf),
+            stall,
+        });
+    }
+
+    fn open_bound(&self) -> f64 {
+        self.stack.iter().map(|f| f.ub).fold(0.0, f64::max)
+    }
+
+    /// Runs until the stack is empty (returns `true`) or a stop rule fires (`false`).
+    fn run(&mut self) -> bool {
+        let mut since_check = u32::MAX - 1;
+        while let Some(f) = self.stack.pop() {
+            if self.tracker.shared.give_up.load(Ordering::Relaxed) {
+                return false;
+            }
+            since_check = since_check.wrapping_add(1);
+            if since_check >= 256 {
+                since_check = 0;
+                self.stack.push(f);
+                if self.should_stop() {
+                    return false;
+                }
+                self.stack.pop();
+            }
+            self.tracker.stats.cells += 1;
+            self.step(f);
+        }
+        if let Some(s) = self.slot {
+            self.tracker.shared.open[s].store(0, Ordering::Relaxed);
+        }
+        true
+    }
+
+    fn should_stop(&self) -> bool {
+        let shared = self.tracker.shared;
+        if let Some(s) = self.slot {
+            shared.open[s].store(self.open_bound().to_bits(), Ordering::Relaxed);
+        }
+        if let Some(d) = shared.deadline
+            && Instant::now() >= d
+        {
+            return true;
+        }
+        if let Some(g) = shared.gap
+            && self.slot.is_some()
+        {
+            // best_lo is a proven lower bound of the best: the real gap is at most this.
+            return shared.open_bound() - shared.best_lo() <= g;
+        }
+        false
+    }
+
+    fn step(&mut self, f: Frame) {
+        let opts = self.opts;
+        if opts.prune && f.ub < self.tracker.shared.best_lo() {
+            return;
+        }
+        if let Some(d) = self.emit_depth
+            && f.cell.du + f.cell.dv >= d
+        {
+            let mut points = Soa::default();
+            for i in f.off..f.off + f.len {
+                points.push(self.arena.xs[i], self.arena.ys[i], self.arena.ws[i]);
+            }
+            self.tasks.push(Task {
+                cell: f.cell,
+                points,
+                below: f.below,
+                und: f.und,
+                ub: f.ub,
+                stall: f.stall,
+            });
+            return;
+        }
+        let axis = f.cell.split_axis();
+        let (Some(along_u), false) = (
+            axis,
+            f.len <= opts.leaf_size || f.stall >= opts.stall_splits,
+        ) else {
+            let (o, k) = (f.off, f.len);
+            let shared = self.tracker.shared;
+            let work = (k * k) as u64;
+            let total = shared.leaf_work.fetch_add(work, Ordering::Relaxed) + work;
+            if total > shared.leaf_budget || 4 * work > shared.leaf_budget {
+                shared.give_up.store(true, Ordering::Relaxed);
+                self.stack.push(f);
+                return;
+            }
+            self.tracker.stats.leaves += 1;
+            self.leaf.evaluate(
+                &f.cell,
+                &self.arena.xs[o..o + k],
+                &self.arena.ys[o..o + k],
+                &self.arena.ws[o..o + k],
+                f.below,
+                &mut self.tracker,
+            );
+            return;
+        };
+        let lo = f.cell.half(along_u, Half::Low);
+        let hi = f.cell.half(along_u, Half::High);
+        let (o, k) = (f.off, f.len);
+        if self.arena.len() < o + 3 * k {
+            self.arena.resize(o + 3 * k);
+        }
+        let (a, s) = lo.high_line();
+        let (k_lo, above_w) = keep_not_above(&mut self.arena, o, k, o + k, a, s);
+        let (a, s) = hi.low_line();
+        let (k_hi, below_w) = keep_not_below(&mut self.arena, o, k, o + k + k_lo, a, s);
+        self.tracker.stats.classifications += 2 * k as u64;
+        let child = |cell: Cell, len: usize, below: u64, und: u64| Frame {
+            cell,
+            off: 0,
+            len,
+            below,
+            und,
+            ub: upper_bound(&cell, below, und, self.nf),
+            stall: if len == k { f.stall + 1 } else { 0 },
+        };
+        let c_lo = child(lo, k_lo, f.below, f.und - above_w);
+        let c_hi = child(hi, k_hi, f.below + below_w, f.und - below_w);
+        let src_lo = o + k;
+        let src_hi = o + k + k_lo;
+        let best_lo = self.tracker.shared.best_lo();
+        let keep = |c: &Frame| !(c.cell.is_clipped() || (opts.prune && c.ub < best_lo));
+        let mut kids: [Option<(Frame, usize)>; 2] = [None, None];
+        for (slot, (c, src)) in kids.iter_mut().zip([(c_lo, src_lo), (c_hi, src_hi)]) {
+            if keep(&c) {
+                *slot = Some((c, src));
+            }
+        }
+        // Lower bound first (pushed first, popped last); on ties the lower half is pushed
+        // first, a fixed rule.
+        if let [Some(a), Some(b)] = &kids
+            && a.0.ub > b.0.ub
+        {
+            kids.swap(0, 1);
+        }
+        let mut top = o;
+        for (mut c, src) in kids.into_iter().flatten() {
+            self.arena.copy_within(src, c.len, top);
+            c.off = top;
+            top += c.len;
+            self.stack.push(c);
+        }
+    }
+}
+
+/// The result of [`search`]: the best line, the counters, and the open bound (`None` when the
+/// search finished).
+pub struct Outcome {
+    /// The canonical best line.
+    pub certificate: Certificate,
+    /// Counters summed over all threads.
+    pub stats: BoundStats,
+    /// A proven upper bound of `d` over the lines not searched, when stopped early.
+    pub open: Option<f64>,
+}
+
+/// The search over `roots` for the distinct points `distinct` (multiplicities summing to
+/// `all.len()`); the six lines through two corners are offered first (counted over `all`).
+///
+/// With `shard = Some((i, k))` only the tasks in the shard cells of shard `i` of `k`
+/// ([`crate::shard`]) are searched after the first phase (which every shard runs in full, so
+/// that the cells, their points and their leaves are exactly those of a whole run: the shards'
+/// canonical lines merge into the whole run's).
+pub fn search(
+    distinct: &[(Point, u32)],
+    all: &[Point],
+    roots: &[Cell],
+    opts: &Options,
+    shard: Option<(usize, usize)>,
+) -> Result<Outcome, EngineError> {
+    let n = all.len();
+    if n == 0 {
+        return Err(EngineError::EmptyInput);
+    }
+    let mut shared = Shared::new(opts);
+    if opts.prune {
+        // A sweep visits about m^2 lines for m distinct points; a leaf of k points costs about
+        // k^2 lines. When the leaves add up to m^2, or one leaf alone to m^2 / 4 (it holds half
+        // the points), the sweep is used.
+        let m = distinct.len() as u64;
+        shared.leaf_budget = (m * m).max(4096);
+    }
+    // Phase 1: one thread, down to TASK_DEPTH.
+    let (mut tracker_stats, max, tasks, stopped_open) = {
+        let mut first = Search::new(n, opts, &shared);
+        first.emit_depth = Some(TASK_DEPTH);
+        let c = Point::CORNERS;
+        for (i, j) in [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)] {
+            let (a, b) = (c[i], c[j]);
+            first
+                .tracker
+                .offer_always([a, b], count_left(all, a, b), CandidateKind::CornerPair);
+        }
+        for &cell in roots.iter().rev() {
+            if cell.is_clipped() {
+                continue;
+            }
+            let mut pts = Soa::default();
+            for &(p, w) in distinct {
+                let q = cell.family.frame(p);
+                pts.push(q.x(), q.y(), w);
+            }
+            first.push_root(cell, &pts, 0, n as u64, 0);
+        }
+        let done = first.run();
+        let open = (!done).then(|| first.open_bound());
+        (first.tracker.stats, first.tracker.max, first.tasks, open)
+    };
+    // Highest bound first (ties by the cell, a fixed order): good lines early.
+    let mut tasks = tasks;
+    if let Some((i, k)) = shard {
+        tasks.retain(|t| crate::shard::shard_of(&t.cell, k) == Some(i));
+    }
+    tasks.sort_by(|a, b| {
+        b.ub.total_cmp(&a.ub)
+            .then_with(|| cell_key(&a.cell).cmp(&cell_key(&b.cell)))
+    });
+    shared.open = tasks
+        .iter()
+        .map(|t| AtomicU64::new(t.ub.to_bits()))
+        .collect();
+    let shared = &shared;
+    let run_task = |(i, t): (usize, Task)| {
+        let mut s = Search::new(n, opts, shared);
+        s.slot = Some(i);
+        s.push_root(t.cell, &t.points, t.below, t.und, t.stall);
+        drop(t);
+        let done = s.run();
+        let open = if done { 0.0 } else { s.open_bound() };
+        (s.tracker, open)
+    };
+    let results: Vec<(Tracker<'_>, f64)> = if opts.threads == 1 {
+        tasks.into_iter().enumerate().map(run_task).collect()
+    } else {
+        use rayon::prelude::*;
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(opts.threads)
+            .build()
+            .expect("a thread pool can be built");
+        pool.install(|| tasks.into_par_iter().enumerate().map(run_task).collect())
+    };
+    let mut merged = Tracker::new(n, shared);
+    merged.max = max;
+    let mut open = stopped_open.unwrap_or(0.0);
+    let mut stopped = stopped_open.is_some();
+    for (t, o) in results {
+        if o > 0.0 {
+            stopped = true;
+            open = open.max(o);
+        }
+        merged.merge(t);
+    }
+    tracker_stats.add(&merged.stats);
+    merged.stats = tracker_stats;
+    if shared.give_up.load(Ordering::Relaxed) {
+        // Pruning does not pay on this input (points on few lines): the exact sweep instead.
+        let r = primal_sweep::sweep_threads(all, rayon_threads(opts.threads), |_, _| {})?;
+        let mut stats = merged.stats;
+        stats.sweep_fallback = true;
+        stats.exact_evaluations += r.stats.exact_evaluations;
+        stats.offered += r.stats.candidates;
+        return Ok(Outcome {
+            certificate: r.certificate,
+            stats,
+            open: None,
+        });
+    }
+    let (certificate, stats) = merged.finish()?;
+    Ok(Outcome {
+        certificate,
+        stats,
+        open: stopped.then_some(open),
+    })
+}
+
+/// The thread count `0` (all cores) made explicit.
+fn rayon_threads(threads: usize) -> usize {
+    if threads == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        threads
+    }
+}
+
+/// A total order of cells for ties: family, then corners.
+fn cell_key(c: &Cell) -> (u8, [u64; 4]) {
+    // Corners lie in [-1, 2]: shift to non-negative so that the bit order is the numeric one.
+    let k = |v: f64| (v + 1.0).to_bits();
+    (c.family as u8, [k(c.u[0]), k(c.u[1]), k(c.v[0]), k(c.v[1])])
+}
