@@ -91,7 +91,7 @@ fn verify_says_what_it_proves_and_checks_value_f64() {
 fn flags_that_do_not_apply_are_refused() {
     refused(
         &edisc(&["edge", "-", "--engine", "naive", "--threads", "2"], PTS),
-        "--threads applies only to the sweep engine, not to --engine naive",
+        "--threads applies only to the sweep, bound engines, not to --engine naive",
     );
     refused(
         &edisc(&["edge", "-", "--memory-limit", "100"], PTS),
@@ -102,7 +102,15 @@ fn flags_that_do_not_apply_are_refused() {
             &["edge", "-", "--engine", "float", "--svg", "/tmp/x.svg"],
             PTS,
         ),
-        "--svg applies only to the sweep, naive, dual engines",
+        "--svg applies only to the sweep, naive, dual, bound engines",
+    );
+    refused(
+        &edisc(&["edge", "-", "--time-limit", "1"], PTS),
+        "--time-limit applies only to the bound engine, not to --engine sweep",
+    );
+    refused(
+        &edisc(&["edge", "-", "--engine", "dual", "--shard", "0/2"], PTS),
+        "--shard applies only to the bound engine, not to --engine dual",
     );
 }
 
