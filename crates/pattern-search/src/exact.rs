@@ -136,7 +136,18 @@ impl MaxD {
 
     /// The exact maximum; `None` if no line was considered.
     pub fn finish(self, stats: &mut SearchStats) -> Option<BigRational> {
+        self.finish_with_line(stats).map(|(d, _)| d)
+    }
+
+    /// The exact maximum and the first line found attaining it (its two points and counts).
+    pub fn finish_with_line(
+        self,
+        stats: &mut SearchStats,
+    ) -> Option<(BigRational, (Point, Point, SideCounts))> {
         let n = self.n;
-        self.best.map(|mut h| h.exact(n, stats).clone())
+        self.best.map(|mut h| {
+            let d = h.exact(n, stats).clone();
+            (d, (h.a, h.b, h.counts))
+        })
     }
 }

@@ -6,6 +6,9 @@
 //!   candidates (`M` for the first point) and add the one with the least exact `D`.
 //! - [`offline`]: start from `N` uniform points; each iteration draws an index and a uniform
 //!   point and makes the replacement iff it lowers `D` exactly.
+//! - [`anneal()`]: threshold accepting (a form of simulated annealing) from any start, with
+//!   local moves and moves aimed at the lines nearest the maximum, on a `2^-k` grid; the
+//!   stronger optimiser behind the records table (see [`anneal`](mod@anneal)).
 //!
 //! Both keep a table of every candidate line of the current pattern (pairs of points, point and
 //! corner, special slopes, verticals, corner pairs) with its exact counts and an area enclosure
@@ -34,6 +37,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod anneal;
 mod exact;
 mod hot;
 mod offline;
@@ -44,7 +48,8 @@ mod table;
 #[cfg(test)]
 mod tests;
 
-pub use offline::OfflineSearch;
+pub use anneal::{AnnealParams, AnnealResult, Budget, anneal, anneal_observed};
+pub use offline::{NearLine, OfflineSearch};
 pub use online::OnlineSearch;
 
 use geom_predicates::{EdgeDiscrepancy, Point};
@@ -131,6 +136,8 @@ pub enum SearchError {
     NoCandidates,
     /// The pattern would have `u32::MAX` points or more.
     TooManyPoints,
+    /// A search parameter is outside its documented range (which one, and the range).
+    InvalidParameter(&'static str),
 }
 
 impl fmt::Display for SearchError {
@@ -139,6 +146,7 @@ impl fmt::Display for SearchError {
             SearchError::EmptyPattern => "the pattern must have at least one point",
             SearchError::NoCandidates => "candidates_per_point must be at least 1",
             SearchError::TooManyPoints => "the pattern must have fewer than 2^32 - 1 points",
+            SearchError::InvalidParameter(what) => what,
         })
     }
 }

@@ -6,7 +6,7 @@ use crate::pivot::others;
 use crate::table::{Line, LineTable};
 use crate::{SearchError, SearchStats};
 use geom_predicates::discrepancy::d_enclosure_from_area;
-use geom_predicates::{Point, area_left_enclosure_with_sides};
+use geom_predicates::{Point, SideCounts, area_left_enclosure, area_left_enclosure_with_sides};
 use num_rational::BigRational;
 use primal_sweep::PivotSweep;
 use std::ops::ControlFlow;
@@ -36,14 +36,45 @@ use std::ops::ControlFlow;
 ///    plus sorting the hot lines).
 ///
 /// Every comparison with `D(P)` is exact (enclosure, then rationals on overlap).
+///
+/// # Acceptance threshold (for threshold accepting)
+/// By default a replacement is made iff it lowers `D` exactly. [`set_slack`](Self::set_slack)
+/// makes it accept iff `D(P') < T = D(P) + s` for a rational slack `s >= 0` instead (the rule
+/// of threshold accepting, Dueck & Scheuer 1990): the same three steps decide it, against `T`
+/// instead of `D(P)`. The hot lines for `T` are those with `d_P(L) + 1/N >= T` (a subset of
+/// those for `D(P)`, since `T >= D(P)`); in the reference configuration every `d <= D(P) <= T`,
+/// so the exact-tie shortcuts of the hot list stay valid. After an accepted step `T` becomes
+/// `D(P') + s`.
 #[derive(Clone, Debug)]
 pub struct OfflineSearch {
     points: Vec<Point>,
     table: LineTable,
     d: Exact,
+    /// The acceptance threshold `D + slack`.
+    t: Exact,
+    slack: BigRational,
+    /// The lines that can reach `D` after one change, `(index, d.hi)`, by decreasing `d.hi`.
+    cands: Vec<(u32, f64)>,
+    /// A line attaining `D`.
+    worst: (Point, Point, SideCounts),
     hot: HotList,
     sweep: PivotSweep,
     stats: SearchStats,
+}
+
+/// A line of the current pattern whose `d` is at or near the maximum, for moves aimed at it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NearLine {
+    /// A point of the line.
+    pub a: Point,
+    /// Another point of the line; "left" is the left of `a -> b`.
+    pub b: Point,
+    /// An f64 estimate (not a decision) of `d`'s terms: `true` when `C_closed/N - A` is the
+    /// larger (too many points left of or on the line), `false` when `A - C_open/N` is (too few
+    /// points strictly left of it).
+    pub excess: bool,
+    /// An f64 estimate of `d` (the midpoint of its enclosure).
+    pub d_estimate: f64,
 }
 
 impl OfflineSearch {
@@ -64,17 +95,96 @@ impl OfflineSearch {
         for (k, l) in table.lines.iter().enumerate() {
             scan.visit(k as u32, l);
         }
+        let zero = BigRational::from_integer(0.into());
         let mut s = OfflineSearch {
             points,
             table,
-            d: Exact::new(BigRational::from_integer(0.into())),
+            d: Exact::new(zero.clone()),
+            t: Exact::new(zero.clone()),
+            slack: zero,
+            cands: Vec::new(),
+            worst: (
+                Point::CORNERS[0],
+                Point::CORNERS[1],
+                SideCounts { open: 0, closed: 0 },
+            ),
             hot: HotList::default(),
             sweep: PivotSweep::default(),
             stats: SearchStats::default(),
         };
         s.stats.full_evaluations += 1;
-        s.d = scan.finish(&s.table.lines, &mut s.hot, &mut s.stats);
+        s.take_scan(scan);
         Ok(s)
+    }
+
+    /// Takes the result of a scan of the new table: `D`, the worst line, the candidates, the
+    /// threshold and the hot list for it.
+    fn take_scan(&mut self, scan: Scan) {
+        let (d, worst, cands) = scan.finish(&self.table.lines, &mut self.stats);
+        self.d = d;
+        self.worst = worst;
+        self.cands = cands;
+        self.refresh_threshold();
+    }
+
+    /// `T = D + slack` and the hot list for it: the candidates with `d.hi + 1/N >= T.lo -
+    /// 1e-14` (the float sum is within `1e-15`, so a line left out has `d + 1/N < T` and cannot
+    /// reach `T` after one change).
+    fn refresh_threshold(&mut self) {
+        self.t = Exact::new(&self.d.value + &self.slack);
+        let n = self.points.len();
+        let inv = 1.0 / n as f64;
+        let cut = self.t.lo - 1e-14;
+        let lines = &self.table.lines;
+        let hot_lines = self
+            .cands
+            .iter()
+            .filter(|&&(_, hi)| hi + inv >= cut)
+            .map(|&(k, _)| (k, lines[k as usize].counts()));
+        self.hot
+            .rebuild(lines, hot_lines, n, &self.t, &mut self.stats);
+    }
+
+    /// Sets the acceptance slack `s >= 0` (negative values are taken as 0): from now on a
+    /// replacement is made iff `D(P') < D(P) + s` exactly. O(h log h), `h` the hot lines.
+    pub fn set_slack(&mut self, slack: BigRational) {
+        self.slack = if slack < BigRational::from_integer(0.into()) {
+            BigRational::from_integer(0.into())
+        } else {
+            slack
+        };
+        self.refresh_threshold();
+    }
+
+    /// The current acceptance slack (0 unless [`set_slack`](Self::set_slack) changed it).
+    pub fn slack(&self) -> &BigRational {
+        &self.slack
+    }
+
+    /// Up to `k` lines at or near the maximum `d`: first a line attaining `D` exactly, then the
+    /// lines of the table with the largest `d` enclosures (some may repeat the first). For
+    /// aiming moves; no decision is taken on these estimates.
+    pub fn near_max_lines(&self, k: usize) -> Vec<NearLine> {
+        let n = self.points.len();
+        let near = |a: Point, b: Point, area: f64, c: SideCounts| {
+            let x = area - c.open as f64 / n as f64;
+            let y = c.closed as f64 / n as f64 - area;
+            NearLine {
+                a,
+                b,
+                excess: y >= x,
+                d_estimate: x.max(y),
+            }
+        };
+        let (a, b, c) = self.worst;
+        let area = area_left_enclosure(a, b);
+        let mut out = vec![near(a, b, 0.5 * (area.lo + area.hi), c)];
+        for &(i, _) in self.cands.iter().take(k.saturating_sub(1)) {
+            let l = &self.table.lines[i as usize];
+            out.push(near(l.a, l.b, 0.5 * (l.area.lo + l.area.hi), l.counts()));
+        }
+        out.truncate(k.max(1));
+        out
     }
 
     /// The current pattern.
@@ -102,8 +212,9 @@ impl OfflineSearch {
         self.table.lines.len()
     }
 
-    /// Replaces point `i` by `q` iff that makes the edge discrepancy exactly smaller; returns
-    /// whether it did. See the module doc for the cost.
+    /// Replaces point `i` by `q` iff that makes the edge discrepancy exactly smaller than the
+    /// threshold `D + slack` (with the default slack 0: smaller than `D`); returns whether it
+    /// did. See the module doc for the cost.
     ///
     /// # Panics
     /// If `i` is out of range.
@@ -112,7 +223,7 @@ impl OfflineSearch {
         let r = self.points[i];
         let stats = &mut self.stats;
         stats.candidates += 1;
-        let t = &self.d;
+        let t = &self.t;
         if self.hot.rejects(
             &self.table.lines,
             |l| l.counts_with(Some(q), Some(r)),
@@ -142,15 +253,14 @@ impl OfflineSearch {
         self.table
             .replace(&self.points, i, r, |k, l| scan.visit(k, l));
         stats.full_evaluations += 1;
-        let d = scan.finish(&self.table.lines, &mut self.hot, stats);
+        stats.accepted += 1;
+        let threshold = self.t.value.clone();
+        self.take_scan(scan);
         assert!(
-            d.value < self.d.value,
-            "bug: an accepted replacement did not lower D ({} >= {})",
-            d.value,
+            self.d.value < threshold,
+            "bug: an accepted replacement is not below the threshold ({} >= {threshold})",
             self.d.value
         );
-        stats.accepted += 1;
-        self.d = d;
         true
     }
 
@@ -199,9 +309,15 @@ impl Scan {
         }
     }
 
-    /// The exact `D` (the maximum is among the candidates with `d.hi >= max_lo`) and the hot
-    /// list for it: the candidates with `d.hi + 1/N >= D.lo - 1e-14`.
-    fn finish(self, lines: &[Line], hot: &mut HotList, stats: &mut SearchStats) -> Exact {
+    /// The exact `D` (the maximum is among the candidates with `d.hi >= max_lo`), a line
+    /// attaining it, and the candidates that can reach `D` after one change (`d.hi + 1/N >=
+    /// D.lo - 1e-14`), by decreasing `d.hi`.
+    #[allow(clippy::type_complexity)]
+    fn finish(
+        self,
+        lines: &[Line],
+        stats: &mut SearchStats,
+    ) -> (Exact, (Point, Point, SideCounts), Vec<(u32, f64)>) {
         let mut m = MaxD::new(self.n);
         for &(k, hi) in &self.cands {
             if hi >= self.max_lo {
@@ -209,15 +325,13 @@ impl Scan {
                 m.consider(l.a, l.b, l.area, l.counts(), stats);
             }
         }
-        let d = Exact::new(m.finish(stats).expect("the table is never empty"));
+        let (d, worst) = m.finish_with_line(stats).expect("the table is never empty");
+        let d = Exact::new(d);
         let cut = d.lo - 1e-14;
         let inv = self.inv;
-        let hot_lines = self
-            .cands
-            .iter()
-            .filter(|&&(_, hi)| hi + inv >= cut)
-            .map(|&(k, _)| (k, lines[k as usize].counts()));
-        hot.rebuild(lines, hot_lines, self.n, &d, stats);
-        d
+        let mut cands = self.cands;
+        cands.retain(|&(_, hi)| hi + inv >= cut);
+        cands.sort_unstable_by(|a, b| b.1.total_cmp(&a.1));
+        (d, worst, cands)
     }
 }

@@ -160,3 +160,141 @@ fn stream_and_start_pattern_equal_sampling_patterns() {
         }
     }
 }
+
+#[test]
+fn offline_with_slack_accepts_exactly_below_the_threshold() {
+    let mut rng = SearchRng::from_seed(17);
+    let mut accepted_worse = 0;
+    for trial in 0..8 {
+        let degenerate = trial % 2 == 1;
+        let n = 3 + trial % 6;
+        let start: Vec<Point> = (0..n).map(|_| point(&mut rng, degenerate)).collect();
+        let mut s = OfflineSearch::new(start).unwrap();
+        for step in 0..80 {
+            if step % 20 == 0 {
+                // Slacks of 0, 1/(2N) and 1/N, and once exactly the gap to a tie.
+                let k = (step / 20) % 3;
+                s.set_slack(BigRational::new((k as i64).into(), (2 * n as i64).into()));
+            }
+            let i = rng.below(n as u64) as usize;
+            let q = point(&mut rng, degenerate);
+            let before = s.discrepancy().clone();
+            let threshold = &before + s.slack();
+            let mut after_pts = s.points().to_vec();
+            after_pts[i] = q;
+            let after = scratch(&after_pts);
+            let accepted = s.try_replace(i, q);
+            assert_eq!(accepted, after < threshold, "trial {trial} step {step}");
+            if accepted && after > before {
+                accepted_worse += 1;
+            }
+            assert_eq!(s.discrepancy(), &scratch(s.points()));
+            s.check();
+        }
+    }
+    assert!(accepted_worse > 5, "the slack never let a worse pattern in");
+}
+
+#[test]
+fn slack_equal_to_a_gap_rejects_the_tie() {
+    // Two points; moving one so that D rises by exactly the slack is rejected (strict <).
+    let start = vec![p(0.25, 0.25), p(0.75, 0.75)];
+    let mut s = OfflineSearch::new(start.clone()).unwrap();
+    let q = p(0.875, 0.875);
+    let after = scratch(&[q, start[1]]);
+    let gap = &after - s.discrepancy();
+    assert!(gap > BigRational::from_integer(0.into()));
+    s.set_slack(gap.clone());
+    assert!(!s.try_replace(0, q));
+    s.set_slack(gap + BigRational::new(1.into(), 1_000_000.into()));
+    assert!(s.try_replace(0, q));
+    assert_eq!(s.discrepancy(), &after);
+}
+
+#[test]
+fn anneal_tracks_the_exact_value_of_every_accepted_state() {
+    for (seed, start) in [
+        (1, sampling_patterns::jittered(4, 2).unwrap()),
+        (2, sampling_patterns::halton(20)),
+        // Degenerate: a 3 x 3 grid with a duplicate and a corner.
+        (3, {
+            let mut g = sampling_patterns::grid(3);
+            g.push(g[4]);
+            g.push(Point::CORNERS[2]);
+            g
+        }),
+    ] {
+        let params = crate::AnnealParams {
+            iterations: 1_500,
+            seed,
+            stages: 5,
+            grid_bits: 6, // a coarse grid: many collinear points and ties
+            ..crate::AnnealParams::default()
+        };
+        let mut states = 0;
+        let start_coords: Vec<f64> = start.iter().flat_map(|q| [q.x(), q.y()]).collect();
+        let r = crate::anneal_observed(start, &params, |pts, d| {
+            assert_eq!(d, &scratch(pts));
+            states += 1;
+        })
+        .unwrap();
+        assert!(states > 20, "seed {seed}: only {states} states");
+        assert_eq!(r.budget.accepted + 1, states as u64);
+        assert!(r.discrepancy.certificate.value <= r.start);
+        assert_eq!(r.trace.last().unwrap().d, r.discrepancy.certificate.value);
+        // Every new coordinate is on the 2^-6 grid (or an untouched start coordinate).
+        for q in &r.points {
+            for v in [q.x(), q.y()] {
+                assert!(
+                    (v * 64.0).fract() == 0.0 || start_coords.contains(&v),
+                    "{v}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn anneal_is_reproducible_and_checks_its_parameters() {
+    let start = sampling_patterns::jittered(3, 1).unwrap();
+    let params = crate::AnnealParams {
+        iterations: 500,
+        seed: 9,
+        ..crate::AnnealParams::default()
+    };
+    let a = crate::anneal(start.clone(), &params).unwrap();
+    let b = crate::anneal(start.clone(), &params).unwrap();
+    assert_eq!(a.points, b.points);
+    assert_eq!(a.trace, b.trace);
+    for bad in [
+        crate::AnnealParams {
+            stages: 0,
+            ..params
+        },
+        crate::AnnealParams {
+            grid_bits: 0,
+            ..params
+        },
+        crate::AnnealParams {
+            step_end: 0.0,
+            ..params
+        },
+        crate::AnnealParams {
+            aimed_fraction: 1.5,
+            ..params
+        },
+        crate::AnnealParams {
+            slack_start: f64::NAN,
+            ..params
+        },
+    ] {
+        assert!(matches!(
+            crate::anneal(start.clone(), &bad),
+            Err(crate::SearchError::InvalidParameter(_))
+        ));
+    }
+    assert_eq!(
+        crate::anneal(Vec::new(), &params).unwrap_err(),
+        crate::SearchError::EmptyPattern
+    );
+}

@@ -1,0 +1,102 @@
+//! Runs one threshold-accepting search ([`pattern_search::anneal`]) and writes its best pattern.
+//!
+//! ```text
+//! cargo run --release -p pattern-search --example anneal -- N START ITERATIONS SEED [OUT] [key=value ...]
+//! ```
+//!
+//! `START` is `jittered:S` (the `sqrt(N) x sqrt(N)` jittered grid of seed `S`, or
+//! `jittered_n` when `N` is not a square), `halton`, `uniform:S`, or `file:PATH` (a point file,
+//! `x y` per line). The optional `key=value` pairs override [`pattern_search::AnnealParams`]
+//! fields: `stages`, `slack`, `step0`, `step1`, `aimed`, `near`, `bits`, `reset` (0/1). Prints the
+//! start and final `D`, the budget and the counters; writes the best pattern (shortest
+//! round-trip decimals) to `OUT`.
+use pattern_search::{AnnealParams, anneal};
+use sampling_patterns::Point;
+use std::time::Instant;
+
+fn start_pattern(n: usize, spec: &str) -> Vec<Point> {
+    let (kind, arg) = spec.split_once(':').unwrap_or((spec, ""));
+    match kind {
+        "jittered" => {
+            let s: u64 = arg.parse().expect("jittered:SEED");
+            let k = (n as f64).sqrt().round() as usize;
+            if k * k == n {
+                sampling_patterns::jittered(k, s).unwrap()
+            } else {
+                sampling_patterns::jittered_n(n, s).unwrap()
+            }
+        }
+        "halton" => sampling_patterns::halton(n),
+        "uniform" => sampling_patterns::uniform(n, arg.parse().expect("uniform:SEED")),
+        "file" => {
+            let text = std::fs::read_to_string(arg).expect("readable point file");
+            text.lines()
+                .map(|l| l.split('#').next().unwrap().trim())
+                .filter(|l| !l.is_empty())
+                .map(|l| {
+                    let v: Vec<f64> = l
+                        .split(|c: char| c == ',' || c.is_whitespace())
+                        .filter(|t| !t.is_empty())
+                        .map(|t| t.parse().expect("a number"))
+                        .collect();
+                    Point::new(v[0], v[1]).expect("a point in the unit square")
+                })
+                .collect()
+        }
+        _ => panic!("unknown start {spec}"),
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.len() < 4 {
+        eprintln!("usage: anneal N START ITERATIONS SEED [OUT] [key=value ...]");
+        std::process::exit(2);
+    }
+    let n: usize = args[0].parse().expect("N");
+    let start = start_pattern(n, &args[1]);
+    assert_eq!(start.len(), n, "the start has {} points", start.len());
+    let mut params = AnnealParams {
+        iterations: args[2].parse().expect("ITERATIONS"),
+        seed: args[3].parse().expect("SEED"),
+        ..AnnealParams::default()
+    };
+    let mut out = None;
+    for a in &args[4..] {
+        match a.split_once('=') {
+            Some(("stages", v)) => params.stages = v.parse().unwrap(),
+            Some(("slack", v)) => params.slack_start = v.parse().unwrap(),
+            Some(("step0", v)) => params.step_start = v.parse().unwrap(),
+            Some(("step1", v)) => params.step_end = v.parse().unwrap(),
+            Some(("aimed", v)) => params.aimed_fraction = v.parse().unwrap(),
+            Some(("near", v)) => params.near_lines = v.parse().unwrap(),
+            Some(("bits", v)) => params.grid_bits = v.parse().unwrap(),
+            Some(("reset", v)) => params.reset_to_best = v == "1",
+            Some((k, _)) => panic!("unknown parameter {k}"),
+            None => out = Some(a.clone()),
+        }
+    }
+    let t = Instant::now();
+    let r = anneal(start, &params).expect("valid parameters");
+    let f = geom_predicates::exact::to_f64;
+    println!(
+        "anneal n={n} start={} D_start={:.6} D={:.6} ({}) iterations={} accepted={} \
+         evaluations={} seconds={:.2} improvements={} params={params:?}",
+        args[1],
+        f(&r.start),
+        f(&r.discrepancy.certificate.value),
+        r.discrepancy.certificate.value,
+        r.budget.iterations,
+        r.budget.accepted,
+        r.budget.evaluations,
+        t.elapsed().as_secs_f64(),
+        r.trace.len() - 1,
+    );
+    if let Some(path) = out {
+        let mut s = String::new();
+        for p in &r.points {
+            s.push_str(&format!("{:?} {:?}\n", p.x(), p.y()));
+        }
+        std::fs::write(&path, s).expect("writable output");
+    }
+}
