@@ -151,6 +151,50 @@ enum Command {
         #[command(subcommand)]
         which: BenchCommand,
     },
+    /// The table of record-low edge discrepancy sets (data/records/): print, verify, submit.
+    ///
+    /// Prints the table (N, D, D N^(3/4), the paper's low-water mark, method, seed, budget).
+    /// --verify re-checks every entry with the independent verifier and an exact engine and
+    /// fails (exit 1) naming each entry that does not verify. --submit FILE evaluates a set
+    /// exactly and makes it the entry for its N only if its D is strictly lower.
+    Records {
+        /// The records directory.
+        #[arg(long, default_value = "data/records")]
+        dir: PathBuf,
+        /// Re-check every entry (certificate, independent verifier, exact engine).
+        #[arg(long)]
+        verify: bool,
+        /// Print a JSON array instead of the table.
+        #[arg(long)]
+        json: bool,
+        /// Write the plot of D N^(3/4) against N (SVG) here.
+        #[arg(long, value_name = "OUT.svg")]
+        plot: Option<PathBuf>,
+        /// Also compute the best library pattern at each N (seeded ones over seeds 1..=K).
+        #[arg(long, value_name = "K", default_value_t = 0)]
+        baseline_seeds: u64,
+        /// Offer this point file for the table.
+        #[arg(long, value_name = "FILE", requires_all = ["method", "seed"])]
+        submit: Option<PathBuf>,
+        /// With --submit: how the set was found.
+        #[arg(long)]
+        method: Option<String>,
+        /// With --submit: the seed of that method.
+        #[arg(long)]
+        seed: Option<u64>,
+        /// With --submit: the search's wall time in seconds.
+        #[arg(long)]
+        seconds: Option<f64>,
+        /// With --submit: the search's iterations.
+        #[arg(long)]
+        iterations: Option<u64>,
+        /// With --submit: the search's exact evaluations.
+        #[arg(long)]
+        evaluations: Option<u64>,
+        /// Threads of the exact engine (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
     /// Re-check a certificate (the JSON of `edge --json`) against a point file.
     ///
     /// The count, the area and the value are recomputed from scratch with exact arithmetic
@@ -330,6 +374,35 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 progress: !quiet,
             })
         }
+        Command::Records {
+            dir,
+            verify,
+            json,
+            plot,
+            baseline_seeds,
+            submit,
+            method,
+            seed,
+            seconds,
+            iterations,
+            evaluations,
+            threads,
+        } => cmd::records::records(&cmd::records::RecordsOptions {
+            dir,
+            verify,
+            json,
+            plot,
+            baseline_seeds,
+            submit: submit.map(|file| cmd::records::Submission {
+                file,
+                method: method.unwrap_or_default(),
+                seed: seed.unwrap_or_default(),
+                seconds,
+                iterations,
+                evaluations,
+            }),
+            threads: threads.unwrap_or_else(default_threads).max(1),
+        }),
         Command::Verify { points, cert } => {
             let pts = cmd::read_points(&points)?;
             let text = cmd::read_text(&cert)?;

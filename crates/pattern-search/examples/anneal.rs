@@ -5,7 +5,7 @@
 //! ```
 //!
 //! `START` is `jittered:S` (the `sqrt(N) x sqrt(N)` jittered grid of seed `S`, or
-//! `jittered_n` when `N` is not a square), `halton`, `uniform:S`, or `file:PATH` (a point file,
+//! `jittered_n` when `N` is not a square), `halton`, `grid` (cell centres, square `N`), `uniform:S`, or `file:PATH` (a point file,
 //! `x y` per line). The optional `key=value` pairs override [`pattern_search::AnnealParams`]
 //! fields: `stages`, `slack`, `step0`, `step1`, `aimed`, `near`, `bits`, `reset` (0/1). Prints the
 //! start and final `D`, the budget and the counters; writes the best pattern (shortest
@@ -27,6 +27,7 @@ fn start_pattern(n: usize, spec: &str) -> Vec<Point> {
             }
         }
         "halton" => sampling_patterns::halton(n),
+        "grid" => sampling_patterns::grid((n as f64).sqrt().round() as usize),
         "uniform" => sampling_patterns::uniform(n, arg.parse().expect("uniform:SEED")),
         "file" => {
             let text = std::fs::read_to_string(arg).expect("readable point file");

@@ -7,6 +7,7 @@ pub mod arrangement;
 pub mod bench;
 pub mod edge;
 pub mod generate;
+pub mod records;
 pub mod reproduce;
 pub mod star;
 pub mod verify;

@@ -1,0 +1,558 @@
+//! `edisc records`: the table of the lowest edge discrepancy found at each N, kept in a
+//! directory (`data/records/` by default) as plain point files with their certificates and an
+//! index, `records.json`.
+//!
+//! # Layout
+//! - `records.json`: a JSON array of [`RecordEntry`], one per N, sorted by N;
+//! - `nNNNNN.txt`: the points (`x y` per line, shortest round-trip decimals, a `#` header);
+//! - `nNNNNN.cert.json`: the certificate, as `edisc edge --json` writes it.
+//!
+//! # Checks (`--verify`)
+//! For every entry: the point file parses and has `n` points; the certificate parses, claims the
+//! entry's value and is confirmed by the independent verifier (`edge_verify::verify`: count,
+//! area and value from scratch); an exact engine (`primal_sweep::sweep`) finds exactly that
+//! value, so the certificate's line is a worst line. Any failure names the entry; exit code 1.
+//!
+//! # Replacing an entry (`--submit FILE`)
+//! The submitted set is evaluated exactly (sweep), its certificate verified, and it becomes the
+//! entry for its N only if there is none or its value is strictly lower; the method, seed and
+//! budget given on the command line are stored with it.
+
+use super::Failure;
+use crate::certjson::{EdgeJson, parse_certificate, parse_rational, rational_string};
+use crate::pointfile::{format_points, parse_points};
+use geom_predicates::Point;
+use geom_predicates::exact::to_f64;
+use num_rational::BigRational;
+use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The paper's low-water marks (Dobkin & Mitchell 1993, Table 4: the better of the on-line and
+/// off-line searches) as `(N, D)`.
+pub const PAPER_LOW_WATER: [(usize, f64); 2] = [(16, 0.106), (256, 0.0215)];
+
+/// One entry of `records.json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RecordEntry {
+    /// Number of points.
+    pub n: usize,
+    /// The exact edge discrepancy, `"p/q"`.
+    pub value: String,
+    /// The nearest f64 to `value`.
+    pub value_f64: f64,
+    /// The point file, relative to the records directory.
+    pub file: String,
+    /// The certificate file, relative to the records directory.
+    pub certificate: String,
+    /// How the set was found (e.g. the command that produced it).
+    pub method: String,
+    /// The seed of that method.
+    pub seed: u64,
+    /// The search's wall time in seconds, if known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seconds: Option<f64>,
+    /// The search's iterations (moves proposed), if known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub iterations: Option<u64>,
+    /// The search's exact whole-pattern evaluations, if known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub evaluations: Option<u64>,
+}
+
+/// A set offered for the table.
+#[derive(Clone, Debug)]
+pub struct Submission {
+    /// The point file.
+    pub file: PathBuf,
+    /// How it was found.
+    pub method: String,
+    /// The seed of that method.
+    pub seed: u64,
+    /// Wall time of the search.
+    pub seconds: Option<f64>,
+    /// Iterations of the search.
+    pub iterations: Option<u64>,
+    /// Exact evaluations of the search.
+    pub evaluations: Option<u64>,
+}
+
+/// Options of `edisc records`.
+#[derive(Clone, Debug)]
+pub struct RecordsOptions {
+    /// The records directory.
+    pub dir: PathBuf,
+    /// Re-check every entry.
+    pub verify: bool,
+    /// Print JSON instead of a table.
+    pub json: bool,
+    /// Write the `D N^(3/4)` plot here.
+    pub plot: Option<PathBuf>,
+    /// Offer a set for the table (instead of printing it).
+    pub submit: Option<Submission>,
+    /// Also compute the best library pattern at each N, random ones over seeds `1..=K`
+    /// (0: not computed).
+    pub baseline_seeds: u64,
+    /// Threads of the exact engine.
+    pub threads: usize,
+}
+
+/// The best library pattern at one N.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Baseline {
+    /// The pattern's `edisc gen` name.
+    pub pattern: String,
+    /// Its seed (`None` for deterministic patterns).
+    pub seed: Option<u64>,
+    /// Its exact edge discrepancy.
+    pub value: String,
+    /// The nearest f64.
+    pub value_f64: f64,
+}
+
+#[derive(Serialize)]
+struct EntryJson<'a> {
+    n: usize,
+    value: &'a str,
+    value_f64: f64,
+    file: String,
+    certificate: String,
+    method: &'a str,
+    seed: u64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    seconds: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    iterations: Option<u64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    evaluations: Option<u64>,
+    d_n34: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    verified: Option<bool>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    best_library_pattern: Option<Baseline>,
+}
+
+const INDEX: &str = "records.json";
+
+fn bad(m: String) -> Failure {
+    Failure::BadInput(m)
+}
+
+/// Reads `DIR/records.json` (an empty table if the file does not exist and `missing_ok`).
+pub fn read_index(dir: &Path, missing_ok: bool) -> Result<Vec<RecordEntry>, Failure> {
+    let path = dir.join(INDEX);
+    if missing_ok && !path.exists() {
+        return Ok(Vec::new());
+    }
+    let text = super::read_text(&path)?;
+    let mut entries: Vec<RecordEntry> = serde_json::from_str(&text)
+        .map_err(|e| bad(format!("{}: not a records index: {e}", path.display())))?;
+    entries.sort_by_key(|e| e.n);
+    Ok(entries)
+}
+
+fn exact_value(
+    points: &[Point],
+    threads: usize,
+) -> Result<geom_predicates::EdgeDiscrepancy, String> {
+    primal_sweep::sweep_threads(points, threads, |_, _| {})
+        .map_err(|e| dual_arrangement::describe_error(&e))
+}
+
+/// Every problem of one entry (empty: it verifies).
+fn check_entry(dir: &Path, e: &RecordEntry, threads: usize) -> Vec<String> {
+    let mut wrong = Vec::new();
+    let claimed = match parse_rational("value", &e.value) {
+        Ok(v) => v,
+        Err(err) => return vec![format!("records.json: {err}")],
+    };
+    if e.value_f64 != to_f64(&claimed) {
+        wrong.push(format!(
+            "value_f64 {} is not the nearest f64 to {}",
+            e.value_f64, e.value
+        ));
+    }
+    let pts_path = dir.join(&e.file);
+    let points = match super::read_text(&pts_path)
+        .and_then(|t| parse_points(&t).map_err(|err| bad(format!("{}: {err}", e.file))))
+    {
+        Ok(p) => p,
+        Err(f) => {
+            wrong.push(f.to_string());
+            return wrong;
+        }
+    };
+    if points.len() != e.n {
+        wrong.push(format!(
+            "{} has {} points, not {}",
+            e.file,
+            points.len(),
+            e.n
+        ));
+        return wrong;
+    }
+    match super::read_text(&dir.join(&e.certificate))
+        .and_then(|t| parse_certificate(&t).map_err(|err| bad(format!("{}: {err}", e.certificate))))
+    {
+        Err(f) => wrong.push(f.to_string()),
+        Ok(cert) => {
+            if cert.value != claimed {
+                wrong.push(format!(
+                    "{} claims {}, the index {}",
+                    e.certificate,
+                    rational_string(&cert.value),
+                    e.value
+                ));
+            }
+            if let Err(ms) = edge_verify::verify(&points, &cert) {
+                for m in ms {
+                    wrong.push(format!("{}: verifier: {m}", e.certificate));
+                }
+            }
+        }
+    }
+    match exact_value(&points, threads) {
+        Err(m) => wrong.push(format!("{}: {m}", e.file)),
+        Ok(r) if r.certificate.value != claimed => wrong.push(format!(
+            "the exact engine finds D = {} ~ {:.6e}, not the recorded {}",
+            rational_string(&r.certificate.value),
+            to_f64(&r.certificate.value),
+            e.value
+        )),
+        Ok(_) => {}
+    }
+    wrong
+}
+
+/// `N^(3/4)`.
+fn n34(n: usize) -> f64 {
+    (n as f64).powf(0.75)
+}
+
+/// Runs `edisc records` with `opts`.
+pub fn records(opts: &RecordsOptions) -> Result<String, Failure> {
+    if let Some(sub) = &opts.submit {
+        return submit(&opts.dir, sub, opts.threads);
+    }
+    let entries = read_index(&opts.dir, false)?;
+    let mut verified = Vec::new();
+    if opts.verify {
+        let mut failures = Vec::new();
+        for e in &entries {
+            let wrong = check_entry(&opts.dir, e, opts.threads);
+            if !wrong.is_empty() {
+                failures.push(format!(
+                    "entry N = {} ({}): {}",
+                    e.n,
+                    e.file,
+                    wrong.join("; ")
+                ));
+            }
+        }
+        if !failures.is_empty() {
+            return Err(Failure::Rejected(format!(
+                "records in {} do not verify:\n  {}",
+                opts.dir.display(),
+                failures.join("\n  ")
+            )));
+        }
+        verified = vec![true; entries.len()];
+    }
+    let baselines: Vec<Option<Baseline>> = if opts.baseline_seeds > 0 {
+        entries
+            .iter()
+            .map(|e| best_library_pattern(e.n, opts.baseline_seeds, opts.threads))
+            .collect::<Result<_, _>>()?
+    } else {
+        vec![None; entries.len()]
+    };
+    if let Some(path) = &opts.plot {
+        let svg = plot(&entries, &baselines);
+        std::fs::write(path, svg)
+            .map_err(|e| bad(format!("{}: cannot write: {e}", path.display())))?;
+    }
+    if opts.json {
+        let rows: Vec<EntryJson> = entries
+            .iter()
+            .zip(&baselines)
+            .enumerate()
+            .map(|(k, (e, b))| EntryJson {
+                n: e.n,
+                value: &e.value,
+                value_f64: e.value_f64,
+                file: opts.dir.join(&e.file).display().to_string(),
+                certificate: opts.dir.join(&e.certificate).display().to_string(),
+                method: &e.method,
+                seed: e.seed,
+                seconds: e.seconds,
+                iterations: e.iterations,
+                evaluations: e.evaluations,
+                d_n34: e.value_f64 * n34(e.n),
+                verified: verified.get(k).copied(),
+                best_library_pattern: b.clone(),
+            })
+            .collect();
+        let mut s = serde_json::to_string_pretty(&rows).expect("plain data");
+        s.push('\n');
+        return Ok(s);
+    }
+    Ok(table(&opts.dir, &entries, &baselines, opts.verify))
+}
+
+fn table(
+    dir: &Path,
+    entries: &[RecordEntry],
+    baselines: &[Option<Baseline>],
+    verified: bool,
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "records in {}{}",
+        dir.display(),
+        if verified {
+            " (all verified: certificate, independent verifier, exact engine)"
+        } else {
+            ""
+        }
+    );
+    let _ = writeln!(s);
+    let with_base = baselines.iter().any(Option::is_some);
+    let _ = write!(s, "| N | D | D N^(3/4) | paper's low-water mark |");
+    if with_base {
+        let _ = write!(s, " best library pattern | its D | record below it |");
+    }
+    let _ = writeln!(s, " method | seed | seconds | iterations | file |");
+    let cols = if with_base { 11 } else { 8 };
+    let _ = writeln!(s, "|{}", "---|".repeat(cols));
+    for (e, b) in entries.iter().zip(baselines) {
+        let paper = PAPER_LOW_WATER
+            .iter()
+            .find(|p| p.0 == e.n)
+            .map_or("-".to_string(), |p| p.1.to_string());
+        let _ = write!(
+            s,
+            "| {} | {:.5} | {:.4} | {paper} |",
+            e.n,
+            e.value_f64,
+            e.value_f64 * n34(e.n)
+        );
+        if with_base {
+            match b {
+                Some(b) => {
+                    let _ = write!(
+                        s,
+                        " {}{} | {:.5} | {:.1}% |",
+                        b.pattern,
+                        b.seed.map_or(String::new(), |k| format!(" (seed {k})")),
+                        b.value_f64,
+                        100.0 * (1.0 - e.value_f64 / b.value_f64)
+                    );
+                }
+                None => {
+                    let _ = write!(s, " - | - | - |");
+                }
+            }
+        }
+        let opt = |v: Option<String>| v.unwrap_or_else(|| "-".into());
+        let _ = writeln!(
+            s,
+            " {} | {} | {} | {} | {} |",
+            e.method,
+            e.seed,
+            opt(e.seconds.map(|t| format!("{t:.0}"))),
+            opt(e.iterations.map(|t| t.to_string())),
+            dir.join(&e.file).display()
+        );
+    }
+    s
+}
+
+/// The best library pattern at `n`: every deterministic pattern defined at `n`, and every
+/// seeded one over seeds `1..=seeds` (the Monte Carlo searches are not library patterns).
+pub fn best_library_pattern(
+    n: usize,
+    seeds: u64,
+    threads: usize,
+) -> Result<Option<Baseline>, Failure> {
+    use super::generate::{Pattern, PatternOptions, generate};
+    use clap::ValueEnum;
+    let opts = PatternOptions {
+        radius: sampling_patterns::DEFAULT_RELATIVE_RADIUS,
+        max_attempts: 10_000_000,
+        generator: None,
+        candidates: 10,
+        iterations: 0,
+    };
+    let mut best: Option<(BigRational, Baseline)> = None;
+    for &pattern in Pattern::value_variants() {
+        if matches!(
+            pattern,
+            Pattern::Online | Pattern::Offline | Pattern::Rank1 | Pattern::Poisson
+        ) {
+            continue;
+        }
+        let seed_list: Vec<Option<u64>> = if pattern.is_random() {
+            (1..=seeds).map(Some).collect()
+        } else {
+            vec![None]
+        };
+        for seed in seed_list {
+            let Ok(points) = generate(pattern, n, seed.unwrap_or(1), &opts) else {
+                continue; // not defined at this N (grid, Fibonacci)
+            };
+            if points.len() != n {
+                continue;
+            }
+            let r = exact_value(&points, threads).map_err(bad)?;
+            let v = r.certificate.value;
+            if best.as_ref().is_none_or(|(b, _)| v < *b) {
+                let name = pattern
+                    .to_possible_value()
+                    .map_or("?".to_string(), |p| p.get_name().to_string());
+                best = Some((
+                    v.clone(),
+                    Baseline {
+                        pattern: name,
+                        seed,
+                        value: rational_string(&v),
+                        value_f64: to_f64(&v),
+                    },
+                ));
+            }
+        }
+    }
+    Ok(best.map(|(_, b)| b))
+}
+
+fn plot(entries: &[RecordEntry], baselines: &[Option<Baseline>]) -> String {
+    use crate::plot::{Reference, Series, loglog_svg};
+    let mut series = vec![Series {
+        name: "records (this table)".into(),
+        points: entries
+            .iter()
+            .map(|e| (e.n as f64, e.value_f64 * n34(e.n)))
+            .collect(),
+        joined: true,
+    }];
+    let base: Vec<(f64, f64)> = entries
+        .iter()
+        .zip(baselines)
+        .filter_map(|(e, b)| b.as_ref().map(|b| (e.n as f64, b.value_f64 * n34(e.n))))
+        .collect();
+    if !base.is_empty() {
+        series.push(Series {
+            name: "best library pattern".into(),
+            points: base,
+            joined: true,
+        });
+    }
+    series.push(Series {
+        name: "paper's low-water marks (1993)".into(),
+        points: PAPER_LOW_WATER
+            .iter()
+            .map(|&(n, d)| (n as f64, d * n34(n)))
+            .collect(),
+        joined: false,
+    });
+    let through = entries
+        .first()
+        .map_or((16.0, 1.0), |e| (e.n as f64, e.value_f64 * n34(e.n)));
+    loglog_svg(
+        "Record-low edge discrepancy, scaled by N^(3/4)",
+        "N (points)",
+        "D * N^(3/4)",
+        &series,
+        &[
+            Reference {
+                name: "N^-3/4 (flat: the optimal order)".into(),
+                slope: 0.0,
+                through,
+            },
+            Reference {
+                name: "N^-1/2 (random points)".into(),
+                slope: 0.25,
+                through,
+            },
+        ],
+    )
+}
+
+/// Offers `sub` for the table in `dir`.
+fn submit(dir: &Path, sub: &Submission, threads: usize) -> Result<String, Failure> {
+    let points = super::read_points(&sub.file)?;
+    let n = points.len();
+    let r =
+        exact_value(&points, threads).map_err(|m| bad(format!("{}: {m}", sub.file.display())))?;
+    if let Err(ms) = edge_verify::verify(&points, &r.certificate) {
+        let list: Vec<String> = ms.iter().map(|m| m.to_string()).collect();
+        return Err(Failure::Rejected(format!(
+            "bug: the engine's certificate does not verify: {}",
+            list.join("; ")
+        )));
+    }
+    let value = r.certificate.value.clone();
+    let mut entries = read_index(dir, true)?;
+    if let Some(old) = entries.iter().find(|e| e.n == n) {
+        let old_v = parse_rational("value", &old.value)
+            .map_err(|e| bad(format!("{}: {e}", dir.join(INDEX).display())))?;
+        if value >= old_v {
+            return Err(Failure::Rejected(format!(
+                "{}: D = {} ~ {:.6e} is not below the record for N = {n}, {} ~ {:.6e}; nothing changed",
+                sub.file.display(),
+                rational_string(&value),
+                to_f64(&value),
+                old.value,
+                old.value_f64
+            )));
+        }
+    }
+    std::fs::create_dir_all(dir)
+        .map_err(|e| bad(format!("{}: cannot create: {e}", dir.display())))?;
+    let file = format!("n{n:05}.txt");
+    let certificate = format!("n{n:05}.cert.json");
+    let mut text = format!(
+        "# edisc record: N = {n}, D = {} ~ {:.6e}\n# method: {}; seed {}\n",
+        rational_string(&value),
+        to_f64(&value),
+        sub.method.replace('\n', " "),
+        sub.seed
+    );
+    text.push_str(&format_points(&points));
+    let mut cert =
+        serde_json::to_string_pretty(&EdgeJson::new("sweep", &r, None)).expect("plain data");
+    cert.push('\n');
+    let write = |name: &str, body: &str| {
+        std::fs::write(dir.join(name), body)
+            .map_err(|e| bad(format!("{}: cannot write: {e}", dir.join(name).display())))
+    };
+    write(&file, &text)?;
+    write(&certificate, &cert)?;
+    let old = entries
+        .iter()
+        .position(|e| e.n == n)
+        .map(|k| entries.remove(k));
+    entries.push(RecordEntry {
+        n,
+        value: rational_string(&value),
+        value_f64: to_f64(&value),
+        file: file.clone(),
+        certificate,
+        method: sub.method.clone(),
+        seed: sub.seed,
+        seconds: sub.seconds,
+        iterations: sub.iterations,
+        evaluations: sub.evaluations,
+    });
+    entries.sort_by_key(|e| e.n);
+    let mut index = serde_json::to_string_pretty(&entries).expect("plain data");
+    index.push('\n');
+    write(INDEX, &index)?;
+    Ok(format!(
+        "new record for N = {n}: D = {} ~ {:.6e}{} -> {}\n",
+        rational_string(&value),
+        to_f64(&value),
+        old.map_or(String::new(), |o| format!(" (was {:.6e})", o.value_f64)),
+        dir.join(file).display()
+    ))
+}
