@@ -49,6 +49,16 @@ enum Command {
         /// do not depend on it.
         #[arg(long)]
         threads: Option<usize>,
+        /// Also estimate the RMS error over random lines crossing the square (seeded Monte
+        /// Carlo with a 95% confidence interval).
+        #[arg(long)]
+        rms: bool,
+        /// With --rms: random lines to sample.
+        #[arg(long, default_value_t = 100_000, value_name = "LINES")]
+        rms_lines: u64,
+        /// With --rms: the seed of the random lines.
+        #[arg(long, default_value_t = 1)]
+        rms_seed: u64,
     },
     /// Build the dual arrangement of a point file and print its counts and level range.
     ///
@@ -195,6 +205,24 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
+    /// The per-orientation profile D(theta): the largest error over lines of each direction.
+    ///
+    /// Exact at K evenly spaced directions, at the direction of the best candidate line in
+    /// each of K bins (where the local maxima are) and at the worst line's; its maximum is the
+    /// edge discrepancy. Without FILE, the built-in default pattern; `-` reads standard input.
+    Profile {
+        /// The point file, or `-` for standard input; omit for the built-in default pattern.
+        file: Option<PathBuf>,
+        /// Evenly spaced directions (and bins) in [0, 180) degrees.
+        #[arg(long, default_value_t = 180, value_name = "K")]
+        directions: usize,
+        /// Print one JSON object (max, directions: [{theta, value, ...}]) instead of text.
+        #[arg(long)]
+        json: bool,
+        /// Also plot D(theta) against theta into this SVG file, the worst direction marked.
+        #[arg(long, value_name = "OUT.svg")]
+        svg: Option<PathBuf>,
+    },
     /// Re-check a certificate (the JSON of `edge --json`) against a point file.
     ///
     /// The count, the area and the value are recomputed from scratch with exact arithmetic
@@ -256,12 +284,18 @@ fn run(cli: Cli) -> Result<String, Failure> {
             svg,
             memory_limit,
             threads,
+            rms,
+            rms_lines,
+            rms_seed,
         } => {
             let points = match &file {
                 Some(path) => cmd::read_points(path)?,
                 None => cmd::default_pattern(),
             };
-            cmd::edge::edge(
+            let rms = rms
+                .then(|| cmd::rms::estimate(&points, rms_lines, rms_seed))
+                .transpose()?;
+            let out = cmd::edge::edge(
                 &points,
                 &EdgeOptions {
                     engine,
@@ -275,6 +309,35 @@ fn run(cli: Cli) -> Result<String, Failure> {
                         Some(f) if f.as_os_str() == "-" => "standard input".into(),
                         Some(f) => f.display().to_string(),
                     },
+                },
+            )?;
+            match rms {
+                Some(r) => cmd::rms::with_rms(out, &r, json),
+                None => Ok(out),
+            }
+        }
+        Command::Profile {
+            file,
+            directions,
+            json,
+            svg,
+        } => {
+            let points = match &file {
+                Some(path) => cmd::read_points(path)?,
+                None => cmd::default_pattern(),
+            };
+            let title = match &file {
+                None => "built-in default: 256-point Zaremba".into(),
+                Some(f) if f.as_os_str() == "-" => "standard input".into(),
+                Some(f) => f.display().to_string(),
+            };
+            cmd::profile::run(
+                &points,
+                &cmd::profile::ProfileOptions {
+                    directions,
+                    json,
+                    svg,
+                    title: format!("D(theta) of {title}"),
                 },
             )
         }

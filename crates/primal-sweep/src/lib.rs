@@ -10,6 +10,10 @@
 //! The sweep is split by pivot ([`sweep_pivots`]): disjoint pivot ranges fed into separate
 //! [`BestLine`](geom_predicates::BestLine)s merge exactly into the whole answer.
 //!
+//! [`profile`] gives the per-orientation profile `D(theta)` (the largest error over the lines
+//! of one direction), exact at every direction it evaluates; [`rms`] the Monte Carlo RMS error
+//! over random lines crossing the square.
+//!
 //! ```
 //! use geom_predicates::Point;
 //! let pts: Vec<Point> = [(0.25, 0.25), (0.75, 0.5), (0.5, 0.75)]
@@ -26,6 +30,8 @@ mod float;
 mod multiset;
 mod naive;
 mod parallel;
+pub mod profile;
+pub mod rms;
 mod sweep;
 
 pub use bound::lines_bound;

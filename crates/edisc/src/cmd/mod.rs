@@ -7,8 +7,10 @@ pub mod arrangement;
 pub mod bench;
 pub mod edge;
 pub mod generate;
+pub mod profile;
 pub mod records;
 pub mod reproduce;
+pub mod rms;
 pub mod star;
 pub mod verify;
 
