@@ -48,8 +48,9 @@
 use crate::offline::OfflineSearch;
 use crate::rng::SearchRng;
 use crate::{SearchError, SearchStats, TraceStep};
+use edge_core::EdgeDiscrepancy;
+use geom_predicates::Point;
 use geom_predicates::exact::rational;
-use geom_predicates::{EdgeDiscrepancy, Point};
 use num_rational::BigRational;
 use std::time::Instant;
 

@@ -1,12 +1,13 @@
 //! The off-line search; the algorithm is documented on [`OfflineSearch`].
 
-use crate::exact::{Exact, MaxD, reaches};
+use crate::exact::{Exact, MaxD, SCAN_MARGIN, SUM_MARGIN, reaches};
 use crate::hot::HotList;
 use crate::pivot::others;
 use crate::table::{Line, LineTable};
 use crate::{SearchError, SearchStats};
-use geom_predicates::discrepancy::d_enclosure_from_area;
-use geom_predicates::{Point, SideCounts, area_left_enclosure, area_left_enclosure_with_sides};
+use edge_core::SideCounts;
+use edge_core::discrepancy::d_enclosure_from_area;
+use geom_predicates::{Point, area_left_enclosure, area_left_enclosure_with_sides};
 use num_rational::BigRational;
 use primal_sweep::PivotSweep;
 use std::ops::ControlFlow;
@@ -128,13 +129,13 @@ impl OfflineSearch {
     }
 
     /// `T = D + slack` and the hot list for it: the candidates with `d.hi + 1/N >= T.lo -
-    /// 1e-14` (the float sum is within `1e-15`, so a line left out has `d + 1/N < T` and cannot
+    /// SUM_MARGIN` (the float sum is within `1e-15`, so a line left out has `d + 1/N < T` and cannot
     /// reach `T` after one change).
     fn refresh_threshold(&mut self) {
         self.t = Exact::new(&self.d.value + &self.slack);
         let n = self.points.len();
         let inv = 1.0 / n as f64;
-        let cut = self.t.lo - 1e-14;
+        let cut = self.t.lo - SUM_MARGIN;
         let lines = &self.table.lines;
         let hot_lines = self
             .cands
@@ -278,7 +279,7 @@ impl OfflineSearch {
 /// One pass over the table after a change: the exact maximum `D` and the hot lines for it.
 ///
 /// While scanning, `max_lo` is the largest lower end of a `d` enclosure so far, a lower bound
-/// of the new `D`. A line is kept as a candidate when `d.hi + 1/N + 2e-14 >= max_lo` at its
+/// of the new `D`. A line is kept as a candidate when `d.hi + 1/N + SCAN_MARGIN >= max_lo` at its
 /// turn; `max_lo` only grows, so every line that can be the maximum or hot for the final `D`
 /// is kept (a dropped line has `d + 1/N < D - 1.9e-14`, the float sums being within `1e-15`).
 struct Scan {
@@ -304,14 +305,14 @@ impl Scan {
         if e.lo > self.max_lo {
             self.max_lo = e.lo;
         }
-        if e.hi + self.inv + 2e-14 >= self.max_lo {
+        if e.hi + self.inv + SCAN_MARGIN >= self.max_lo {
             self.cands.push((k, e.hi));
         }
     }
 
     /// The exact `D` (the maximum is among the candidates with `d.hi >= max_lo`), a line
     /// attaining it, and the candidates that can reach `D` after one change (`d.hi + 1/N >=
-    /// D.lo - 1e-14`), by decreasing `d.hi`.
+    /// D.lo - SUM_MARGIN`), by decreasing `d.hi`.
     #[allow(clippy::type_complexity)]
     fn finish(
         self,
@@ -327,7 +328,7 @@ impl Scan {
         }
         let (d, worst) = m.finish_with_line(stats).expect("the table is never empty");
         let d = Exact::new(d);
-        let cut = d.lo - 1e-14;
+        let cut = d.lo - SUM_MARGIN;
         let inv = self.inv;
         let mut cands = self.cands;
         cands.retain(|&(_, hi)| hi + inv >= cut);

@@ -48,9 +48,10 @@
 //! ```
 
 use crate::sweep::{NOT_DATA, PivotSweep};
-use geom_predicates::discrepancy::d_enclosure;
+use edge_core::EngineError;
+use edge_core::discrepancy::d_enclosure;
+use geom_predicates::Point;
 use geom_predicates::exact::to_common_scale;
-use geom_predicates::{EngineError, Point};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};

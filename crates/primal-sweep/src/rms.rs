@@ -46,8 +46,9 @@
 //! ```
 
 use crate::profile::area_above;
+use edge_core::EngineError;
+use geom_predicates::Point;
 use geom_predicates::exact::rational;
-use geom_predicates::{EngineError, Point};
 use num_rational::BigRational;
 use num_traits::Zero;
 use sampling_patterns::rng::PatternRng;

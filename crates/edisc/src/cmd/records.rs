@@ -151,10 +151,7 @@ pub fn read_index(dir: &Path, missing_ok: bool) -> Result<Vec<RecordEntry>, Fail
     Ok(entries)
 }
 
-fn exact_value(
-    points: &[Point],
-    threads: usize,
-) -> Result<geom_predicates::EdgeDiscrepancy, String> {
+fn exact_value(points: &[Point], threads: usize) -> Result<edge_core::EdgeDiscrepancy, String> {
     primal_sweep::sweep_threads(points, threads, |_, _| {})
         .map_err(|e| dual_arrangement::describe_error(&e))
 }
