@@ -77,6 +77,14 @@ fn submitted_entries_print_verify_and_appear_in_json() {
     assert!(table.status.success());
     let t = text(&table.stdout);
     assert!(t.contains("| 4 |") && t.contains("| 9 |"), "{t}");
+    // A well-formed markdown table: the header, the rule and the rows have the same columns.
+    let bars: Vec<usize> = t
+        .lines()
+        .filter(|l| l.starts_with('|'))
+        .map(|l| l.matches('|').count())
+        .collect();
+    assert_eq!(bars.len(), 4, "{t}");
+    assert!(bars.iter().all(|&b| b == bars[0]), "{t}");
 }
 
 #[test]

@@ -320,7 +320,7 @@ fn table(
         let _ = write!(s, " best library pattern | its D | record below it |");
     }
     let _ = writeln!(s, " method | seed | seconds | iterations | file |");
-    let cols = if with_base { 11 } else { 8 };
+    let cols = if with_base { 12 } else { 9 };
     let _ = writeln!(s, "|{}", "---|".repeat(cols));
     for (e, b) in entries.iter().zip(baselines) {
         let paper = PAPER_LOW_WATER
