@@ -3,7 +3,9 @@
 //! runs.
 
 pub mod certjson;
+mod clip;
 pub mod cmd;
 pub mod plot;
 pub mod pointfile;
+pub mod progress;
 pub mod svg;
