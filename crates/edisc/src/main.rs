@@ -67,6 +67,16 @@ enum Command {
         /// faster run) to prune with; a wrong (too large) bound is detected by `edisc merge`.
         #[arg(long, value_name = "p/q", value_parser = parse_lower_bound)]
         lower_bound: Option<num_rational::BigRational>,
+        /// Also estimate the RMS error over random lines crossing the square (seeded Monte
+        /// Carlo with a 95% confidence interval).
+        #[arg(long)]
+        rms: bool,
+        /// With --rms: random lines to sample.
+        #[arg(long, default_value_t = 100_000, value_name = "LINES")]
+        rms_lines: u64,
+        /// With --rms: the seed of the random lines.
+        #[arg(long, default_value_t = 1)]
+        rms_seed: u64,
     },
     /// Combine `edge --engine bound --shard I/K --json` results into one `edge --json` result.
     ///
@@ -191,6 +201,68 @@ enum Command {
         #[command(subcommand)]
         which: BenchCommand,
     },
+    /// The table of record-low edge discrepancy sets (data/records/): print, verify, submit.
+    ///
+    /// Prints the table (N, D, D N^(3/4), the paper's low-water mark, method, seed, budget).
+    /// --verify re-checks every entry with the independent verifier and an exact engine and
+    /// fails (exit 1) naming each entry that does not verify. --submit FILE evaluates a set
+    /// exactly and makes it the entry for its N only if its D is strictly lower.
+    Records {
+        /// The records directory.
+        #[arg(long, default_value = "data/records")]
+        dir: PathBuf,
+        /// Re-check every entry (certificate, independent verifier, exact engine).
+        #[arg(long)]
+        verify: bool,
+        /// Print a JSON array instead of the table.
+        #[arg(long)]
+        json: bool,
+        /// Write the plot of D N^(3/4) against N (SVG) here.
+        #[arg(long, value_name = "OUT.svg")]
+        plot: Option<PathBuf>,
+        /// Also compute the best library pattern at each N (seeded ones over seeds 1..=K).
+        #[arg(long, value_name = "K", default_value_t = 0)]
+        baseline_seeds: u64,
+        /// Offer this point file for the table.
+        #[arg(long, value_name = "FILE", requires_all = ["method", "seed"])]
+        submit: Option<PathBuf>,
+        /// With --submit: how the set was found.
+        #[arg(long)]
+        method: Option<String>,
+        /// With --submit: the seed of that method.
+        #[arg(long)]
+        seed: Option<u64>,
+        /// With --submit: the search's wall time in seconds.
+        #[arg(long)]
+        seconds: Option<f64>,
+        /// With --submit: the search's iterations.
+        #[arg(long)]
+        iterations: Option<u64>,
+        /// With --submit: the search's exact evaluations.
+        #[arg(long)]
+        evaluations: Option<u64>,
+        /// Threads of the exact engine (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// The per-orientation profile D(theta): the largest error over lines of each direction.
+    ///
+    /// Exact at K evenly spaced directions, at the direction of the best candidate line in
+    /// each of K bins (where the local maxima are) and at the worst line's; its maximum is the
+    /// edge discrepancy. Without FILE, the built-in default pattern; `-` reads standard input.
+    Profile {
+        /// The point file, or `-` for standard input; omit for the built-in default pattern.
+        file: Option<PathBuf>,
+        /// Evenly spaced directions (and bins) in [0, 180) degrees.
+        #[arg(long, default_value_t = 180, value_name = "K")]
+        directions: usize,
+        /// Print one JSON object (max, directions: [{theta, value, ...}]) instead of text.
+        #[arg(long)]
+        json: bool,
+        /// Also plot D(theta) against theta into this SVG file, the worst direction marked.
+        #[arg(long, value_name = "OUT.svg")]
+        svg: Option<PathBuf>,
+    },
     /// Re-check a certificate (the JSON of `edge --json`) against a point file.
     ///
     /// The count, the area and the value (and `value_f64`, the nearest f64 to it) are
@@ -286,6 +358,9 @@ fn run(cli: Cli) -> Result<String, Failure> {
             gap,
             shard,
             lower_bound,
+            rms,
+            rms_lines,
+            rms_seed,
         } => {
             use cmd::edge::Engine::{Bound, Dual, Naive, Sweep};
             use cmd::flags::FlagUse;
@@ -335,7 +410,10 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 Some(path) => cmd::read_points(path)?,
                 None => cmd::default_pattern(),
             };
-            cmd::edge::edge(
+            let rms = rms
+                .then(|| cmd::rms::estimate(&points, rms_lines, rms_seed))
+                .transpose()?;
+            let out = cmd::edge::edge(
                 &points,
                 &EdgeOptions {
                     engine,
@@ -353,6 +431,35 @@ fn run(cli: Cli) -> Result<String, Failure> {
                         Some(f) if f.as_os_str() == "-" => "standard input".into(),
                         Some(f) => f.display().to_string(),
                     },
+                },
+            )?;
+            match rms {
+                Some(r) => cmd::rms::with_rms(out, &r, json),
+                None => Ok(out),
+            }
+        }
+        Command::Profile {
+            file,
+            directions,
+            json,
+            svg,
+        } => {
+            let points = match &file {
+                Some(path) => cmd::read_points(path)?,
+                None => cmd::default_pattern(),
+            };
+            let title = match &file {
+                None => "built-in default: 256-point Zaremba".into(),
+                Some(f) if f.as_os_str() == "-" => "standard input".into(),
+                Some(f) => f.display().to_string(),
+            };
+            cmd::profile::run(
+                &points,
+                &cmd::profile::ProfileOptions {
+                    directions,
+                    json,
+                    svg,
+                    title: format!("D(theta) of {title}"),
                 },
             )
         }
@@ -482,6 +589,35 @@ fn run(cli: Cli) -> Result<String, Failure> {
             }
             cmd::merge::merge(&texts)
         }
+        Command::Records {
+            dir,
+            verify,
+            json,
+            plot,
+            baseline_seeds,
+            submit,
+            method,
+            seed,
+            seconds,
+            iterations,
+            evaluations,
+            threads,
+        } => cmd::records::records(&cmd::records::RecordsOptions {
+            dir,
+            verify,
+            json,
+            plot,
+            baseline_seeds,
+            submit: submit.map(|file| cmd::records::Submission {
+                file,
+                method: method.unwrap_or_default(),
+                seed: seed.unwrap_or_default(),
+                seconds,
+                iterations,
+                evaluations,
+            }),
+            threads: cmd::flags::threads(threads),
+        }),
         Command::Verify { points, cert } => {
             let pts = cmd::read_points(&points)?;
             let text = cmd::read_text(&cert)?;

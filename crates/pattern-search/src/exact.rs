@@ -124,9 +124,18 @@ impl MaxD {
 
     /// The exact maximum; `None` if no line was considered.
     pub fn finish(self, stats: &mut SearchStats) -> Option<BigRational> {
+        self.finish_with_line(stats).map(|(d, _)| d)
+    }
+
+    /// The exact maximum and the first line found attaining it (its two points and counts).
+    pub fn finish_with_line(
+        self,
+        stats: &mut SearchStats,
+    ) -> Option<(BigRational, (Point, Point, SideCounts))> {
         let before = self.max.exact_evaluations();
-        let (_, exact, total) = self.max.finish_counted()?;
+        let (cand, exact, total) = self.max.finish_counted()?;
         stats.exact_evaluations += total - before;
-        Some(exact.value().clone())
+        let [a, b] = cand.through;
+        Some((exact.value().clone(), (a, b, cand.counts)))
     }
 }
