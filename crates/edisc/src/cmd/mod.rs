@@ -11,7 +11,10 @@ pub mod estimate;
 pub mod flags;
 pub mod generate;
 pub mod merge;
+pub mod profile;
+pub mod records;
 pub mod reproduce;
+pub mod rms;
 pub mod star;
 pub mod verify;
 
