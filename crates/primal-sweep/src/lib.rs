@@ -32,5 +32,5 @@ pub use bound::lines_bound;
 pub use float::{FloatLine, float_sweep};
 pub use multiset::Multiset;
 pub use naive::naive;
-pub use parallel::sweep_threads;
+pub use parallel::{CHUNK_ITEMS, sweep_threads, sweep_threads_until};
 pub use sweep::{Item, NOT_DATA, PivotLine, PivotSweep, sweep, sweep_pivots};
