@@ -155,7 +155,9 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     s
 }
 
-fn float_as_result(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
+/// The float engine's line in the form of an exact engine's result: its rounded f64 area and
+/// value read as rationals, NOT the exact ones (its certificate is unchecked), and no statistics.
+pub fn float_as_result(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
     let f = primal_sweep::float_sweep(points)?;
     Ok(EdgeDiscrepancy {
         certificate: Certificate {

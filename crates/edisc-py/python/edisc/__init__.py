@@ -1,0 +1,46 @@
+"""Exact edge (half-plane) discrepancy of point sets in the unit square.
+
+The edge discrepancy of N points is the largest error, over all lines, of estimating the area
+of the unit square on one side of the line by the fraction of the points on that side (Dobkin
+and Mitchell, 1993). ``edisc`` computes it exactly, as a ``fractions.Fraction``, with a
+certificate (the worst line, its side, count and exact area) that ``verify`` re-checks with
+independent exact arithmetic.
+
+Functions: ``edge`` (the edge discrepancy), ``verify`` (re-check a certificate), ``star``
+(L2-star and exact L-infinity star discrepancies), ``generate`` (the sampling patterns of
+``edisc gen``). Points are anything numpy reads as an ``(n, 2)`` array of coordinates in
+[0, 1]; bad input raises ``ValueError`` naming the row and the problem.
+
+>>> import edisc
+>>> r = edisc.edge([(0.25, 0.25), (0.75, 0.5), (0.5, 0.75)])
+>>> r.exact, r.value == r.lower == r.upper
+(True, True)
+>>> edisc.verify([(0.25, 0.25), (0.75, 0.5), (0.5, 0.75)], r)["value"] == r.value
+True
+"""
+
+from ._native import (
+    ENGINES,
+    PATTERNS,
+    STAR_MEASURES,
+    EdgeResult,
+    VerificationError,
+    __version__,
+    edge,
+    generate,
+    star,
+    verify,
+)
+
+__all__ = [
+    "ENGINES",
+    "PATTERNS",
+    "STAR_MEASURES",
+    "EdgeResult",
+    "VerificationError",
+    "__version__",
+    "edge",
+    "generate",
+    "star",
+    "verify",
+]

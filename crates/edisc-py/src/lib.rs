@@ -1,0 +1,48 @@
+//! `edisc` for Python: the exact edge-discrepancy engines, the independent verifier, the star
+//! discrepancies and the sampling patterns of the workspace, on numpy arrays.
+//!
+//! Nothing is computed here: every function converts its arguments, runs the same library code
+//! the `edisc` command runs (`primal-sweep`, `dual-arrangement`, `edge-verify`,
+//! `box-discrepancy`, and the `edisc` library's pattern catalogue and certificate JSON), and
+//! converts the answer back, with exact rationals as `fractions.Fraction`.
+//!
+//! - [`convert`]: array-like `(n, 2)` input to validated [`Point`](geom_predicates::Point)s,
+//!   with `ValueError`s naming the row and the problem; float32 (and float16, integers) widen
+//!   exactly.
+//! - [`run`]: runs an engine on its own thread with the GIL released while the calling thread
+//!   polls for signals, so other Python threads run meanwhile and Ctrl-C returns within a
+//!   fraction of a second.
+//! - [`edge`], [`verify`], [`star`], [`generate`]: the four Python functions.
+//!
+//! The extension is built by maturin (`crates/edisc-py/pyproject.toml`), which sets
+//! `PYO3_BUILD_EXTENSION_MODULE` so that the module does not link libpython; a plain
+//! `cargo build` links libpython instead, so the workspace builds and lints without maturin.
+
+pub mod convert;
+pub mod edge;
+pub mod generate;
+pub mod run;
+pub mod star;
+pub mod verify;
+
+use pyo3::prelude::*;
+
+/// The native half of the `edisc` Python package (re-exported by `edisc/__init__.py`).
+#[pymodule(name = "_native")]
+fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_class::<edge::EdgeResult>()?;
+    m.add(
+        "VerificationError",
+        py.get_type::<verify::VerificationError>(),
+    )?;
+    m.add_function(wrap_pyfunction!(edge::edge, m)?)?;
+    m.add_function(wrap_pyfunction!(verify::verify, m)?)?;
+    m.add_function(wrap_pyfunction!(star::star, m)?)?;
+    m.add_function(wrap_pyfunction!(generate::generate, m)?)?;
+    m.add("ENGINES", edge::ENGINE_NAMES)?;
+    m.add("STAR_MEASURES", star::AVAILABLE)?;
+    m.add("PATTERNS", generate::pattern_names())?;
+    Ok(())
+}
