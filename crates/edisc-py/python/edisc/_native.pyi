@@ -1,0 +1,125 @@
+"""Type stubs of the native module ``edisc._native`` (re-exported by ``edisc``)."""
+
+from collections.abc import Iterable, Mapping, Sequence
+from fractions import Fraction
+from typing import Any, Literal, Optional, TypedDict, Union, final
+
+import numpy as np
+import numpy.typing as npt
+
+__all__ = [
+    "ENGINES",
+    "PATTERNS",
+    "STAR_MEASURES",
+    "EdgeResult",
+    "VerificationError",
+    "__version__",
+    "edge",
+    "generate",
+    "star",
+    "verify",
+]
+
+__version__: str
+
+ENGINES: list[str]
+"""The engine names ``edge`` takes: auto, sweep, dual, naive, float."""
+PATTERNS: list[str]
+"""The pattern names ``generate`` takes (those of ``edisc gen``)."""
+STAR_MEASURES: list[str]
+"""The measures ``star`` computes in this build."""
+
+_Points = Union[npt.ArrayLike, Sequence[Sequence[float]]]
+"""Anything numpy reads as an (n, 2) array of coordinates in [0, 1]."""
+
+_Engine = Literal["auto", "sweep", "dual", "naive", "float"]
+
+class _Certificate(TypedDict):
+    """The worst line: ``value == abs(area - Fraction(count, n))``."""
+
+    through: tuple[tuple[float, float], tuple[float, float]]
+    side: Literal["left", "right"]
+    count: int
+    counts_on_line: bool
+    area: Fraction
+    kind: str
+
+class _Stats(TypedDict):
+    candidates: int
+    exact_evaluations: int
+
+class _Verified(TypedDict):
+    """The values the verifier recomputed."""
+
+    count: int
+    area: Fraction
+    value: Fraction
+
+class VerificationError(ValueError):
+    """A certificate that does not hold for the points."""
+
+    mismatches: list[str]
+
+@final
+class EdgeResult:
+    """The result of ``edge``: the value, its certificate and statistics."""
+
+    @property
+    def n(self) -> int:
+        """Number of points (with multiplicity)."""
+    @property
+    def engine(self) -> str:
+        """The engine that computed it ("sweep" for "auto")."""
+    @property
+    def value(self) -> Fraction:
+        """The edge discrepancy, in lowest terms (exact when ``exact``)."""
+    @property
+    def value_f64(self) -> float:
+        """The float nearest to ``value``."""
+    @property
+    def exact(self) -> bool:
+        """True when ``value`` is the exact edge discrepancy."""
+    @property
+    def lower(self) -> Optional[Fraction]:
+        """A proven lower bound (``value`` for an exact run; None for the float engine)."""
+    @property
+    def upper(self) -> Optional[Fraction]:
+        """A proven upper bound (``value`` for an exact run; None for the float engine)."""
+    @property
+    def certificate(self) -> _Certificate:
+        """The worst line, with the fields of ``edisc edge --json``'s certificate."""
+    @property
+    def stats(self) -> Optional[_Stats]:
+        """Filter statistics (None for the float engine)."""
+    @property
+    def seconds(self) -> float:
+        """Wall-clock seconds of the engine."""
+    def to_json(self) -> str:
+        """The JSON text ``edisc edge --json`` prints for this result."""
+    def to_dict(self) -> dict[str, Any]:
+        """The ``edisc edge --json`` object as a dict (rationals as "p/q" strings)."""
+
+def edge(
+    points: _Points,
+    engine: _Engine = "auto",
+    threads: Optional[int] = None,
+    time_limit: Optional[float] = None,
+    *,
+    memory_limit_mib: Optional[int] = None,
+) -> EdgeResult:
+    """The exact edge (half-plane) discrepancy of a point set in the unit square."""
+
+def verify(
+    points: _Points, certificate: Union[EdgeResult, str, Mapping[str, Any]]
+) -> _Verified:
+    """Re-checks a certificate with the independent exact verifier."""
+
+def star(
+    points: _Points, measures: Union[str, Iterable[str], None] = None
+) -> dict[str, dict[str, Any]]:
+    """Star discrepancies (boxes anchored at the origin): "l2-star", "linf-star"."""
+
+def generate(
+    pattern: str, n: int, seed: int = 1, **options: Any
+) -> npt.NDArray[np.float64]:
+    """A sampling pattern of ``n`` points as an (n, 2) float64 array."""

@@ -1,0 +1,109 @@
+"""The same points give the same exact value and certificate through Python and the CLI."""
+
+import json
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import edisc
+from conftest import write_points
+
+
+def degenerate():
+    """Duplicates, a collinear run, points on edges and at corners, a 1-ulp neighbour."""
+    pts = [(0.5, 0.5), (0.5, 0.5), (0.0, 0.0), (1.0, 1.0), (0.0, 0.3), (1.0, 0.7)]
+    pts += [(i / 8, i / 8) for i in range(1, 8)]
+    pts += [(0.25, np.nextafter(0.75, 1.0)), (0.25, 0.75), (1e-300, 0.5)]
+    return np.array(pts)
+
+
+CASES = {
+    "zaremba-64": lambda: edisc.generate("zaremba", 64),
+    "jittered-100": lambda: edisc.generate("jittered", 100, seed=3),
+    "grid-49": lambda: edisc.generate("grid", 49),
+    "halton-60": lambda: edisc.generate("halton", 60),
+    "degenerate": degenerate,
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+@pytest.mark.parametrize("engine", ["sweep", "dual", "naive", "float", "auto"])
+def test_value_and_certificate_match_the_cli(cli, tmp_path, case, engine):
+    pts = CASES[case]()
+    path = write_points(tmp_path / "p.txt", pts)
+    cli_engine = "sweep" if engine == "auto" else engine
+    out = json.loads(cli("edge", path, "--engine", cli_engine, "--json", "-q").stdout)
+    r = edisc.edge(pts, engine=engine)
+    ours = r.to_dict()
+    out.pop("seconds")
+    ours.pop("seconds")
+    assert ours == out
+    # The Python-side fields say the same as the JSON.
+    assert r.value == Fraction(out["value"])
+    assert r.value_f64 == out["value_f64"]
+    c = r.certificate
+    assert c["area"] == Fraction(out["certificate"]["area"])
+    assert [list(p) for p in c["through"]] == out["certificate"]["through"]
+    assert r.exact == (engine != "float")
+    if r.exact:
+        assert r.lower == r.upper == r.value
+        # The exact certificate holds for the points: checked by the independent verifier.
+        assert r.value == abs(c["area"] - Fraction(c["count"], len(pts)))
+        assert edisc.verify(pts, r)["value"] == r.value
+
+
+@pytest.mark.parametrize("engine", ["dual", "naive"])
+def test_every_exact_engine_gives_the_sweeps_value(engine):
+    pts = edisc.generate("uniform", 150, seed=11)
+    assert edisc.edge(pts, engine=engine).value == edisc.edge(pts).value
+
+
+def test_threads_do_not_change_the_certificate():
+    pts = edisc.generate("uniform", 300, seed=5)
+    one = edisc.edge(pts, threads=1).to_dict()
+    two = edisc.edge(pts, threads=2).to_dict()
+    one.pop("seconds")
+    two.pop("seconds")
+    assert one == two
+
+
+def test_the_cli_verifies_what_python_computed(cli, tmp_path):
+    pts = edisc.generate("sobol", 128)
+    path = write_points(tmp_path / "p.txt", pts)
+    cert = tmp_path / "cert.json"
+    cert.write_text(edisc.edge(pts).to_json())
+    assert cli("verify", path, cert).stdout.startswith("ok:")
+
+
+def test_python_verifies_what_the_cli_computed(cli, tmp_path):
+    pts = edisc.generate("r2", 90)
+    path = write_points(tmp_path / "p.txt", pts)
+    text = cli("edge", path, "--json", "-q").stdout
+    assert edisc.verify(pts, text)["value"] == Fraction(json.loads(text)["value"])
+    assert edisc.verify(pts, json.loads(text))["value"] == Fraction(json.loads(text)["value"])
+
+
+@pytest.mark.parametrize(
+    "pattern,n,opts",
+    [
+        ("uniform", 50, {}),
+        ("jittered", 48, {}),
+        ("n-rooks", 40, {}),
+        ("dart", 30, {"radius": 0.5}),
+        ("rank1", 34, {"generator": (1, 21)}),
+        ("fibonacci", 34, {}),
+        ("hammersley", 20, {}),
+        ("online", 12, {"candidates": 3}),
+        ("offline", 12, {"iterations": 50}),
+    ],
+)
+def test_generate_gives_the_points_of_edisc_gen(cli, pattern, n, opts):
+    flags = []
+    for k, v in opts.items():
+        flags += [f"--{k.replace('_', '-')}", ",".join(map(str, v)) if isinstance(v, tuple) else v]
+    text = cli("gen", pattern, "-n", n, "--seed", 9, *flags).stdout
+    cli_pts = np.array([[float(t) for t in line.split()] for line in text.splitlines()])
+    ours = edisc.generate(pattern, n, seed=9, **opts)
+    assert ours.shape == (n, 2) and ours.dtype == np.float64
+    assert np.array_equal(ours, cli_pts)

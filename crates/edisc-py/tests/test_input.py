@@ -1,0 +1,165 @@
+"""Input conversion: every array-like form, exactly; bad input is a ValueError naming the row."""
+
+import math
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import edisc
+
+PTS = edisc.generate("uniform", 40, seed=8)
+VALUE = edisc.edge(PTS).value
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda p: p,
+        lambda p: np.asfortranarray(p),
+        lambda p: p.tolist(),
+        lambda p: [tuple(r) for r in p],
+        lambda p: np.ascontiguousarray(p[::-1]),  # a permutation of the same multiset
+        lambda p: p[::-1],  # negative strides
+        lambda p: np.stack([p[:, 0], 0 * p[:, 0], p[:, 1]], axis=1)[:, ::2],  # strided
+        lambda p: np.repeat(p, 2, axis=0)[::2],
+        lambda p: p.astype(">f8"),  # big-endian
+    ],
+)
+def test_every_form_of_the_same_points_gives_the_same_value(make):
+    assert edisc.edge(make(PTS)).value == VALUE
+
+
+def test_float32_widens_exactly():
+    a32 = PTS.astype(np.float32)
+    r = edisc.edge(a32)
+    assert r.value == edisc.edge(a32.astype(np.float64)).value
+    # The certificate's points are data points or corners: exactly float32 values here.
+    for x, y in r.certificate["through"]:
+        assert float(np.float32(x)) == x and float(np.float32(y)) == y
+    assert edisc.edge(PTS.astype(np.float16)).value == edisc.edge(
+        PTS.astype(np.float16).astype(np.float64)
+    ).value
+
+
+def test_integers_and_negative_zero():
+    corners = [[0, 0], [1, 1], [0, 1]]
+    assert edisc.edge(np.array(corners)).value == edisc.edge(np.array(corners, float)).value
+    assert edisc.edge([[-0.0, 0.5]]).value == edisc.edge([[0.0, 0.5]]).value
+    assert edisc.edge(np.array([[True, False]])).value == edisc.edge([[1.0, 0.0]]).value
+
+
+def test_longdouble_is_accepted_only_where_exact():
+    exact = PTS.astype(np.longdouble)
+    assert edisc.edge(exact).value == VALUE
+    if np.finfo(np.longdouble).eps < np.finfo(np.float64).eps:
+        inexact = exact.copy()
+        inexact[5, 1] = np.longdouble(1) / 3
+        with pytest.raises(ValueError, match=r"row 5 .*not exactly a binary64"):
+            edisc.edge(inexact)
+
+
+@pytest.mark.parametrize(
+    "value,problem",
+    [
+        (math.nan, "coordinate is NaN"),
+        (math.inf, "coordinate is infinite"),
+        (-math.inf, "coordinate is infinite"),
+        (1.5, "outside the unit interval"),
+        (-0.1, "outside the unit interval"),
+        (np.nextafter(1.0, 2.0), "outside the unit interval"),
+    ],
+)
+@pytest.mark.parametrize("axis", [0, 1])
+def test_a_bad_coordinate_is_named_by_row_and_axis(value, problem, axis):
+    pts = PTS.copy()
+    pts[17, axis] = value
+    name = "xy"[axis]
+    for fn in (edisc.edge, edisc.star, lambda p: edisc.verify(p, edisc.edge(PTS))):
+        with pytest.raises(ValueError, match=rf"row 17 \(points\[17\]\): {name} = .*{problem}"):
+            fn(pts)
+    with pytest.raises(ValueError, match="row 17"):
+        edisc.edge(pts.tolist())
+
+
+@pytest.mark.parametrize(
+    "bad,message",
+    [
+        ([], "no points"),
+        (np.empty((0, 2)), "no points"),
+        (np.zeros((5, 3)), r"shape \(n, 2\).*got shape \(5, 3\)"),
+        (np.zeros(4), r"got shape \(4,\)"),
+        (np.zeros((2, 2, 2)), r"got shape \(2, 2, 2\)"),
+        (0.5, r"got shape \(\)"),
+        ([[0.1, 0.2], [0.3]], "cannot be read as an array"),
+        ([[Fraction(1, 3), Fraction(1, 2)]], "dtype object"),
+        ([["0.5", "0.5"]], "is not a number type"),
+        (np.array([[0.5 + 1j, 0.5]]), "is not a number type"),
+        (None, r"got shape \(\)"),
+    ],
+)
+def test_malformed_input_is_a_clear_value_error(bad, message):
+    with pytest.raises(ValueError, match=message):
+        edisc.edge(bad)
+
+
+def test_garbage_never_crashes_the_interpreter():
+    rng = np.random.default_rng(0)
+    junk = [object(), "text", {"x": 1}, b"\x00\x01", [[None, None]], np.array([[np.nan] * 2] * 3)]
+    for _ in range(50):
+        shape = tuple(rng.integers(0, 4, size=rng.integers(1, 4)))
+        junk.append(rng.normal(size=shape) * 2)
+    for j in junk:
+        try:
+            edisc.edge(j)
+        except ValueError:
+            pass
+
+
+def test_the_dual_engine_memory_guard_refuses_a_huge_array():
+    huge = np.random.default_rng(1).random((1_000_000, 2))
+    with pytest.raises(ValueError, match=r"over the limit of .* MiB.*sweep engine computes the same"):
+        edisc.edge(huge, engine="dual")
+    with pytest.raises(ValueError, match=r"over the limit of 1 MiB"):
+        edisc.edge(edisc.generate("uniform", 2000), engine="dual", memory_limit_mib=1)
+
+
+def test_bad_options_are_value_errors():
+    with pytest.raises(ValueError, match="threads=0"):
+        edisc.edge(PTS, threads=0)
+    with pytest.raises(ValueError, match="only the sweep engine"):
+        edisc.edge(PTS, engine="naive", threads=2)
+    with pytest.raises(ValueError, match="engine 'fast' is not known"):
+        edisc.edge(PTS, engine="fast")
+    with pytest.raises(ValueError, match="'bound'.*not in this build yet"):
+        edisc.edge(PTS, engine="bound")
+    for engine in ("auto", "sweep", "dual", "naive", "float"):
+        with pytest.raises(ValueError, match="time_limit=.*cannot stop early"):
+            edisc.edge(PTS, engine=engine, time_limit=1.0)
+
+
+def test_generate_refuses_what_gives_no_pattern():
+    with pytest.raises(ValueError, match="pattern 'sobel' is not known"):
+        edisc.generate("sobel", 8)
+    with pytest.raises(ValueError, match="n=0"):
+        edisc.generate("halton", 0)
+    with pytest.raises(ValueError, match="not a square"):
+        edisc.generate("grid", 15)
+    with pytest.raises(ValueError, match="generator"):
+        edisc.generate("rank1", 8)
+    with pytest.raises(ValueError, match="option 'radius' applies to pattern 'dart' only"):
+        edisc.generate("uniform", 8, radius=0.5)
+    with pytest.raises(ValueError, match="option 'radious' is not known"):
+        edisc.generate("dart", 8, radious=0.5)
+    with pytest.raises(ValueError, match="option 'generator'"):
+        edisc.generate("rank1", 8, generator=(1, 2, 3))
+
+
+def test_generate_is_seeded_and_exact():
+    a = edisc.generate("uniform", 100, seed=3)
+    assert np.array_equal(a, edisc.generate("uniform", 100, seed=3))
+    assert not np.array_equal(a, edisc.generate("uniform", 100, seed=4))
+    assert a.flags["C_CONTIGUOUS"] and a.shape == (100, 2)
+    # The 2 x 2 grid of cell centres, derived by hand.
+    grid = sorted(map(tuple, edisc.generate("grid", 4).tolist()))
+    assert grid == [(0.25, 0.25), (0.25, 0.75), (0.75, 0.25), (0.75, 0.75)]
