@@ -11,7 +11,8 @@
 //! progress is reported and a stop request ([`sweep_threads_until`]) is seen.
 
 use crate::{Multiset, sweep_pivots};
-use geom_predicates::{BestLine, EdgeDiscrepancy, EngineError, Point};
+use edge_core::{BestLine, EdgeDiscrepancy, EngineError};
+use geom_predicates::Point;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
