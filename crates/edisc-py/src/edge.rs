@@ -13,10 +13,11 @@
 use crate::convert::points_from;
 use crate::run::off_the_gil;
 use clap::ValueEnum;
+use edge_core::{EdgeDiscrepancy, EngineError};
 use edisc::certjson::{EdgeJson, rational_string};
 use edisc::cmd::edge::{Engine, float_as_result};
+use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
-use geom_predicates::{EdgeDiscrepancy, EngineError, Point};
 use num_rational::BigRational;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;

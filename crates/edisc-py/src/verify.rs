@@ -7,8 +7,8 @@
 
 use crate::convert::points_from;
 use crate::edge::EdgeResult;
+use edge_core::Certificate;
 use edisc::certjson::{CertError, EdgeJson, parse_certificate, rational_string};
-use geom_predicates::Certificate;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyMapping, PyString, PyTuple};
