@@ -9,6 +9,12 @@
 //! discrepancy, and `lower`/`upper` bound it (both equal to `value` for an exact run). Only an
 //! engine that stops early with proven bounds can take a `time_limit`; none of the engines
 //! here does (the `bound` engine is not in this build), so `time_limit` is refused by name.
+//!
+//! Wiring in an anytime engine: add it to the CLI's [`Engine`] (it is then found by name and
+//! leaves `PENDING_ENGINES`), give [`EdgeResult`] its proven `lower`/`upper` and `exact` (the
+//! getters are already the API; `value` stays the best line found, whose certificate
+//! verifies), accept `time_limit` for it alone, and pass it the stop flag of
+//! [`off_the_gil`] so that Ctrl-C ends it between steps.
 
 use crate::convert::points_from;
 use crate::run::off_the_gil;
