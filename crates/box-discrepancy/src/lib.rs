@@ -5,10 +5,14 @@
 //!   in `O(N log N)` and `O(N^2)`. The sums are accumulated exactly in integers (every f64 is
 //!   dyadic), so `T_N^2` comes out as an exact rational and its f64 is correctly rounded;
 //!   the float formula, as SciPy evaluates it, cancels away most digits at large `N`.
+//! - [`l2_family`] / [`l2_discrepancy`]: the centered, wrap-around and mixture L2
+//!   discrepancies (SciPy's `CD`, `WD`, `MD`), their squares as exact rationals, in
+//!   `O(N log N)`.
 //! - [`star_discrepancy`]: the L-infinity star discrepancy `D*_N` over open and closed
-//!   anchored boxes, exactly, in `O(N^2)`, with the worst box as a certificate
-//!   ([`AnchoredBox`]); [`star_discrepancy_naive`] is the `O(N^3)` brute force it is tested
-//!   against.
+//!   anchored boxes, exactly, in `O(N log^2 N)` (a kinetic segment tree over the candidate
+//!   right edges), with the canonical worst box as a certificate ([`AnchoredBox`]);
+//!   [`star_discrepancy_quadratic`] is the `O(N^2)` sweep and [`star_discrepancy_naive`] the
+//!   `O(N^3)` brute force it is tested against, box for box.
 //!
 //! Inputs are [`Point`]s: finite binary64 coordinates in `[0, 1]`, duplicates counted with
 //! their multiplicity, treated as the exact dyadic rationals they are.
@@ -27,6 +31,13 @@
 //!   Graphics Interface 1993, section 3 and Table 1.
 //! - T. T. Warnock, *Computational investigations of low-discrepancy point sets*, 1972.
 //! - H. Niederreiter, *Random Number Generation and Quasi-Monte Carlo Methods*, SIAM 1992.
+//!
+//! # Paths
+//!
+//! Deliberately, every item has one path to use: the crate root (`box_discrepancy::l2_star`). The
+//! modules are public for their documentation (what each computes, its invariant, its proofs), and
+//! re-exported items are also reachable through them (`box_discrepancy::l2::l2_star`); do not use
+//! those paths. `Point` is re-exported for convenience; it is `geom_predicates::Point`.
 
 #![forbid(unsafe_code)]
 
@@ -35,12 +46,20 @@ use std::fmt;
 pub use geom_predicates::Point;
 
 mod exact;
+mod kinetic;
 pub mod l2;
+pub mod l2_family;
 pub mod star;
+mod star_fast;
+mod tracker;
 mod wide;
 
 pub use l2::{L2Star, l2_star, l2_star_warnock};
-pub use star::{AnchoredBox, BoxKind, StarDiscrepancy, star_discrepancy, star_discrepancy_naive};
+pub use l2_family::{L2Discrepancy, L2Kind, l2_discrepancy, l2_family};
+pub use star::{
+    AnchoredBox, BoxKind, StarDiscrepancy, star_discrepancy_naive, star_discrepancy_quadratic,
+};
+pub use star_fast::{star_discrepancy, star_discrepancy_with_progress};
 
 /// Why a discrepancy could not be computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -21,7 +21,7 @@ use crate::run::off_the_gil;
 use clap::ValueEnum;
 use edge_core::{EdgeDiscrepancy, EngineError};
 use edisc::certjson::{EdgeJson, rational_string};
-use edisc::cmd::edge::{Engine, float_as_result};
+use edisc::cmd::edge::Engine;
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
@@ -38,21 +38,24 @@ pub const ENGINE_NAMES: [&str; 5] = ["auto", "sweep", "dual", "naive", "float"];
 /// Engines that other work is adding; named so that asking for one says so.
 const PENDING_ENGINES: [(&str, &str); 1] = [(
     "bound",
-    "the branch-and-bound engine with anytime lower/upper bounds and a time limit",
+    "the branch-and-bound engine with anytime lower/upper bounds and a time limit; the CLI has it",
 )];
 
 fn parse_engine(name: &str) -> PyResult<Engine> {
     if name == "auto" {
         return Ok(Engine::Sweep);
     }
-    if let Some(e) = Engine::value_variants().iter().find(|e| e.name() == name) {
+    let known = ENGINE_NAMES.join(", ");
+    if let Some(e) = Engine::value_variants()
+        .iter()
+        .find(|e| e.name() == name && ENGINE_NAMES.contains(&name))
+    {
         return Ok(*e);
     }
-    let known = ENGINE_NAMES.join(", ");
     Err(PyValueError::new_err(
         match PENDING_ENGINES.iter().find(|(n, _)| *n == name) {
             Some((n, what)) => {
-                format!("engine '{n}' ({what}) is not in this build yet; engines: {known}")
+                format!("engine '{n}' ({what}) is not in the Python binding yet; engines: {known}")
             }
             None => format!("engine '{name}' is not known; engines: {known}"),
         },
@@ -62,32 +65,48 @@ fn parse_engine(name: &str) -> PyResult<Engine> {
 /// The result of `edisc.edge`: the value, its certificate (the worst line) and statistics.
 ///
 /// `value` is a `fractions.Fraction`; for the exact engines `exact` is True and
-/// `lower == upper == value`. The `float` engine is not exact: its `value` is its rounded
-/// float result, `exact` is False and `lower`/`upper` are None. `to_dict()` and `to_json()`
+/// `lower == upper == value`. The `float` engine is not exact: `value`, `certificate`,
+/// `lower` and `upper` are None, `value_f64` is its own float result and `line_found` the line
+/// it chose (its claims unchecked). `to_dict()` and `to_json()`
 /// give the object `edisc edge --json` prints; `edisc.verify(points, result)` re-checks it.
 #[pyclass(frozen, module = "edisc", name = "EdgeResult")]
 pub struct EdgeResult {
     engine: Engine,
-    result: EdgeDiscrepancy,
+    outcome: Outcome,
     seconds: f64,
 }
 
+/// What an engine returned.
+enum Outcome {
+    /// An exact engine's value and certificate.
+    Exact(EdgeDiscrepancy),
+    /// The float engine's rounded value and the line it chose.
+    Float(primal_sweep::FloatLine),
+}
+
 impl EdgeResult {
-    /// The library result.
-    pub fn inner(&self) -> &EdgeDiscrepancy {
-        &self.result
+    /// The exact engine's result (None for the float engine).
+    pub fn exact_result(&self) -> Option<&EdgeDiscrepancy> {
+        match &self.outcome {
+            Outcome::Exact(r) => Some(r),
+            Outcome::Float(_) => None,
+        }
     }
 
     fn is_exact(&self) -> bool {
-        self.engine != Engine::Float
+        self.exact_result().is_some()
+    }
+
+    fn exact_value(&self) -> Option<BigRational> {
+        self.exact_result().map(|r| r.certificate.value.clone())
     }
 
     fn json(&self) -> EdgeJson {
-        let mut json = EdgeJson::new(self.engine.name(), &self.result, Some(self.seconds));
-        if self.engine == Engine::Float {
-            json.stats = None;
+        let (name, seconds) = (self.engine.name(), Some(self.seconds));
+        match &self.outcome {
+            Outcome::Exact(r) => EdgeJson::new(name, r, seconds),
+            Outcome::Float(f) => EdgeJson::inexact(name, f, seconds),
         }
-        json
     }
 }
 
@@ -96,7 +115,10 @@ impl EdgeResult {
     /// Number of points (with multiplicity).
     #[getter]
     fn n(&self) -> usize {
-        self.result.certificate.n
+        match &self.outcome {
+            Outcome::Exact(r) => r.certificate.n,
+            Outcome::Float(f) => f.n,
+        }
     }
 
     /// The engine that computed it (`"sweep"` for `"auto"`).
@@ -105,16 +127,20 @@ impl EdgeResult {
         self.engine.name()
     }
 
-    /// The edge discrepancy as a `fractions.Fraction` in lowest terms (exact when `exact`).
+    /// The exact edge discrepancy as a `fractions.Fraction` in lowest terms (None for the
+    /// float engine).
     #[getter]
-    fn value(&self) -> BigRational {
-        self.result.certificate.value.clone()
+    fn value(&self) -> Option<BigRational> {
+        self.exact_value()
     }
 
-    /// The float nearest to `value`.
+    /// The float nearest to `value` (the float engine: its own rounded result).
     #[getter]
     fn value_f64(&self) -> f64 {
-        to_f64(&self.result.certificate.value)
+        match &self.outcome {
+            Outcome::Exact(r) => to_f64(&r.certificate.value),
+            Outcome::Float(f) => f.value,
+        }
     }
 
     /// True when `value` is the exact edge discrepancy of the points.
@@ -127,16 +153,14 @@ impl EdgeResult {
     /// nothing is proven, as for the float engine).
     #[getter]
     fn lower(&self) -> Option<BigRational> {
-        self.is_exact()
-            .then(|| self.result.certificate.value.clone())
+        self.exact_value()
     }
 
     /// A proven upper bound of the edge discrepancy (`value` for an exact run; None when
     /// nothing is proven, as for the float engine).
     #[getter]
     fn upper(&self) -> Option<BigRational> {
-        self.is_exact()
-            .then(|| self.result.certificate.value.clone())
+        self.exact_value()
     }
 
     /// The worst line, with the fields of the `certificate` object of `edisc edge --json`:
@@ -144,10 +168,13 @@ impl EdgeResult {
     /// direction from the first to the second), `count` (points strictly on that side, plus
     /// those on the line when `counts_on_line`), `counts_on_line`, `area` (the exact area of
     /// the square on that side, a Fraction) and `kind` (which candidate line it is).
-    /// `value == abs(area - Fraction(count, n))`.
+    /// `value == abs(area - Fraction(count, n))`. None for the float engine.
     #[getter]
-    fn certificate<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let c = &self.result.certificate;
+    fn certificate<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(r) = self.exact_result() else {
+            return Ok(None);
+        };
+        let c = &r.certificate;
         let d = PyDict::new(py);
         let [a, b] = c.through;
         d.set_item("through", ((a.x(), a.y()), (b.x(), b.y())))?;
@@ -156,19 +183,30 @@ impl EdgeResult {
         d.set_item("counts_on_line", c.counts_on_line)?;
         d.set_item("area", c.area.clone())?;
         d.set_item("kind", c.kind.name())?;
-        Ok(d)
+        Ok(Some(d))
+    }
+
+    /// The float engine's line, as the `line_found` object of `edisc edge --json` (`through`,
+    /// `side`, `count`, `counts_on_line`, `area_f64`, `kind`): its own unchecked claims. None
+    /// for the exact engines, whose line is the `certificate`.
+    #[getter]
+    fn line_found<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        if self.is_exact() {
+            return Ok(None);
+        }
+        Ok(Some(self.to_dict(py)?.get_item("line_found")?))
     }
 
     /// Filter statistics, `{"candidates": ..., "exact_evaluations": ...}` (None for the float
     /// engine, which has no filter).
     #[getter]
     fn stats<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
-        if self.engine == Engine::Float {
+        let Some(r) = self.exact_result() else {
             return Ok(None);
-        }
+        };
         let d = PyDict::new(py);
-        d.set_item("candidates", self.result.stats.candidates)?;
-        d.set_item("exact_evaluations", self.result.stats.exact_evaluations)?;
+        d.set_item("candidates", r.stats.candidates)?;
+        d.set_item("exact_evaluations", r.stats.exact_evaluations)?;
         Ok(Some(d))
     }
 
@@ -192,13 +230,14 @@ impl EdgeResult {
     }
 
     fn __repr__(&self) -> String {
-        let c = &self.result.certificate;
+        let value = match self.exact_value() {
+            Some(v) => format!("{} ~ {:.6e}", rational_string(&v), to_f64(&v)),
+            None => format!("None, value_f64={:.6e}", self.value_f64()),
+        };
         format!(
-            "EdgeResult(n={}, engine='{}', value={} ~ {:.6e}, exact={})",
-            c.n,
+            "EdgeResult(n={}, engine='{}', value={value}, exact={})",
+            self.n(),
             self.engine.name(),
-            rational_string(&c.value),
-            to_f64(&c.value),
             if self.is_exact() { "True" } else { "False" }
         )
     }
@@ -211,8 +250,12 @@ fn run_engine(
     threads: usize,
     memory_limit: Option<u64>,
     stop: &AtomicBool,
-) -> Result<Option<EdgeDiscrepancy>, EngineError> {
-    match engine {
+) -> Result<Option<Outcome>, EngineError> {
+    let exact = match engine {
+        Engine::Float => {
+            return primal_sweep::float_sweep(points).map(|f| Some(Outcome::Float(f)));
+        }
+        Engine::Bound => unreachable!("parse_engine refuses the bound engine"),
         Engine::Sweep => primal_sweep::sweep_threads_until(points, threads, stop, |_, _| {}),
         Engine::Naive => primal_sweep::naive(points).map(Some),
         Engine::Dual => dual_arrangement::edge_discrepancy_with(
@@ -220,8 +263,8 @@ fn run_engine(
             &dual_arrangement::Options { memory_limit },
         )
         .map(Some),
-        Engine::Float => float_as_result(points).map(Some),
-    }
+    };
+    exact.map(|r| r.map(Outcome::Exact))
 }
 
 /// The exact edge (half-plane) discrepancy of a point set in the unit square.
@@ -290,9 +333,9 @@ pub fn edge(
         (r, t.elapsed().as_secs_f64())
     })?;
     match r {
-        Ok(Some(result)) => Ok(EdgeResult {
+        Ok(Some(outcome)) => Ok(EdgeResult {
             engine,
-            result,
+            outcome,
             seconds,
         }),
         Ok(None) => Err(PyRuntimeError::new_err(

@@ -30,8 +30,8 @@ fn parse_measure(name: &str) -> PyResult<Measure> {
         "l2-star" => Ok(Measure::L2Star),
         "linf-star" => Ok(Measure::LinfStar),
         p if PENDING.contains(&p) => Err(PyValueError::new_err(format!(
-            "measure '{p}' is not in this build yet (it is being added to box-discrepancy); \
-             measures available: {}",
+            "measure '{p}' is not in the Python binding yet (the CLI has it: \
+             `edisc star --measure`); measures available: {}",
             AVAILABLE.join(", ")
         ))),
         other => Err(PyValueError::new_err(format!(

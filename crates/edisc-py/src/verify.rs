@@ -83,7 +83,12 @@ fn to_json_value(v: &Bound<'_, PyAny>, path: &str) -> PyResult<Value> {
 
 fn certificate_from(certificate: &Bound<'_, PyAny>) -> PyResult<Certificate> {
     if let Ok(r) = certificate.cast::<EdgeResult>() {
-        return Ok(r.get().inner().certificate.clone());
+        return match r.get().exact_result() {
+            Some(r) => Ok(r.certificate.clone()),
+            None => Err(PyValueError::new_err(
+                "certificate: the float engine's result has no certificate (it is not exact)",
+            )),
+        };
     }
     if let Ok(s) = certificate.cast::<PyString>() {
         return parse_certificate(&s.to_cow()?).map_err(cert_error);
@@ -91,7 +96,7 @@ fn certificate_from(certificate: &Bound<'_, PyAny>) -> PyResult<Certificate> {
     if certificate.cast::<PyMapping>().is_ok() {
         let value = to_json_value(certificate, "certificate")?;
         let json: EdgeJson = serde_json::from_value(value)
-            .map_err(|e| cert_error(CertError(format!("not a certificate: {e}"))))?;
+            .map_err(|e| cert_error(CertError::Json(e.to_string())))?;
         return json.to_certificate().map_err(cert_error);
     }
     Err(PyValueError::new_err(format!(

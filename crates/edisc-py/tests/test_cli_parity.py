@@ -40,17 +40,22 @@ def test_value_and_certificate_match_the_cli(cli, tmp_path, case, engine):
     ours.pop("seconds")
     assert ours == out
     # The Python-side fields say the same as the JSON.
-    assert r.value == Fraction(out["value"])
     assert r.value_f64 == out["value_f64"]
+    assert r.exact == out["exact"] == (engine != "float")
+    if not r.exact:
+        # The float engine: no exact value, no certificate, only the line it found.
+        assert r.value is r.lower is r.upper is r.certificate is r.stats is None
+        assert r.line_found == out["line_found"]
+        return
+    assert r.line_found is None
+    assert r.value == Fraction(out["value"])
     c = r.certificate
     assert c["area"] == Fraction(out["certificate"]["area"])
     assert [list(p) for p in c["through"]] == out["certificate"]["through"]
-    assert r.exact == (engine != "float")
-    if r.exact:
-        assert r.lower == r.upper == r.value
-        # The exact certificate holds for the points: checked by the independent verifier.
-        assert r.value == abs(c["area"] - Fraction(c["count"], len(pts)))
-        assert edisc.verify(pts, r)["value"] == r.value
+    assert r.lower == r.upper == r.value
+    # The exact certificate holds for the points: checked by the independent verifier.
+    assert r.value == abs(c["area"] - Fraction(c["count"], len(pts)))
+    assert edisc.verify(pts, r)["value"] == r.value
 
 
 @pytest.mark.parametrize("engine", ["dual", "naive"])

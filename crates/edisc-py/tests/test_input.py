@@ -131,7 +131,7 @@ def test_bad_options_are_value_errors():
         edisc.edge(PTS, engine="naive", threads=2)
     with pytest.raises(ValueError, match="engine 'fast' is not known"):
         edisc.edge(PTS, engine="fast")
-    with pytest.raises(ValueError, match="'bound'.*not in this build yet"):
+    with pytest.raises(ValueError, match="'bound'.*not in the Python binding yet"):
         edisc.edge(PTS, engine="bound")
     for engine in ("auto", "sweep", "dual", "naive", "float"):
         with pytest.raises(ValueError, match="time_limit=.*cannot stop early"):

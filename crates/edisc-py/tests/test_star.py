@@ -65,7 +65,7 @@ def test_all_measures_by_default_and_in_the_order_asked():
 
 @pytest.mark.parametrize("name", ["centered", "wraparound", "mixture"])
 def test_measures_still_to_come_are_refused_by_name(name):
-    with pytest.raises(ValueError, match=f"'{name}' is not in this build yet"):
+    with pytest.raises(ValueError, match=f"'{name}' is not in the Python binding yet"):
         edisc.star([(0.5, 0.5)], measures=[name])
 
 

@@ -1,27 +1,47 @@
-//! The sweep on several threads: pivot chunks on scoped threads, merged exactly in chunk order.
+//! The sweep on several threads: pivot chunks on a rayon pool, merged exactly in chunk order.
 //!
-//! Each chunk of pivots feeds its own [`BestLine`]; the trackers are merged in the order of
-//! their chunks, and a merge replaces the held line only by a strictly larger one. So the result
-//! is the one a single thread visiting the chunks in order would hold: the same rational and
-//! the same certificate, whatever the number of threads, the chunk size, and however the chunks
-//! were scheduled.
+//! The distinct pivots are cut into at most 64 chunks of consecutive pivots; each chunk feeds
+//! its own [`BestLine`] on a worker of a rayon pool of the requested size. The trackers come
+//! back in chunk order (an indexed parallel `collect` keeps order whatever the scheduling) and
+//! are merged in that order; a merge replaces the held line only by a strictly larger one. So
+//! the result is the one a single thread visiting the chunks in order would hold: the same
+//! rational and the same certificate, whatever the number of threads.
 //!
-//! Chunks are at most a 64th of the pivots and hold at most about [`CHUNK_ITEMS`] items
-//! (pivots times points), so a chunk takes a fraction of a second at any N: that is how often
-//! progress is reported and a stop request ([`sweep_threads_until`]) is seen.
+//! Chunks hold at most about [`CHUNK_ITEMS`] items (pivots times points), so a chunk takes a
+//! fraction of a second at any N: that is how often progress is reported and a stop request
+//! ([`sweep_threads_until`]) is seen. The chunk size does not change the result either.
+//!
+//! Complexity: that of [`sweep`](crate::sweep), divided among the threads; memory O(N) per
+//! worker.
 
 use crate::{Multiset, sweep_pivots};
 use edge_core::{BestLine, EdgeDiscrepancy, EngineError};
 use geom_predicates::Point;
-use std::sync::Mutex;
+use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 /// The most items (pivots times points) in one chunk of pivots: about 0.2 s of one core at the
 /// measured 80 ns per candidate line (`docs/performance.md`).
 pub const CHUNK_ITEMS: usize = 1 << 21;
 
-/// [`sweep`](crate::sweep) on `threads` threads (at least 1). `progress(done, total)` is called
-/// after each chunk of pivots, from the worker that finished it.
+/// [`sweep`](crate::sweep) on `threads` threads (0 is taken as 1). `progress(done, total)` is
+/// called after each chunk of pivots, from the worker that finished it, with `done` the
+/// pivots swept so far and `total` the distinct pivots.
+///
+/// The result, certificate included, does not depend on `threads`:
+///
+/// ```
+/// use geom_predicates::Point;
+/// let pts: Vec<Point> = (0..40u32)
+///     .map(|i| Point::new(f64::from(i * 7 % 40) / 40.0, f64::from(i * 11 % 41) / 41.0).unwrap())
+///     .collect();
+/// let one = primal_sweep::sweep(&pts).unwrap();
+/// let two = primal_sweep::sweep_threads(&pts, 2, |done, total| assert!(done <= total)).unwrap();
+/// assert_eq!(one.certificate, two.certificate);
+/// ```
+///
+/// # Errors
+/// [`EngineError::EmptyInput`] for no points.
 pub fn sweep_threads(
     points: &[Point],
     threads: usize,
@@ -32,11 +52,11 @@ pub fn sweep_threads(
     Ok(r.expect("a sweep that is never asked to stop runs to the end"))
 }
 
-/// [`sweep_threads`] that can be asked to stop: once `stop` is true, no worker starts another
-/// chunk of pivots, and `Ok(None)` comes back as soon as the chunks under way end (a fraction
-/// of a second, see the module doc). A run that was never stopped returns `Ok(Some(_))`, the
-/// same result and certificate as [`sweep`](crate::sweep). Setting `stop` after the last chunk
-/// has started may still return `Ok(Some(_))`: the answer is then complete and exact.
+/// [`sweep_threads`] that can be asked to stop: once `stop` is true, no chunk of pivots starts,
+/// and `Ok(None)` comes back as soon as the chunks under way end (a fraction of a second, see
+/// the module doc). A run that was never stopped returns `Ok(Some(_))`, the same result and
+/// certificate as [`sweep`](crate::sweep); a stop that comes after the last chunk started may
+/// still return `Ok(Some(_))`, complete and exact.
 ///
 /// ```
 /// use std::sync::atomic::AtomicBool;
@@ -47,6 +67,9 @@ pub fn sweep_threads(
 /// let stopped = AtomicBool::new(true);
 /// assert!(primal_sweep::sweep_threads_until(&pts, 2, &stopped, |_, _| {}).unwrap().is_none());
 /// ```
+///
+/// # Errors
+/// [`EngineError::EmptyInput`] for no points.
 pub fn sweep_threads_until(
     points: &[Point],
     threads: usize,
@@ -60,31 +83,30 @@ pub fn sweep_threads_until(
     let total = set.distinct().len();
     let chunk = chunk_size(total, set.len());
     let chunks = total.div_ceil(chunk);
-    let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
-    let slots: Mutex<Vec<Option<BestLine>>> = Mutex::new((0..chunks).map(|_| None).collect());
-    std::thread::scope(|s| {
-        for _ in 0..threads.clamp(1, chunks) {
-            s.spawn(|| {
-                loop {
-                    if stop.load(Ordering::Relaxed) {
-                        break;
-                    }
-                    let c = next.fetch_add(1, Ordering::Relaxed);
-                    if c >= chunks {
-                        break;
-                    }
-                    let mut best = BestLine::new(set.len());
-                    sweep_pivots(&set, c * chunk..((c + 1) * chunk).min(total), &mut best);
-                    slots.lock().expect("no worker panics holding the lock")[c] = Some(best);
-                    let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-                    progress((d * chunk).min(total), total);
-                }
-            });
+    let sweep_chunk = |c: usize| {
+        if stop.load(Ordering::Relaxed) {
+            return None;
         }
-    });
+        let pivots = c * chunk..((c + 1) * chunk).min(total);
+        let swept = pivots.len();
+        let mut best = BestLine::new(set.len());
+        sweep_pivots(&set, pivots, &mut best);
+        let d = done.fetch_add(swept, Ordering::Relaxed) + swept;
+        progress(d, total);
+        Some(best)
+    };
+    // A pool that cannot start (no threads to be had) changes the speed, not the answer: the
+    // chunks then run here, in order.
+    let trackers: Vec<Option<BestLine>> = match rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.clamp(1, chunks))
+        .build()
+    {
+        Ok(pool) => pool.install(|| (0..chunks).into_par_iter().map(sweep_chunk).collect()),
+        Err(_) => (0..chunks).map(sweep_chunk).collect(),
+    };
     let mut merged = BestLine::new(set.len());
-    for best in slots.into_inner().expect("workers are done") {
+    for best in trackers {
         match best {
             Some(best) => merged.merge(best),
             // Only a stop request leaves a chunk unrun.
@@ -115,7 +137,7 @@ mod tests {
             })
             .collect();
         let one = crate::sweep(&pts).unwrap();
-        for t in [1, 2, 3, 8] {
+        for t in [0, 1, 2, 3, 8] {
             let many = sweep_threads(&pts, t, |_, _| {}).unwrap();
             assert_eq!(many.certificate, one.certificate, "{t} threads");
             assert_eq!(many.stats.candidates, one.stats.candidates);
@@ -124,6 +146,19 @@ mod tests {
             sweep_threads(&[], 2, |_, _| {}),
             Err(EngineError::EmptyInput)
         );
+    }
+
+    #[test]
+    fn progress_reaches_the_total_once() {
+        let pts: Vec<Point> = (0..130u64)
+            .map(|i| Point::new((i % 13) as f64 / 13.0, (i / 13) as f64 / 10.0).unwrap())
+            .collect();
+        let seen = std::sync::Mutex::new(Vec::new());
+        sweep_threads(&pts, 2, |d, t| seen.lock().unwrap().push((d, t))).unwrap();
+        let seen = seen.into_inner().unwrap();
+        let total = seen[0].1;
+        assert_eq!(seen.iter().filter(|&&(d, _)| d == total).count(), 1);
+        assert!(seen.iter().all(|&(d, t)| t == total && d <= t));
     }
 
     #[test]
@@ -144,7 +179,6 @@ mod tests {
         });
         assert_eq!(r, Ok(None));
         assert_eq!(reports.load(Ordering::Relaxed), 1);
-        // Not stopped: the whole answer, the one of the plain sweep.
         let go = AtomicBool::new(false);
         let r = sweep_threads_until(&pts, 2, &go, |_, _| {}).unwrap();
         assert_eq!(
@@ -155,8 +189,6 @@ mod tests {
 
     #[test]
     fn chunks_stay_small_at_large_n() {
-        // 10^5 points: a 64th of the pivots would be 1563 pivots of 10^5 items each; the cap
-        // keeps a chunk near CHUNK_ITEMS items.
         assert_eq!(chunk_size(100_000, 100_000), 20);
         // Up to about 18,000 points the chunks are those of a 64th, as before the cap.
         assert_eq!(chunk_size(6400, 6400), 100);

@@ -71,8 +71,8 @@ class EdgeResult:
     def engine(self) -> str:
         """The engine that computed it ("sweep" for "auto")."""
     @property
-    def value(self) -> Fraction:
-        """The edge discrepancy, in lowest terms (exact when ``exact``)."""
+    def value(self) -> Optional[Fraction]:
+        """The exact edge discrepancy, in lowest terms (None for the float engine)."""
     @property
     def value_f64(self) -> float:
         """The float nearest to ``value``."""
@@ -86,8 +86,12 @@ class EdgeResult:
     def upper(self) -> Optional[Fraction]:
         """A proven upper bound (``value`` for an exact run; None for the float engine)."""
     @property
-    def certificate(self) -> _Certificate:
-        """The worst line, with the fields of ``edisc edge --json``'s certificate."""
+    def certificate(self) -> Optional[_Certificate]:
+        """The worst line, with the fields of ``edisc edge --json``'s certificate (None for
+        the float engine)."""
+    @property
+    def line_found(self) -> Optional[dict[str, Any]]:
+        """The float engine's line, its claims unchecked (None for the exact engines)."""
     @property
     def stats(self) -> Optional[_Stats]:
         """Filter statistics (None for the float engine)."""

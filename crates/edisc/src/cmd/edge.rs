@@ -1,12 +1,13 @@
 //! `edisc edge`: the exact edge discrepancy of a point set and its certificate.
 
 use super::Failure;
-use crate::certjson::{EdgeJson, rational_string};
-use edge_core::{Certificate, EdgeDiscrepancy, EngineError, FilterStats, Side};
+use crate::certjson::{EdgeJson, SearchStatsJson, ShardJson, rational_display, rational_string};
+use crate::progress::Progress;
+use edge_core::{EdgeDiscrepancy, EngineError};
 use geom_predicates::Point;
-use geom_predicates::exact::{rational, to_f64};
+use geom_predicates::exact::to_f64;
+use num_rational::BigRational;
 use std::fmt::Write as _;
-use std::io::IsTerminal;
 use std::time::Instant;
 
 /// The engines `edisc edge --engine` can run.
@@ -20,6 +21,9 @@ pub enum Engine {
     Dual,
     /// The radial sweep in plain f64 with no filter: fast and NOT exact; for measuring error.
     Float,
+    /// Branch and bound over boxes of lines: exact and output-sensitive (fast on large N);
+    /// with --time-limit or --gap it may stop early with a certified interval.
+    Bound,
 }
 
 impl Engine {
@@ -30,6 +34,7 @@ impl Engine {
             Engine::Naive => "naive",
             Engine::Dual => "dual",
             Engine::Float => "float",
+            Engine::Bound => "bound",
         }
     }
 }
@@ -51,40 +56,154 @@ pub struct EdgeOptions {
     pub memory_limit: Option<u64>,
     /// Worker threads of the sweep (the result does not depend on it).
     pub threads: usize,
+    /// The bound engine stops after this many seconds with a certified interval.
+    pub time_limit: Option<f64>,
+    /// The bound engine stops once its proven interval is at most this wide.
+    pub gap: Option<f64>,
+    /// The bound engine solves only shard `I` of `K` of the line space.
+    pub shard: Option<(usize, usize)>,
+    /// A known lower bound of the value that the bound engine prunes with.
+    pub lower_bound: Option<BigRational>,
 }
 
-/// Runs one engine, with progress on stderr for the sweep when asked.
-pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
-    let progress = opts.progress;
-    match opts.engine {
-        Engine::Naive => primal_sweep::naive(points),
-        Engine::Dual => dual_arrangement::edge_discrepancy_with(
-            points,
-            &dual_arrangement::Options {
-                memory_limit: opts.memory_limit,
-            },
-        ),
-        Engine::Float => float_as_result(points),
-        Engine::Sweep => {
-            let show = progress && points.len() >= 2000 && std::io::stderr().is_terminal();
-            let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
-                if show {
-                    eprint!("\rsweep: {done}/{total} pivots");
-                }
-            });
-            if show {
-                eprintln!();
+/// Parses `I/K` (indices from 0).
+pub fn parse_shard(s: &str) -> Result<(usize, usize), String> {
+    let (i, k) = s
+        .split_once('/')
+        .ok_or_else(|| format!("`{s}` is not of the form `I/K`"))?;
+    let (i, k) = match (i.trim().parse(), k.trim().parse()) {
+        (Ok(i), Ok(k)) => (i, k),
+        _ => return Err(format!("`{s}` is not two whole numbers `I/K`")),
+    };
+    line_bound::shard::shard_cells(i, k).map_err(|e| e.to_string())?;
+    Ok((i, k))
+}
+
+/// The bound engine's options from the command line's.
+pub fn bound_options(opts: &EdgeOptions) -> line_bound::Options {
+    line_bound::Options {
+        deadline: opts
+            .time_limit
+            .map(|s| Instant::now() + std::time::Duration::from_secs_f64(s)),
+        gap: opts.gap,
+        threads: opts.threads,
+        // A proven lower bound: the f64 below the rational (to_f64 is within one ulp).
+        lower_bound: opts.lower_bound.as_ref().map(|r| to_f64(r).next_down()),
+        ..line_bound::Options::default()
+    }
+}
+
+/// Runs the bound engine, over the whole line space or one shard of it.
+pub fn run_bound(
+    points: &[Point],
+    opts: &EdgeOptions,
+) -> Result<line_bound::BoundOutcome, EngineError> {
+    let o = bound_options(opts);
+    match opts.shard {
+        None => line_bound::bound_with(points, &o),
+        Some((i, k)) => line_bound::bound_shard(points, i, k, &o).map_err(|e| match e {
+            line_bound::ShardOrEngineError::Engine(e) => e,
+            line_bound::ShardOrEngineError::Shard(e) => {
+                panic!("bug: shard checked when parsed: {e}")
             }
+        }),
+    }
+}
+
+/// Checks the values of the bound engine's flags (which engines a flag applies to is
+/// checked earlier, by [`super::flags::refuse_inapplicable`]).
+fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
+    if let Some(lb) = &opts.lower_bound {
+        use num_traits::{One, Zero};
+        if *lb < BigRational::zero() || *lb > BigRational::one() {
+            return Err(Failure::BadInput(format!(
+                "--lower-bound: {} is outside [0, 1]",
+                rational_string(lb)
+            )));
+        }
+    }
+    for (name, v) in [("--time-limit", opts.time_limit), ("--gap", opts.gap)] {
+        let Some(v) = v else { continue };
+        if !(v.is_finite() && v >= 0.0) || (name == "--time-limit" && v > 1e9) {
+            return Err(Failure::BadInput(format!(
+                "{name}: `{v}` is not a non-negative number of reasonable size"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Runs one exact engine, with progress on stderr when asked (see [`crate::progress`]).
+///
+/// # Errors
+/// The engine's error.
+///
+/// # Panics
+/// For [`Engine::Float`], which is not exact ([`edge`] runs it apart).
+pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
+    let show = opts.progress;
+    match opts.engine {
+        Engine::Bound => {
+            let bar = Progress::spinner("bound search", show);
+            let r = run_bound(points, opts).map(|o| o.result);
+            bar.finish();
+            r
+        }
+        Engine::Naive => {
+            let bar = Progress::bar("naive", "candidate lines", 0, show);
+            let r = primal_sweep::naive_with_progress(points, |done, total| {
+                bar.set_length(total);
+                bar.set(done);
+            });
+            bar.finish();
+            r
+        }
+        Engine::Dual => {
+            let bar = Progress::spinner("dual arrangement", show);
+            let r = dual_arrangement::edge_discrepancy_with(
+                points,
+                &dual_arrangement::Options {
+                    memory_limit: opts.memory_limit,
+                },
+            );
+            bar.finish();
+            r
+        }
+        Engine::Float => panic!("bug: the float engine is not an exact engine"),
+        Engine::Sweep => {
+            let bar = Progress::bar("sweep", "pivots", 0, show);
+            let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
+                bar.set_length(total as u64);
+                bar.set(done as u64);
+            });
+            bar.finish();
             r
         }
     }
 }
 
-/// Computes and formats the edge discrepancy.
+/// Computes and formats the edge discrepancy (the exact engines), or the float engine's
+/// inexact value.
 pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
+    if opts.progress
+        && let Some(w) = super::estimate::warning(opts.engine, points.len(), opts.threads)
+    {
+        super::flags::note(&w);
+    }
+    if opts.engine == Engine::Float {
+        return edge_float(points, opts);
+    }
+    check_flags(opts)?;
     let t = Instant::now();
-    let r = run_engine(points, opts)
-        .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+    let (r, outcome) = if opts.engine == Engine::Bound {
+        let o = run_bound(points, opts)
+            .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+        (o.result.clone(), Some(o))
+    } else {
+        let r = run_engine(points, opts)
+            .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+        (r, None)
+    };
     let seconds = t.elapsed().as_secs_f64();
     if let Some(path) = &opts.svg {
         let title = format!("{} ({} engine)", opts.title, opts.engine.name());
@@ -94,18 +213,93 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
     }
     if opts.json {
         let mut json = EdgeJson::new(opts.engine.name(), &r, Some(seconds));
-        if opts.engine == Engine::Float {
-            json.stats = None;
+        if let Some(o) = &outcome {
+            add_bound_fields(&mut json, o);
+            json.points_hash = Some(line_bound::shard::points_hash(points));
+            json.shard = opts.shard.map(|(index, count)| ShardJson {
+                index,
+                count,
+                lower_bound: opts.lower_bound.as_ref().map(rational_string),
+            });
         }
-        let mut s =
-            serde_json::to_string_pretty(&json).expect("serialising plain data cannot fail");
-        s.push('\n');
-        return Ok(s);
+        return Ok(pretty(&json));
     }
     let mut s = describe(&r, opts.engine.name(), seconds);
-    if opts.engine == Engine::Float {
-        s.push_str("  float engine: value and area are its rounded f64 results, not exact; its certificate is unchecked\n");
+    if let Some(o) = &outcome {
+        if o.upper.is_some() {
+            // Not the exact value: the line found proves a lower bound.
+            s = s.replacen("\n  D = ", "\n  D >= ", 1);
+        }
+        if let Some((i, k)) = opts.shard {
+            s = s.replacen(
+                "\n  D ",
+                &format!("\n  shard {i} of {k}: the maximum over its part of the line space\n  D "),
+                1,
+            );
+        }
+        s.push_str(&describe_bound(o));
     }
+    Ok(s)
+}
+
+fn pretty(json: &EdgeJson) -> String {
+    let mut s = serde_json::to_string_pretty(json).expect("serialising plain data cannot fail");
+    s.push('\n');
+    s
+}
+
+/// The float engine: its f64 value and the line it found, labelled as neither exact nor a
+/// certificate.
+fn edge_float(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
+    let t = Instant::now();
+    let bar = Progress::spinner("float sweep", opts.progress);
+    let f = primal_sweep::float_sweep(points).map_err(|e| Failure::BadInput(e.to_string()));
+    bar.finish();
+    let f = f?;
+    let seconds = t.elapsed().as_secs_f64();
+    if opts.json {
+        return Ok(pretty(&EdgeJson::inexact(
+            opts.engine.name(),
+            &f,
+            Some(seconds),
+        )));
+    }
+    let mut s = String::new();
+    let [a, b] = f.through;
+    let _ = writeln!(
+        s,
+        "edge discrepancy of {} (engine: float, NOT exact)",
+        super::plural(f.n, "point")
+    );
+    let _ = writeln!(s, "  D ~ {:.12e} (the float engine's f64 value)", f.value);
+    let _ = writeln!(
+        s,
+        "  line found: through ({:?}, {:?}) and ({:?}, {:?}) [{}]",
+        a.x(),
+        a.y(),
+        b.x(),
+        b.y(),
+        f.kind.name()
+    );
+    let _ = writeln!(
+        s,
+        "  its count: {} of {} left of the direction from the first point to the second, {}; \
+         its area {:.12}",
+        f.count,
+        super::plural(f.n, "point"),
+        if f.counts_on_line {
+            "points on the line included"
+        } else {
+            "points on the line excluded"
+        },
+        f.area
+    );
+    let _ = writeln!(
+        s,
+        "  float engine: the value, count and area are its rounded f64 results, not exact, \
+         and the line is no certificate; use --engine sweep for the exact value"
+    );
+    let _ = writeln!(s, "  {seconds:.3} s");
     Ok(s)
 }
 
@@ -114,8 +308,12 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     let c = &r.certificate;
     let mut s = String::new();
     let [a, b] = c.through;
-    let _ = writeln!(s, "edge discrepancy of {} points (engine: {engine})", c.n);
-    let _ = writeln!(s, "  D = {}", rational_string(&c.value));
+    let _ = writeln!(
+        s,
+        "edge discrepancy of {} (engine: {engine})",
+        super::plural(c.n, "point")
+    );
+    let _ = writeln!(s, "  D = {}", rational_display(&c.value));
     let _ = writeln!(s, "    ~ {:.12e}", to_f64(&c.value));
     let _ = writeln!(
         s,
@@ -128,9 +326,9 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     );
     let _ = writeln!(
         s,
-        "  counted: {} of {} points {} of the direction from the first point to the second, {}",
+        "  counted: {} of {} {} of the direction from the first point to the second, {}",
         c.count,
-        c.n,
+        super::plural(c.n, "point"),
         c.side.name(),
         if c.counts_on_line {
             "points on the line included"
@@ -141,12 +339,13 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     let _ = writeln!(
         s,
         "  area on that side: {} ~ {:.12}",
-        rational_string(&c.area),
+        rational_display(&c.area),
         to_f64(&c.area)
     );
     let _ = writeln!(
         s,
-        "  D = |area - count/n|; check with `edisc verify POINTS CERT.json`"
+        "  D = |area - count/n|; `edisc verify POINTS CERT.json` re-checks that this line has \
+         this value (so D is at least it)"
     );
     let _ = writeln!(
         s,
@@ -156,21 +355,52 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     s
 }
 
-/// The float engine's line in the form of an exact engine's result: its rounded f64 area and
-/// value read as rationals, NOT the exact ones (its certificate is unchecked), and no statistics.
-pub fn float_as_result(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
-    let f = primal_sweep::float_sweep(points)?;
-    Ok(EdgeDiscrepancy {
-        certificate: Certificate {
-            n: f.n,
-            through: f.through,
-            side: Side::Left,
-            count: f.count,
-            counts_on_line: f.counts_on_line,
-            area: rational(f.area),
-            value: rational(f.value),
-            kind: f.kind,
-        },
-        stats: FilterStats::default(),
-    })
+/// The bound engine's interval and work counters in the JSON.
+pub fn add_bound_fields(json: &mut EdgeJson, o: &line_bound::BoundOutcome) {
+    json.exact = o.upper.is_none();
+    if let Some(up) = &o.upper {
+        json.lower = Some(rational_string(&o.result.certificate.value));
+        json.upper = Some(rational_string(up));
+    }
+    let s = o.stats;
+    json.search = Some(SearchStatsJson {
+        cells_visited: s.cells,
+        point_classifications: s.classifications,
+        leaves: s.leaves,
+        leaf_lines: s.leaf_lines,
+        exact_evaluations: s.exact_evaluations,
+        sweep_fallback: s.sweep_fallback,
+    });
+}
+
+/// The bound engine's interval (when it stopped early) and work, as text.
+pub fn describe_bound(o: &line_bound::BoundOutcome) -> String {
+    let mut s = String::new();
+    let s_ = o.stats;
+    if let Some(up) = &o.upper {
+        let lo = &o.result.certificate.value;
+        let _ = writeln!(
+            s,
+            "  stopped early: D in [{}, {}] ~ [{:.12e}, {:.12e}]",
+            rational_string(lo),
+            rational_string(up),
+            to_f64(lo),
+            to_f64(up)
+        );
+        let _ = writeln!(
+            s,
+            "    (the worst line found proves the lower end; the search's bound over the unvisited lines the upper)"
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "  exact: the search visited every part of the line space"
+        );
+    }
+    let _ = writeln!(
+        s,
+        "  search: {} cells, {} point classifications, {} leaves, {} leaf lines",
+        s_.cells, s_.classifications, s_.leaves, s_.leaf_lines
+    );
+    s
 }

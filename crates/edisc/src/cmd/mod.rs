@@ -5,8 +5,12 @@
 
 pub mod arrangement;
 pub mod bench;
+pub mod bench_engines;
 pub mod edge;
+pub mod estimate;
+pub mod flags;
 pub mod generate;
+pub mod merge;
 pub mod reproduce;
 pub mod star;
 pub mod verify;
@@ -41,6 +45,15 @@ impl fmt::Display for Failure {
         match self {
             Failure::BadInput(m) | Failure::Rejected(m) => f.write_str(m),
         }
+    }
+}
+
+/// `"1 point"`, `"3 points"`: a count with its noun, plural unless it is one.
+pub fn plural(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
     }
 }
 
