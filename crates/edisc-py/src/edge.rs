@@ -6,15 +6,12 @@
 //! by the same code (`edisc::certjson`).
 //!
 //! The result is shaped for anytime engines too: `exact` says whether `value` is the exact
-//! discrepancy, and `lower`/`upper` bound it (both equal to `value` for an exact run). Only an
-//! engine that stops early with proven bounds can take a `time_limit`; none of the engines
-//! here does (the `bound` engine is not in this build), so `time_limit` is refused by name.
-//!
-//! Wiring in an anytime engine: add it to the CLI's [`Engine`] (it is then found by name and
-//! leaves `PENDING_ENGINES`), give [`EdgeResult`] its proven `lower`/`upper` and `exact` (the
-//! getters are already the API; `value` stays the best line found, whose certificate
-//! verifies), accept `time_limit` for it alone, and pass it the stop flag of
-//! [`off_the_gil`] so that Ctrl-C ends it between steps.
+//! discrepancy, and `lower`/`upper` bound it (both equal to `value` for an exact run). Only the
+//! `bound` engine stops early with proven bounds, so only it takes a `time_limit`: stopped
+//! early, `exact` is False, `value == lower` is the exact value of the best line found (its
+//! certificate verifies) and `upper` the search's proven bound over the lines not visited.
+//! The bound engine has no stop flag yet: on Ctrl-C the call returns and the search finishes
+//! on its thread (give it the stop flag of [`off_the_gil`] to end it between cells).
 
 use crate::convert::points_from;
 use crate::run::off_the_gil;
@@ -30,16 +27,10 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// The engine names `edisc.edge` takes.
-pub const ENGINE_NAMES: [&str; 5] = ["auto", "sweep", "dual", "naive", "float"];
-
-/// Engines that other work is adding; named so that asking for one says so.
-const PENDING_ENGINES: [(&str, &str); 1] = [(
-    "bound",
-    "the branch-and-bound engine with anytime lower/upper bounds and a time limit; the CLI has it",
-)];
+pub const ENGINE_NAMES: [&str; 6] = ["auto", "sweep", "dual", "naive", "float", "bound"];
 
 fn parse_engine(name: &str) -> PyResult<Engine> {
     if name == "auto" {
@@ -52,14 +43,9 @@ fn parse_engine(name: &str) -> PyResult<Engine> {
     {
         return Ok(*e);
     }
-    Err(PyValueError::new_err(
-        match PENDING_ENGINES.iter().find(|(n, _)| *n == name) {
-            Some((n, what)) => {
-                format!("engine '{n}' ({what}) is not in the Python binding yet; engines: {known}")
-            }
-            None => format!("engine '{name}' is not known; engines: {known}"),
-        },
-    ))
+    Err(PyValueError::new_err(format!(
+        "engine '{name}' is not known; engines: {known}"
+    )))
 }
 
 /// The result of `edisc.edge`: the value, its certificate (the worst line) and statistics.
@@ -82,19 +68,28 @@ enum Outcome {
     Exact(EdgeDiscrepancy),
     /// The float engine's rounded value and the line it chose.
     Float(primal_sweep::FloatLine),
+    /// The bound engine's best line and, when it stopped early, its proven upper bound; with
+    /// the name of the point multiset that its JSON carries.
+    Bound(line_bound::BoundOutcome, String),
 }
 
 impl EdgeResult {
     /// The exact engine's result (None for the float engine).
     pub fn exact_result(&self) -> Option<&EdgeDiscrepancy> {
         match &self.outcome {
-            Outcome::Exact(r) => Some(r),
+            Outcome::Exact(r) | Outcome::Bound(line_bound::BoundOutcome { result: r, .. }, _) => {
+                Some(r)
+            }
             Outcome::Float(_) => None,
         }
     }
 
     fn is_exact(&self) -> bool {
-        self.exact_result().is_some()
+        match &self.outcome {
+            Outcome::Exact(_) => true,
+            Outcome::Float(_) => false,
+            Outcome::Bound(o, _) => o.upper.is_none(),
+        }
     }
 
     fn exact_value(&self) -> Option<BigRational> {
@@ -106,6 +101,12 @@ impl EdgeResult {
         match &self.outcome {
             Outcome::Exact(r) => EdgeJson::new(name, r, seconds),
             Outcome::Float(f) => EdgeJson::inexact(name, f, seconds),
+            Outcome::Bound(o, hash) => {
+                let mut json = EdgeJson::new(name, &o.result, seconds);
+                edisc::cmd::edge::add_bound_fields(&mut json, o);
+                json.points_hash = Some(hash.clone());
+                json
+            }
         }
     }
 }
@@ -116,7 +117,9 @@ impl EdgeResult {
     #[getter]
     fn n(&self) -> usize {
         match &self.outcome {
-            Outcome::Exact(r) => r.certificate.n,
+            Outcome::Exact(r) | Outcome::Bound(line_bound::BoundOutcome { result: r, .. }, _) => {
+                r.certificate.n
+            }
             Outcome::Float(f) => f.n,
         }
     }
@@ -138,7 +141,9 @@ impl EdgeResult {
     #[getter]
     fn value_f64(&self) -> f64 {
         match &self.outcome {
-            Outcome::Exact(r) => to_f64(&r.certificate.value),
+            Outcome::Exact(r) | Outcome::Bound(line_bound::BoundOutcome { result: r, .. }, _) => {
+                to_f64(&r.certificate.value)
+            }
             Outcome::Float(f) => f.value,
         }
     }
@@ -160,7 +165,14 @@ impl EdgeResult {
     /// nothing is proven, as for the float engine).
     #[getter]
     fn upper(&self) -> Option<BigRational> {
-        self.exact_value()
+        match &self.outcome {
+            Outcome::Bound(o, _) => Some(
+                o.upper
+                    .clone()
+                    .unwrap_or_else(|| o.result.certificate.value.clone()),
+            ),
+            _ => self.exact_value(),
+        }
     }
 
     /// The worst line, with the fields of the `certificate` object of `edisc edge --json`:
@@ -249,13 +261,24 @@ fn run_engine(
     engine: Engine,
     threads: usize,
     memory_limit: Option<u64>,
+    time_limit: Option<Duration>,
     stop: &AtomicBool,
 ) -> Result<Option<Outcome>, EngineError> {
     let exact = match engine {
         Engine::Float => {
             return primal_sweep::float_sweep(points).map(|f| Some(Outcome::Float(f)));
         }
-        Engine::Bound => unreachable!("parse_engine refuses the bound engine"),
+        Engine::Bound => {
+            let opts = line_bound::Options {
+                deadline: time_limit.map(|d| Instant::now() + d),
+                threads,
+                ..line_bound::Options::default()
+            };
+            return line_bound::bound_with(points, &opts).map(|o| {
+                let hash = line_bound::shard::points_hash(points);
+                Some(Outcome::Bound(o, hash))
+            });
+        }
         Engine::Sweep => primal_sweep::sweep_threads_until(points, threads, stop, |_, _| {}),
         Engine::Naive => primal_sweep::naive(points).map(Some),
         Engine::Dual => dual_arrangement::edge_discrepancy_with(
@@ -274,10 +297,12 @@ fn run_engine(
 /// in [0, 1]; duplicates count with their multiplicity. `engine`: `"auto"` (the sweep, the
 /// CLI's default), `"sweep"` (O(N^2 log N) time, O(N) memory), `"dual"` (the O(N^2) dual
 /// arrangement, O(N^2) memory, refused above `memory_limit_mib`, default half the machine's
-/// memory), `"naive"` (O(N^3), the reference) or `"float"` (plain f64, fast and NOT exact).
-/// `threads`: the sweep's threads (default all cores; the answer does not depend on it).
-/// `time_limit`: seconds, for engines that stop early with bounds; none here does, so giving
-/// one raises ValueError.
+/// memory), `"naive"` (O(N^3), the reference), `"float"` (plain f64, fast and NOT exact: no
+/// value or certificate, only `value_f64` and `line_found`) or `"bound"` (branch and bound over
+/// the space of lines: exact, output-sensitive, fast at 10^5 points and more).
+/// `threads`: the sweep's or the bound engine's threads (default all cores; the answer does
+/// not depend on it). `time_limit`: seconds, for the bound engine only: stopped early, the
+/// result has `exact=False` and a proven interval `lower <= D <= upper`.
 ///
 /// The GIL is released while the engine runs; Ctrl-C (KeyboardInterrupt) stops the sweep
 /// within a second (the other engines cannot stop early: the call returns at once, and the
@@ -295,9 +320,9 @@ pub fn edge(
     let engine = parse_engine(engine)?;
     let threads = match threads {
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        Some(t) if engine != Engine::Sweep => {
+        Some(t) if !matches!(engine, Engine::Sweep | Engine::Bound) => {
             return Err(PyValueError::new_err(format!(
-                "threads={t}: only the sweep engine runs on several threads, not '{}'",
+                "threads={t}: only the sweep and bound engines run on several threads, not '{}'",
                 engine.name()
             )));
         }
@@ -308,14 +333,24 @@ pub fn edge(
         }
         Some(t) => usize::try_from(t).unwrap_or(usize::MAX),
     };
-    if let Some(limit) = time_limit {
-        return Err(PyValueError::new_err(format!(
-            "time_limit={limit}: engine '{}' cannot stop early with proven bounds, it runs to \
-             the exact value; only the 'bound' engine takes a time limit, and it is not in this \
-             build yet",
-            engine.name()
-        )));
-    }
+    let time_limit = match time_limit {
+        None => None,
+        Some(limit) if engine != Engine::Bound => {
+            return Err(PyValueError::new_err(format!(
+                "time_limit={limit}: engine '{}' cannot stop early with proven bounds, it runs \
+                 to the exact value; only the 'bound' engine takes a time limit",
+                engine.name()
+            )));
+        }
+        Some(limit) if limit.is_finite() && (0.0..=1e9).contains(&limit) => {
+            Some(Duration::from_secs_f64(limit))
+        }
+        Some(limit) => {
+            return Err(PyValueError::new_err(format!(
+                "time_limit={limit}: give a number of seconds between 0 and 1e9"
+            )));
+        }
+    };
     let memory_limit =
         match memory_limit_mib {
             Some(m) => Some(m.checked_mul(1 << 20).ok_or_else(|| {
@@ -329,7 +364,7 @@ pub fn edge(
     let cancellable = (engine == Engine::Sweep).then_some(stop);
     let (r, seconds) = off_the_gil(py, cancellable, move || {
         let t = Instant::now();
-        let r = run_engine(&pts, engine, threads, memory_limit, &flag);
+        let r = run_engine(&pts, engine, threads, memory_limit, time_limit, &flag);
         (r, t.elapsed().as_secs_f64())
     })?;
     match r {

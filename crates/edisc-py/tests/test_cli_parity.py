@@ -58,7 +58,35 @@ def test_value_and_certificate_match_the_cli(cli, tmp_path, case, engine):
     assert edisc.verify(pts, r)["value"] == r.value
 
 
-@pytest.mark.parametrize("engine", ["dual", "naive"])
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_the_bound_engine_matches_the_cli(cli, tmp_path, case):
+    pts = CASES[case]()
+    path = write_points(tmp_path / "p.txt", pts)
+    out = json.loads(cli("edge", path, "--engine", "bound", "--json", "-q").stdout)
+    r = edisc.edge(pts, engine="bound")
+    ours = r.to_dict()
+    # The search's work counters may depend on the threads' timing; value and certificate not.
+    for d in (out, ours):
+        for timing_dependent in ("seconds", "search", "stats"):
+            d.pop(timing_dependent)
+    assert ours == out
+    assert r.exact and r.lower == r.upper == r.value == edisc.edge(pts).value
+    assert edisc.verify(pts, r)["value"] == r.value
+
+
+def test_the_bound_engine_stopped_early_gives_a_proven_interval():
+    pts = edisc.generate("jittered", 3000, seed=2)
+    exact = edisc.edge(pts, engine="bound").value
+    r = edisc.edge(pts, engine="bound", time_limit=0.0)
+    assert r.lower <= exact <= r.upper
+    assert r.value == r.lower
+    # The best line found is a real line: its certificate verifies.
+    assert edisc.verify(pts, r)["value"] == r.lower
+    if not r.exact:
+        assert r.to_dict()["upper"] == f"{r.upper.numerator}/{r.upper.denominator}"
+
+
+@pytest.mark.parametrize("engine", ["dual", "naive", "bound"])
 def test_every_exact_engine_gives_the_sweeps_value(engine):
     pts = edisc.generate("uniform", 150, seed=11)
     assert edisc.edge(pts, engine=engine).value == edisc.edge(pts).value

@@ -127,15 +127,16 @@ def test_the_dual_engine_memory_guard_refuses_a_huge_array():
 def test_bad_options_are_value_errors():
     with pytest.raises(ValueError, match="threads=0"):
         edisc.edge(PTS, threads=0)
-    with pytest.raises(ValueError, match="only the sweep engine"):
+    with pytest.raises(ValueError, match="only the sweep and bound engines"):
         edisc.edge(PTS, engine="naive", threads=2)
     with pytest.raises(ValueError, match="engine 'fast' is not known"):
         edisc.edge(PTS, engine="fast")
-    with pytest.raises(ValueError, match="'bound'.*not in the Python binding yet"):
-        edisc.edge(PTS, engine="bound")
     for engine in ("auto", "sweep", "dual", "naive", "float"):
         with pytest.raises(ValueError, match="time_limit=.*cannot stop early"):
             edisc.edge(PTS, engine=engine, time_limit=1.0)
+    for bad in (-1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="time_limit="):
+            edisc.edge(PTS, engine="bound", time_limit=bad)
 
 
 def test_generate_refuses_what_gives_no_pattern():

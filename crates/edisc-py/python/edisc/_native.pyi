@@ -23,7 +23,7 @@ __all__ = [
 __version__: str
 
 ENGINES: list[str]
-"""The engine names ``edge`` takes: auto, sweep, dual, naive, float."""
+"""The engine names ``edge`` takes: auto, sweep, dual, naive, float, bound."""
 PATTERNS: list[str]
 """The pattern names ``generate`` takes (those of ``edisc gen``)."""
 STAR_MEASURES: list[str]
@@ -32,7 +32,7 @@ STAR_MEASURES: list[str]
 _Points = Union[npt.ArrayLike, Sequence[Sequence[float]]]
 """Anything numpy reads as an (n, 2) array of coordinates in [0, 1]."""
 
-_Engine = Literal["auto", "sweep", "dual", "naive", "float"]
+_Engine = Literal["auto", "sweep", "dual", "naive", "float", "bound"]
 
 class _Certificate(TypedDict):
     """The worst line: ``value == abs(area - Fraction(count, n))``."""
@@ -84,7 +84,8 @@ class EdgeResult:
         """A proven lower bound (``value`` for an exact run; None for the float engine)."""
     @property
     def upper(self) -> Optional[Fraction]:
-        """A proven upper bound (``value`` for an exact run; None for the float engine)."""
+        """A proven upper bound (``value`` for an exact run; the bound engine's bound when it
+        stopped early; None for the float engine)."""
     @property
     def certificate(self) -> Optional[_Certificate]:
         """The worst line, with the fields of ``edisc edge --json``'s certificate (None for
