@@ -1,6 +1,7 @@
 """The binding's overhead (conversion in, result out) against the engine's time.
 
-    python crates/edisc-py/bench/overhead.py [--convert-only] [N ...]   (default: 6400 100000)
+    python crates/edisc-py/bench/overhead.py [--convert-only] [--engine E] [N ...]
+        (default: the sweep, N = 6400 100000)
 
 For each N (uniform points, seed 1, float64 C array; also a float32 and a list input for the
 conversion alone): `convert` is a call that converts the whole input and is then refused at once
@@ -39,7 +40,7 @@ def convert_only(points):
         raise AssertionError("an empty certificate was accepted")
 
 
-def main(sizes, convert_only_flag=False):
+def main(sizes, convert_only_flag=False, engine="auto"):
     print("| N | convert (float64) | convert (float32) | convert (list) | total | engine | "
           "overhead | overhead / engine | out |")
     print("|---|---|---|---|---|---|---|---|---|")
@@ -55,7 +56,7 @@ def main(sizes, convert_only_flag=False):
                   "| | | | |", flush=True)
             continue
         t = time.perf_counter()
-        r = edisc.edge(pts)
+        r = edisc.edge(pts, engine=engine)
         total = time.perf_counter() - t
         out = best_of(5, lambda: (r.value, r.certificate, r.to_dict()))
         over = total - r.seconds
@@ -67,4 +68,9 @@ def main(sizes, convert_only_flag=False):
 if __name__ == "__main__":
     args = sys.argv[1:]
     only = "--convert-only" in args
-    main([int(a) for a in args if a != "--convert-only"] or [6400, 100000], only)
+    engine = "auto"
+    if "--engine" in args:
+        i = args.index("--engine")
+        engine = args[i + 1]
+        del args[i : i + 2]
+    main([int(a) for a in args if a != "--convert-only"] or [6400, 100000], only, engine)
