@@ -25,6 +25,36 @@ pub enum EngineError {
         /// The limit in bytes.
         limit: u64,
     },
+    /// More points than the engine can count: engines that keep multiplicities and point
+    /// indices in `u32` refuse patterns of more than [`MAX_COUNTED_POINTS`] points rather
+    /// than let a count wrap.
+    TooManyPoints {
+        /// The number of points given.
+        n: usize,
+    },
+}
+
+/// The most points an engine with `u32` multiplicities and indices takes (`u32::MAX`).
+pub const MAX_COUNTED_POINTS: usize = u32::MAX as usize;
+
+impl EngineError {
+    /// [`EngineError::TooManyPoints`] when `n` exceeds [`MAX_COUNTED_POINTS`].
+    ///
+    /// ```
+    /// use edge_core::EngineError;
+    /// assert_eq!(EngineError::check_count(5), Ok(()));
+    /// assert!(EngineError::check_count(usize::MAX).is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// [`EngineError::TooManyPoints`] above the limit.
+    pub fn check_count(n: usize) -> Result<(), EngineError> {
+        if n > MAX_COUNTED_POINTS {
+            Err(EngineError::TooManyPoints { n })
+        } else {
+            Ok(())
+        }
+    }
 }
 
 impl fmt::Display for EngineError {
@@ -38,6 +68,10 @@ impl fmt::Display for EngineError {
                 "the engine needs about {} MiB, over the limit of {} MiB",
                 needed >> 20,
                 limit >> 20
+            ),
+            EngineError::TooManyPoints { n } => write!(
+                f,
+                "{n} points: the engine counts in 32 bits and takes at most {MAX_COUNTED_POINTS}"
             ),
         }
     }

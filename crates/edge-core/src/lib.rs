@@ -46,4 +46,4 @@ pub mod engine;
 pub use best::{BestLine, Candidate, FilterStats};
 pub use certificate::{CandidateKind, Certificate, Side};
 pub use discrepancy::{D_ERROR, LineDiscrepancy, SideCounts, count_left, line_discrepancy};
-pub use engine::{EdgeDiscrepancy, EngineError};
+pub use engine::{EdgeDiscrepancy, EngineError, MAX_COUNTED_POINTS};

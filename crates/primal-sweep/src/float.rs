@@ -75,6 +75,7 @@ pub fn float_sweep(points: &[Point]) -> Result<FloatLine, EngineError> {
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
+    EngineError::check_count(points.len())?;
     let set = Multiset::new(points);
     let n = set.len();
     let nf = n as f64;

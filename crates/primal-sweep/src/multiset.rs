@@ -6,7 +6,9 @@ use geom_predicates::Point;
 ///
 /// Invariant: `distinct` is strictly increasing (by `Point`'s order) and every multiplicity is at
 /// least 1; the multiplicities sum to `len()`. Multiplicities and the sweep's tags are `u32`:
-/// patterns are limited to `u32::MAX` points (the `edisc` point reader refuses more).
+/// patterns are limited to `u32::MAX` points: the engines built on it refuse more with
+/// [`EngineError::TooManyPoints`](edge_core::EngineError::TooManyPoints), and so does the
+/// `edisc` point reader.
 ///
 /// ```
 /// use geom_predicates::Point;

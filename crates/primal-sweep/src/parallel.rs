@@ -33,7 +33,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// ```
 ///
 /// # Errors
-/// [`EngineError::EmptyInput`] for no points.
+/// [`EngineError::EmptyInput`] for no points, [`EngineError::TooManyPoints`] for more than
+/// `u32::MAX`.
 pub fn sweep_threads(
     points: &[Point],
     threads: usize,
@@ -42,6 +43,7 @@ pub fn sweep_threads(
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
+    EngineError::check_count(points.len())?;
     let set = Multiset::new(points);
     let total = set.distinct().len();
     let chunk = total.div_ceil(64).max(1);

@@ -184,6 +184,7 @@ pub fn sweep(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
+    EngineError::check_count(points.len())?;
     let set = Multiset::new(points);
     let mut best = BestLine::new(set.len());
     sweep_pivots(&set, 0..set.distinct().len(), &mut best);
