@@ -155,29 +155,33 @@ pub fn default_memory_limit() -> u64 {
 fn cgroup_memory_max() -> Option<u64> {
     let own = std::fs::read_to_string("/proc/self/cgroup").ok()?;
     let read = |file: String| parse_memory_max(&std::fs::read_to_string(file).ok()?);
+    let (v2, v1) = cgroup_limit_files(&own);
+    v2.and_then(read).or_else(|| v1.and_then(read))
+}
+
+/// The cgroup v2 and v1 limit files named by the text of `/proc/self/cgroup`.
+fn cgroup_limit_files(own: &str) -> (Option<String>, Option<String>) {
     let v2 = own
         .lines()
         .find_map(|l| l.strip_prefix("0::"))
-        .and_then(|path| {
-            read(format!(
-                "/sys/fs/cgroup{}/memory.max",
-                path.trim_end_matches('/')
-            ))
-        });
-    v2.or_else(|| {
-        let path = own.lines().find_map(|l| {
+        .map(|path| format!("/sys/fs/cgroup{}/memory.max", path.trim_end_matches('/')));
+    let v1 = own
+        .lines()
+        .find_map(|l| {
             let mut parts = l.splitn(3, ':');
             let (_, controllers, path) = (parts.next()?, parts.next()?, parts.next()?);
             controllers
                 .split(',')
                 .any(|c| c == "memory")
                 .then_some(path)
-        })?;
-        read(format!(
-            "/sys/fs/cgroup/memory{}/memory.limit_in_bytes",
-            path.trim_end_matches('/')
-        ))
-    })
+        })
+        .map(|path| {
+            format!(
+                "/sys/fs/cgroup/memory{}/memory.limit_in_bytes",
+                path.trim_end_matches('/')
+            )
+        });
+    (v2, v1)
 }
 
 /// The text of a cgroup `memory.max`: a byte count, or `max` for no limit.
@@ -245,6 +249,27 @@ mod tests {
         assert_eq!(parse_memory_max("1073741824\n"), Some(1 << 30));
         assert_eq!(parse_memory_max("max\n"), None);
         assert_eq!(parse_memory_max("junk"), None);
+    }
+
+    #[test]
+    fn cgroup_files_of_v2_and_v1() {
+        let (v2, v1) = cgroup_limit_files("0::/user.slice/app\n");
+        assert_eq!(
+            v2.as_deref(),
+            Some("/sys/fs/cgroup/user.slice/app/memory.max")
+        );
+        assert_eq!(v1, None);
+        let (v2, v1) = cgroup_limit_files("9:name=systemd:/\n4:memory:/box/7\n0::/\n");
+        assert_eq!(v2.as_deref(), Some("/sys/fs/cgroup/memory.max"));
+        assert_eq!(
+            v1.as_deref(),
+            Some("/sys/fs/cgroup/memory/box/7/memory.limit_in_bytes")
+        );
+        let (_, v1) = cgroup_limit_files("3:cpu,memory:/x\n");
+        assert_eq!(
+            v1.as_deref(),
+            Some("/sys/fs/cgroup/memory/x/memory.limit_in_bytes")
+        );
     }
 
     #[test]
