@@ -111,7 +111,8 @@ use geom_predicates::Point;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Options {
     /// Refuse to build an arrangement estimated to need more bytes than this; `None` means
-    /// [`default_memory_limit`] (half the machine's memory).
+    /// [`default_memory_limit`] (half of the machine's memory or of the cgroup limit,
+    /// whichever is less).
     pub memory_limit: Option<u64>,
 }
 

@@ -47,7 +47,7 @@ pub struct EdgeOptions {
     pub svg: Option<std::path::PathBuf>,
     /// The picture's title.
     pub title: String,
-    /// The dual engine's memory limit in bytes (`None`: half the machine's memory).
+    /// The dual engine's memory limit in bytes (`None`: the dual engine's default).
     pub memory_limit: Option<u64>,
     /// Worker threads of the sweep (the result does not depend on it).
     pub threads: usize,
