@@ -54,13 +54,8 @@ pub struct EdgeOptions {
 }
 
 /// Runs one exact engine, with progress on stderr when asked (see [`crate::progress`]).
-///
-/// # Errors
-/// The engine's error.
-///
-/// # Panics
-/// For [`Engine::Float`], which is not exact ([`edge`] runs it apart).
-pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
+/// [`edge`] runs the float engine apart; it never reaches here.
+fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
     let show = opts.progress;
     match opts.engine {
         Engine::Naive => {
@@ -83,7 +78,7 @@ pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepanc
             bar.finish();
             r
         }
-        Engine::Float => panic!("bug: the float engine is not an exact engine"),
+        Engine::Float => unreachable!("bug: the float engine is run by edge_float"),
         Engine::Sweep => {
             let bar = Progress::bar("sweep", "pivots", 0, show);
             let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
