@@ -29,6 +29,7 @@
 //! those paths. Items that only a module holds (`exact` and `filtered_max`) have that one path.
 
 pub mod area;
+pub mod area_uv;
 pub mod chords;
 pub mod exact;
 pub mod filtered_max;

@@ -1,0 +1,180 @@
+//! The exact edge discrepancy by branch and bound over boxes of lines: output-sensitive, so that
+//! large point sets (10^5 points and more) get the exact value without visiting all ~N^2/2
+//! candidate lines.
+//!
+//! # The idea
+//! A line with `|slope| <= 1` is `y = u (1 - x) + v x`; steeper lines are the same with `x`
+//! and `y` exchanged ([`cell`]). On `[0, 1]` such a line rises with `u` and with `v`, so in a box
+//! of lines `C = [u0, u1] x [v0, v1]` the line `(u0, v0)` is below every line of `C` at every
+//! point of the square, and `(u1, v1)` above. A point proven strictly below `(u0, v0)` is
+//! strictly below every line of `C`; one proven strictly above `(u1, v1)` strictly above every
+//! line; the others are *undecided* ([`classify`]). With `A(u, v)` the area of the square below
+//! the line (nondecreasing in `u` and `v`), `below` the weight proven below and `und` the weight
+//! undecided, every line `L` of `C` has, counting the side below `L`,
+//! `C_open(L) >= below`, `C_closed(L) <= below + und`, `A(u0, v0) <= A(L) <= A(u1, v1)`, so
+//! `d(L) = max(A - C_open/N, C_closed/N - A) <= UB(C) = max(A(u1, v1) - below/N,
+//! (below + und)/N - A(u0, v0))`.
+//!
+//! The search ([`search`]) halves cells depth first, drops a cell when a proven upper bound of
+//! `UB(C)` is strictly below a proven lower bound of the best exact value found, and evaluates
+//! every candidate line of a *leaf* (few undecided points, or an undecided set that stopped
+//! shrinking, or a cell that cannot be halved further) exactly ([`leaf`]).
+//!
+//! # Why it is exact
+//! The edge discrepancy is the maximum of `d` over the candidate lines of the notes (section 2);
+//! let `L*` be a candidate attaining it. `L*` passes through two points of the closed square,
+//! so it lies in a root cell of a family whose clipping keeps it ([`cell`]). Every cell
+//! containing `L*` has `UB >= d(L*) >= best`, so its proven upper bound is never strictly below
+//! a proven lower bound of `best`: it is never dropped, and some leaf contains `L*`. `L*` is
+//! through a data point `p` (every candidate is, except the six lines through two corners, which
+//! are evaluated once up front), and `p` lies on `L*`, which is between the cell's lowest and
+//! highest lines at `p`'s abscissa, so `p` is not proven strictly below or above: `p` is
+//! undecided in every cell containing `L*`, and so is the second data point of a point pair.
+//! The leaf's radial sweep about `p` visits every line through `p` and another undecided point,
+//! a corner, a special-slope chord end of `p`, and (steep family) the vertical through `p`, so
+//! it visits `L*`, finds it in the cell by an exact test, and counts it exactly: `below` plus
+//! the exact counts over the undecided points (every other point is strictly on one side of
+//! every line of the cell). [`BestLine`](edge_core::BestLine) keeps the exact
+//! maximum. So the result is `d(L*)`, the same rational as the sweep's.
+//!
+//! # When pruning does not pay
+//! On points on very few lines (all on one line, a handful of rows) the undecided sets stop
+//! shrinking and the leaves hold most of the points: leaf work `sum k^2` over leaves of `k`
+//! points then approaches the sweep's `N^2`. The search counts it, and once it exceeds `m^2`
+//! (`m` distinct points), or one leaf alone holds half the points (`k^2 > m^2 / 4`), it stops
+//! and runs the exact sweep ([`primal_sweep::sweep_threads`]) instead, so such inputs cost at
+//! most about two sweeps, and those with one dominant line about one
+//! ([`BoundStats::sweep_fallback`] says so). The fallback's certificate is the sweep's (it does
+//! not depend on the thread count either, but it is not the canonical line of
+//! [`search::canonical_key`]), and it ignores the time limit.
+//!
+//! ```
+//! use geom_predicates::Point;
+//! let pts: Vec<Point> = (0..200u32)
+//!     .map(|i| Point::new(f64::from(i * 37 % 200) / 200.0, f64::from(i * 91 % 199) / 199.0).unwrap())
+//!     .collect();
+//! let fast = line_bound::bound(&pts).unwrap();
+//! let sweep = primal_sweep::sweep(&pts).unwrap();
+//! assert_eq!(fast.certificate.value, sweep.certificate.value);
+//! ```
+
+pub mod cell;
+pub mod classify;
+pub mod leaf;
+pub mod search;
+pub mod shard;
+
+use cell::{Cell, Family};
+use edge_core::{EdgeDiscrepancy, EngineError, FilterStats};
+use geom_predicates::Point;
+use geom_predicates::exact::rational;
+use num_rational::BigRational;
+pub use search::{BoundStats, Options};
+
+/// The outcome of a search that may have stopped early.
+#[derive(Clone, Debug)]
+pub struct BoundOutcome {
+    /// The best line found, with its exact value (a lower bound of `D`; `D` itself when
+    /// `upper` is `None`). Among lines of equal value, the canonical one
+    /// ([`search::canonical_key`]), whatever the thread count.
+    pub result: EdgeDiscrepancy,
+    /// `None` when the search finished (the value is exact); otherwise a proven upper bound of
+    /// `D`, at least the value found.
+    pub upper: Option<BigRational>,
+    /// What the search did.
+    pub stats: BoundStats,
+}
+
+/// The exact edge discrepancy by branch and bound, on all cores. The same rational as
+/// [`primal_sweep::sweep`].
+pub fn bound(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
+    bound_with(points, &Options::default()).map(|o| o.result)
+}
+
+/// The search with options: stopping rules ([`Options::deadline`], [`Options::gap`]) give a
+/// certified interval, [`Options::prune`]` = false` refines every cell to leaves.
+pub fn bound_with(points: &[Point], opts: &Options) -> Result<BoundOutcome, EngineError> {
+    let roots = Family::BOTH.map(Cell::root);
+    bound_cells(points, &roots, opts)
+}
+
+/// The search over the given root cells only: the exact maximum of `d` over the candidate lines
+/// in them and the six lines through two corners (a lower bound of `D`; `D` itself when the
+/// cells cover both roots). Among equal lines it keeps the canonical one of the lines it saw,
+/// which need not be the whole run's (use [`bound_shard`] for parts that merge into it).
+pub fn bound_cells(
+    points: &[Point],
+    roots: &[Cell],
+    opts: &Options,
+) -> Result<BoundOutcome, EngineError> {
+    run(points, roots, opts, None)
+}
+
+/// Shard `index` of `count` of the line space ([`shard`]): the exact maximum over the
+/// candidate lines of its cells (and a few more that every shard sees), with the canonical
+/// line among equal ones. The exact maximum of all shards' results, ties to the smaller
+/// canonical key, is the whole run's result, certificate included.
+pub fn bound_shard(
+    points: &[Point],
+    index: usize,
+    count: usize,
+    opts: &Options,
+) -> Result<BoundOutcome, ShardOrEngineError> {
+    shard::shard_cells(index, count).map_err(ShardOrEngineError::Shard)?;
+    let roots = Family::BOTH.map(Cell::root);
+    run(points, &roots, opts, Some((index, count))).map_err(ShardOrEngineError::Engine)
+}
+
+/// Why a shard could not run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShardOrEngineError {
+    /// The shard does not exist.
+    Shard(shard::ShardError),
+    /// The engine failed (no points).
+    Engine(EngineError),
+}
+
+impl std::fmt::Display for ShardOrEngineError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ShardOrEngineError::Shard(e) => e.fmt(f),
+            ShardOrEngineError::Engine(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for ShardOrEngineError {}
+
+fn run(
+    points: &[Point],
+    roots: &[Cell],
+    opts: &Options,
+    shard: Option<(usize, usize)>,
+) -> Result<BoundOutcome, EngineError> {
+    if points.is_empty() {
+        return Err(EngineError::EmptyInput);
+    }
+    let set = primal_sweep::Multiset::new(points);
+    let out = search::search(set.distinct(), points, roots, opts, shard)?;
+    let value = out.certificate.value.clone();
+    let upper = out.open.map(|open| {
+        // Every d is at most 1.
+        let one = BigRational::from_integer(1.into());
+        rational(open).min(one).max(value)
+    });
+    let stats = out.stats;
+    Ok(BoundOutcome {
+        result: EdgeDiscrepancy {
+            certificate: out.certificate,
+            stats: FilterStats {
+                candidates: stats.offered,
+                exact_evaluations: stats.exact_evaluations,
+            },
+        },
+        upper,
+        stats,
+    })
+}
+
+#[cfg(test)]
+mod tests;
