@@ -87,7 +87,7 @@ fn verify_says_what_it_proves_and_checks_value_f64() {
 fn flags_that_do_not_apply_are_refused() {
     refused(
         &edisc(&["edge", "-", "--engine", "naive", "--threads", "2"], PTS),
-        "--threads applies only to the sweep engine, not to --engine naive",
+        "--threads applies only to the sweep and bound engines, not to --engine naive",
     );
     refused(
         &edisc(&["edge", "-", "--memory-limit", "100"], PTS),
@@ -98,7 +98,7 @@ fn flags_that_do_not_apply_are_refused() {
             &["edge", "-", "--engine", "float", "--svg", "/tmp/x.svg"],
             PTS,
         ),
-        "--svg applies only to the sweep, naive, dual engines",
+        "--svg applies only to the sweep, naive, dual and bound engines",
     );
 }
 

@@ -39,7 +39,8 @@ pub fn refuse_inapplicable(engine: Engine, flags: &[FlagUse]) -> Result<(), Fail
             let names: Vec<&str> = f.engines.iter().map(|e| e.name()).collect();
             let which = match names.as_slice() {
                 [one] => format!("the {one} engine"),
-                more => format!("the {} engines", more.join(", ")),
+                [rest @ .., last] => format!("the {} and {last} engines", rest.join(", ")),
+                [] => "no engine".to_string(),
             };
             return Err(Failure::BadInput(format!(
                 "{} applies only to {which}, not to --engine {}",
