@@ -15,12 +15,8 @@ fn run(args: &[&str], stdin: &str, env: &[(&str, &str)]) -> Output {
         cmd.env(k, v);
     }
     let mut child = cmd.spawn().expect("the binary runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
+    // A refused flag exits before reading stdin: a broken pipe here is expected then.
+    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
     child.wait_with_output().unwrap()
 }
 
@@ -91,7 +87,7 @@ fn verify_says_what_it_proves_and_checks_value_f64() {
 fn flags_that_do_not_apply_are_refused() {
     refused(
         &edisc(&["edge", "-", "--engine", "naive", "--threads", "2"], PTS),
-        "--threads applies only to the sweep, bound engines, not to --engine naive",
+        "--threads applies only to the sweep and bound engines, not to --engine naive",
     );
     refused(
         &edisc(&["edge", "-", "--memory-limit", "100"], PTS),
@@ -102,7 +98,7 @@ fn flags_that_do_not_apply_are_refused() {
             &["edge", "-", "--engine", "float", "--svg", "/tmp/x.svg"],
             PTS,
         ),
-        "--svg applies only to the sweep, naive, dual, bound engines",
+        "--svg applies only to the sweep, naive, dual and bound engines",
     );
     refused(
         &edisc(&["edge", "-", "--time-limit", "1"], PTS),

@@ -41,7 +41,8 @@ pub const CHUNK_ITEMS: usize = 1 << 21;
 /// ```
 ///
 /// # Errors
-/// [`EngineError::EmptyInput`] for no points.
+/// [`EngineError::EmptyInput`] for no points, [`EngineError::TooManyPoints`] for more than
+/// `u32::MAX`.
 pub fn sweep_threads(
     points: &[Point],
     threads: usize,
@@ -79,6 +80,7 @@ pub fn sweep_threads_until(
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
+    EngineError::check_count(points.len())?;
     let set = Multiset::new(points);
     let total = set.distinct().len();
     let chunk = chunk_size(total, set.len());

@@ -52,7 +52,7 @@ pub struct EdgeOptions {
     pub svg: Option<std::path::PathBuf>,
     /// The picture's title.
     pub title: String,
-    /// The dual engine's memory limit in bytes (`None`: half the machine's memory).
+    /// The dual engine's memory limit in bytes (`None`: the dual engine's default).
     pub memory_limit: Option<u64>,
     /// Worker threads of the sweep (the result does not depend on it).
     pub threads: usize,
@@ -134,13 +134,8 @@ fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
 }
 
 /// Runs one exact engine, with progress on stderr when asked (see [`crate::progress`]).
-///
-/// # Errors
-/// The engine's error.
-///
-/// # Panics
-/// For [`Engine::Float`], which is not exact ([`edge`] runs it apart).
-pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
+/// [`edge`] runs the float engine apart; it never reaches here.
+fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
     let show = opts.progress;
     match opts.engine {
         Engine::Bound => {
@@ -169,7 +164,7 @@ pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepanc
             bar.finish();
             r
         }
-        Engine::Float => panic!("bug: the float engine is not an exact engine"),
+        Engine::Float => unreachable!("bug: the float engine is run by edge_float"),
         Engine::Sweep => {
             let bar = Progress::bar("sweep", "pivots", 0, show);
             let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
