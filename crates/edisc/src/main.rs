@@ -47,11 +47,26 @@ enum Command {
         /// handles cap it at 65535 MiB whatever the limit. Refused with other engines.
         #[arg(long, value_name = "MIB")]
         memory_limit: Option<u64>,
-        /// Threads of the sweep engine (default or 0: all cores; more than the cores is capped,
-        /// with a note); the answer and the certificate do not depend on it. Refused with
-        /// other engines, which run on one thread.
+        /// Threads of the sweep and bound engines (default or 0: all cores; more than the cores
+        /// is capped, with a note); the answer and the certificate do not depend on it. Refused
+        /// with other engines, which run on one thread.
         #[arg(long)]
         threads: Option<usize>,
+        /// Bound engine: stop after SECONDS with a certified interval `D in [lower, upper]`
+        /// (JSON `"exact": false`, `"lower"`, `"upper"`) unless the search finishes first.
+        #[arg(long, value_name = "SECONDS")]
+        time_limit: Option<f64>,
+        /// Bound engine: stop once the proven interval is at most G wide.
+        #[arg(long, value_name = "G")]
+        gap: Option<f64>,
+        /// Bound engine: solve only part I of K of the line space (I from 0 to K-1, K at most
+        /// 128); combine the K results with `edisc merge`.
+        #[arg(long, value_name = "I/K", value_parser = cmd::edge::parse_shard)]
+        shard: Option<(usize, usize)>,
+        /// Bound engine: a known lower bound p/q of the edge discrepancy (for example from a
+        /// faster run) to prune with; a wrong (too large) bound is detected by `edisc merge`.
+        #[arg(long, value_name = "p/q", value_parser = parse_lower_bound)]
+        lower_bound: Option<num_rational::BigRational>,
         /// Also estimate the RMS error over random lines crossing the square (seeded Monte
         /// Carlo with a 95% confidence interval).
         #[arg(long)]
@@ -62,6 +77,16 @@ enum Command {
         /// With --rms: the seed of the random lines.
         #[arg(long, default_value_t = 1)]
         rms_seed: u64,
+    },
+    /// Combine `edge --engine bound --shard I/K --json` results into one `edge --json` result.
+    ///
+    /// Every shard 0..K-1 of one point file must be given once; the value is the exact maximum
+    /// of theirs, with the certificate a single run would give (check it with `edisc verify`).
+    /// Results of different point files (by the points hash they record) are refused.
+    Merge {
+        /// The shard results (JSON files).
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
     },
     /// Build the dual arrangement of a point file and print its counts and level range.
     ///
@@ -257,6 +282,32 @@ enum Command {
 
 #[derive(Subcommand, Debug)]
 enum BenchCommand {
+    /// The bound engine against the one-thread sweep on the benchmark patterns, with its work
+    /// counters (cells, classifications, leaves, leaf lines); prints a markdown table.
+    Engines {
+        /// Point counts (comma-separated; the grid uses the nearest square).
+        #[arg(long, value_delimiter = ',', default_values_t = [1600, 6400, 25600])]
+        sizes: Vec<usize>,
+        /// Patterns (comma-separated).
+        #[arg(long, value_delimiter = ',', value_enum,
+              default_values_t = [cmd::generate::Pattern::Uniform, cmd::generate::Pattern::Jittered,
+                  cmd::generate::Pattern::Halton, cmd::generate::Pattern::Sobol,
+                  cmd::generate::Pattern::Zaremba, cmd::generate::Pattern::Dart,
+                  cmd::generate::Pattern::Grid])]
+        patterns: Vec<cmd::generate::Pattern>,
+        /// Threads of the bound engine (default 1; 0 for all cores).
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
+        /// The largest N at which the sweep runs too.
+        #[arg(long, default_value_t = 25600)]
+        sweep_max: usize,
+        /// Seed of the random patterns.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// No progress on stderr.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Time and error of the float engine, random lines and pivot subsets beside the exact
     /// engines, on jittered, Poisson and Zaremba patterns; prints a markdown table.
     SpeedError {
@@ -276,6 +327,10 @@ enum BenchCommand {
         #[arg(long, short)]
         quiet: bool,
     },
+}
+
+fn parse_lower_bound(s: &str) -> Result<num_rational::BigRational, String> {
+    edisc::certjson::parse_rational("--lower-bound", s).map_err(|e| e.to_string())
 }
 
 fn parse_generator(s: &str) -> Result<[u64; 2], String> {
@@ -299,11 +354,15 @@ fn run(cli: Cli) -> Result<String, Failure> {
             svg,
             memory_limit,
             threads,
+            time_limit,
+            gap,
+            shard,
+            lower_bound,
             rms,
             rms_lines,
             rms_seed,
         } => {
-            use cmd::edge::Engine::{Dual, Naive, Sweep};
+            use cmd::edge::Engine::{Bound, Dual, Naive, Sweep};
             use cmd::flags::FlagUse;
             cmd::flags::refuse_inapplicable(
                 engine,
@@ -316,12 +375,32 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     FlagUse {
                         name: "--threads",
                         given: threads.is_some(),
-                        engines: &[Sweep],
+                        engines: &[Sweep, Bound],
                     },
                     FlagUse {
                         name: "--svg",
                         given: svg.is_some(),
-                        engines: &[Sweep, Naive, Dual],
+                        engines: &[Sweep, Naive, Dual, Bound],
+                    },
+                    FlagUse {
+                        name: "--time-limit",
+                        given: time_limit.is_some(),
+                        engines: &[Bound],
+                    },
+                    FlagUse {
+                        name: "--gap",
+                        given: gap.is_some(),
+                        engines: &[Bound],
+                    },
+                    FlagUse {
+                        name: "--shard",
+                        given: shard.is_some(),
+                        engines: &[Bound],
+                    },
+                    FlagUse {
+                        name: "--lower-bound",
+                        given: lower_bound.is_some(),
+                        engines: &[Bound],
                     },
                 ],
             )?;
@@ -343,6 +422,10 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     svg,
                     memory_limit,
                     threads,
+                    time_limit,
+                    gap,
+                    shard,
+                    lower_bound,
                     title: match &file {
                         None => "built-in default: 256-point Zaremba".into(),
                         Some(f) if f.as_os_str() == "-" => "standard input".into(),
@@ -480,6 +563,31 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 dual_max,
                 progress: !quiet,
             })
+        }
+        Command::Bench {
+            which:
+                BenchCommand::Engines {
+                    sizes,
+                    patterns,
+                    threads,
+                    sweep_max,
+                    seed,
+                    quiet,
+                },
+        } => cmd::bench_engines::engines(&cmd::bench_engines::EnginesOptions {
+            sizes,
+            patterns,
+            threads,
+            sweep_max,
+            seed,
+            progress: !quiet,
+        }),
+        Command::Merge { shards } => {
+            let mut texts = Vec::new();
+            for path in &shards {
+                texts.push((path.display().to_string(), cmd::read_text(path)?));
+            }
+            cmd::merge::merge(&texts)
         }
         Command::Records {
             dir,
