@@ -26,7 +26,9 @@
 //! all (a kinetic tournament, Basch, Guibas and Hershberger 1999; here the "motions" change
 //! only by additions). The float lower bounds on `melt` add at most a constant number of
 //! visits per flip (the exact flip time is within relative `20 * 2^-53` of the bound, an
-//! interval holding at most 41 binary64 values, and the times are distinct queries).
+//! interval holding at most 41 binary64 values, and the times are distinct queries). Only a
+//! flip time below `2^-1000` (coordinates that tiny) gets the bound 0: a visit per query until
+//! it passes, slower but still exact.
 //!
 //! # Exactness
 //! Which of two lines is larger at `b` is the sign of
