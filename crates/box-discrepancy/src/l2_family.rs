@@ -417,7 +417,7 @@ pub fn l2_family(points: &[Point]) -> Result<[L2Discrepancy; 3], BoxError> {
         .map(|k| assemble(k, points.len(), &s)))
 }
 
-/// One discrepancy of the family (see [`l2_family`]), in `O(N log N)`, exactly.
+/// One discrepancy of the family (see [`l2_family()`]), in `O(N log N)`, exactly.
 ///
 /// ```
 /// use box_discrepancy::{l2_discrepancy, L2Kind, Point};

@@ -5,7 +5,7 @@
 //!   in `O(N log N)` and `O(N^2)`. The sums are accumulated exactly in integers (every f64 is
 //!   dyadic), so `T_N^2` comes out as an exact rational and its f64 is correctly rounded;
 //!   the float formula, as SciPy evaluates it, cancels away most digits at large `N`.
-//! - [`l2_family`] / [`l2_discrepancy`]: the centered, wrap-around and mixture L2
+//! - [`l2_family()`] / [`l2_discrepancy`]: the centered, wrap-around and mixture L2
 //!   discrepancies (SciPy's `CD`, `WD`, `MD`), their squares as exact rationals, in
 //!   `O(N log N)`.
 //! - [`star_discrepancy`]: the L-infinity star discrepancy `D*_N` over open and closed
