@@ -47,11 +47,46 @@ enum Command {
         /// handles cap it at 65535 MiB whatever the limit. Refused with other engines.
         #[arg(long, value_name = "MIB")]
         memory_limit: Option<u64>,
-        /// Threads of the sweep engine (default or 0: all cores; more than the cores is capped,
-        /// with a note); the answer and the certificate do not depend on it. Refused with
-        /// other engines, which run on one thread.
+        /// Threads of the sweep and bound engines (default or 0: all cores; more than the cores
+        /// is capped, with a note); the answer and the certificate do not depend on it. Refused
+        /// with other engines, which run on one thread.
         #[arg(long)]
         threads: Option<usize>,
+        /// Bound engine: stop after SECONDS with a certified interval `D in [lower, upper]`
+        /// (JSON `"exact": false`, `"lower"`, `"upper"`) unless the search finishes first.
+        #[arg(long, value_name = "SECONDS")]
+        time_limit: Option<f64>,
+        /// Bound engine: stop once the proven interval is at most G wide.
+        #[arg(long, value_name = "G")]
+        gap: Option<f64>,
+        /// Bound engine: solve only part I of K of the line space (I from 0 to K-1, K at most
+        /// 128); combine the K results with `edisc merge`.
+        #[arg(long, value_name = "I/K", value_parser = cmd::edge::parse_shard)]
+        shard: Option<(usize, usize)>,
+        /// Bound engine: a known lower bound p/q of the edge discrepancy (for example from a
+        /// faster run) to prune with; a wrong (too large) bound is detected by `edisc merge`.
+        #[arg(long, value_name = "p/q", value_parser = parse_lower_bound)]
+        lower_bound: Option<num_rational::BigRational>,
+        /// Also estimate the RMS error over random lines crossing the square (seeded Monte
+        /// Carlo with a 95% confidence interval).
+        #[arg(long)]
+        rms: bool,
+        /// With --rms: random lines to sample.
+        #[arg(long, default_value_t = 100_000, value_name = "LINES")]
+        rms_lines: u64,
+        /// With --rms: the seed of the random lines.
+        #[arg(long, default_value_t = 1)]
+        rms_seed: u64,
+    },
+    /// Combine `edge --engine bound --shard I/K --json` results into one `edge --json` result.
+    ///
+    /// Every shard 0..K-1 of one point file must be given once; the value is the exact maximum
+    /// of theirs, with the certificate a single run would give (check it with `edisc verify`).
+    /// Results of different point files (by the points hash they record) are refused.
+    Merge {
+        /// The shard results (JSON files).
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
     },
     /// Build the dual arrangement of a point file and print its counts and level range.
     ///
@@ -166,6 +201,68 @@ enum Command {
         #[command(subcommand)]
         which: BenchCommand,
     },
+    /// The table of record-low edge discrepancy sets (data/records/): print, verify, submit.
+    ///
+    /// Prints the table (N, D, D N^(3/4), the paper's low-water mark, method, seed, budget).
+    /// --verify re-checks every entry with the independent verifier and an exact engine and
+    /// fails (exit 1) naming each entry that does not verify. --submit FILE evaluates a set
+    /// exactly and makes it the entry for its N only if its D is strictly lower.
+    Records {
+        /// The records directory.
+        #[arg(long, default_value = "data/records")]
+        dir: PathBuf,
+        /// Re-check every entry (certificate, independent verifier, exact engine).
+        #[arg(long)]
+        verify: bool,
+        /// Print a JSON array instead of the table.
+        #[arg(long)]
+        json: bool,
+        /// Write the plot of D N^(3/4) against N (SVG) here.
+        #[arg(long, value_name = "OUT.svg")]
+        plot: Option<PathBuf>,
+        /// Also compute the best library pattern at each N (seeded ones over seeds 1..=K).
+        #[arg(long, value_name = "K", default_value_t = 0)]
+        baseline_seeds: u64,
+        /// Offer this point file for the table.
+        #[arg(long, value_name = "FILE", requires_all = ["method", "seed"])]
+        submit: Option<PathBuf>,
+        /// With --submit: how the set was found.
+        #[arg(long)]
+        method: Option<String>,
+        /// With --submit: the seed of that method.
+        #[arg(long)]
+        seed: Option<u64>,
+        /// With --submit: the search's wall time in seconds.
+        #[arg(long)]
+        seconds: Option<f64>,
+        /// With --submit: the search's iterations.
+        #[arg(long)]
+        iterations: Option<u64>,
+        /// With --submit: the search's exact evaluations.
+        #[arg(long)]
+        evaluations: Option<u64>,
+        /// Threads of the exact engine (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// The per-orientation profile D(theta): the largest error over lines of each direction.
+    ///
+    /// Exact at K evenly spaced directions, at the direction of the best candidate line in
+    /// each of K bins (where the local maxima are) and at the worst line's; its maximum is the
+    /// edge discrepancy. Without FILE, the built-in default pattern; `-` reads standard input.
+    Profile {
+        /// The point file, or `-` for standard input; omit for the built-in default pattern.
+        file: Option<PathBuf>,
+        /// Evenly spaced directions (and bins) in [0, 180) degrees.
+        #[arg(long, default_value_t = 180, value_name = "K")]
+        directions: usize,
+        /// Print one JSON object (max, directions: [{theta, value, ...}]) instead of text.
+        #[arg(long)]
+        json: bool,
+        /// Also plot D(theta) against theta into this SVG file, the worst direction marked.
+        #[arg(long, value_name = "OUT.svg")]
+        svg: Option<PathBuf>,
+    },
     /// Re-check a certificate (the JSON of `edge --json`) against a point file.
     ///
     /// The count, the area and the value (and `value_f64`, the nearest f64 to it) are
@@ -185,6 +282,32 @@ enum Command {
 
 #[derive(Subcommand, Debug)]
 enum BenchCommand {
+    /// The bound engine against the one-thread sweep on the benchmark patterns, with its work
+    /// counters (cells, classifications, leaves, leaf lines); prints a markdown table.
+    Engines {
+        /// Point counts (comma-separated; the grid uses the nearest square).
+        #[arg(long, value_delimiter = ',', default_values_t = [1600, 6400, 25600])]
+        sizes: Vec<usize>,
+        /// Patterns (comma-separated).
+        #[arg(long, value_delimiter = ',', value_enum,
+              default_values_t = [cmd::generate::Pattern::Uniform, cmd::generate::Pattern::Jittered,
+                  cmd::generate::Pattern::Halton, cmd::generate::Pattern::Sobol,
+                  cmd::generate::Pattern::Zaremba, cmd::generate::Pattern::Dart,
+                  cmd::generate::Pattern::Grid])]
+        patterns: Vec<cmd::generate::Pattern>,
+        /// Threads of the bound engine (default 1; 0 for all cores).
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
+        /// The largest N at which the sweep runs too.
+        #[arg(long, default_value_t = 25600)]
+        sweep_max: usize,
+        /// Seed of the random patterns.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// No progress on stderr.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Time and error of the float engine, random lines and pivot subsets beside the exact
     /// engines, on jittered, Poisson and Zaremba patterns; prints a markdown table.
     SpeedError {
@@ -204,6 +327,10 @@ enum BenchCommand {
         #[arg(long, short)]
         quiet: bool,
     },
+}
+
+fn parse_lower_bound(s: &str) -> Result<num_rational::BigRational, String> {
+    edisc::certjson::parse_rational("--lower-bound", s).map_err(|e| e.to_string())
 }
 
 fn parse_generator(s: &str) -> Result<[u64; 2], String> {
@@ -227,8 +354,15 @@ fn run(cli: Cli) -> Result<String, Failure> {
             svg,
             memory_limit,
             threads,
+            time_limit,
+            gap,
+            shard,
+            lower_bound,
+            rms,
+            rms_lines,
+            rms_seed,
         } => {
-            use cmd::edge::Engine::{Dual, Naive, Sweep};
+            use cmd::edge::Engine::{Bound, Dual, Naive, Sweep};
             use cmd::flags::FlagUse;
             cmd::flags::refuse_inapplicable(
                 engine,
@@ -241,12 +375,32 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     FlagUse {
                         name: "--threads",
                         given: threads.is_some(),
-                        engines: &[Sweep],
+                        engines: &[Sweep, Bound],
                     },
                     FlagUse {
                         name: "--svg",
                         given: svg.is_some(),
-                        engines: &[Sweep, Naive, Dual],
+                        engines: &[Sweep, Naive, Dual, Bound],
+                    },
+                    FlagUse {
+                        name: "--time-limit",
+                        given: time_limit.is_some(),
+                        engines: &[Bound],
+                    },
+                    FlagUse {
+                        name: "--gap",
+                        given: gap.is_some(),
+                        engines: &[Bound],
+                    },
+                    FlagUse {
+                        name: "--shard",
+                        given: shard.is_some(),
+                        engines: &[Bound],
+                    },
+                    FlagUse {
+                        name: "--lower-bound",
+                        given: lower_bound.is_some(),
+                        engines: &[Bound],
                     },
                 ],
             )?;
@@ -256,7 +410,10 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 Some(path) => cmd::read_points(path)?,
                 None => cmd::default_pattern(),
             };
-            cmd::edge::edge(
+            let rms = rms
+                .then(|| cmd::rms::estimate(&points, rms_lines, rms_seed))
+                .transpose()?;
+            let out = cmd::edge::edge(
                 &points,
                 &EdgeOptions {
                     engine,
@@ -265,11 +422,44 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     svg,
                     memory_limit,
                     threads,
+                    time_limit,
+                    gap,
+                    shard,
+                    lower_bound,
                     title: match &file {
                         None => "built-in default: 256-point Zaremba".into(),
                         Some(f) if f.as_os_str() == "-" => "standard input".into(),
                         Some(f) => f.display().to_string(),
                     },
+                },
+            )?;
+            match rms {
+                Some(r) => cmd::rms::with_rms(out, &r, json),
+                None => Ok(out),
+            }
+        }
+        Command::Profile {
+            file,
+            directions,
+            json,
+            svg,
+        } => {
+            let points = match &file {
+                Some(path) => cmd::read_points(path)?,
+                None => cmd::default_pattern(),
+            };
+            let title = match &file {
+                None => "built-in default: 256-point Zaremba".into(),
+                Some(f) if f.as_os_str() == "-" => "standard input".into(),
+                Some(f) => f.display().to_string(),
+            };
+            cmd::profile::run(
+                &points,
+                &cmd::profile::ProfileOptions {
+                    directions,
+                    json,
+                    svg,
+                    title: format!("D(theta) of {title}"),
                 },
             )
         }
@@ -374,6 +564,60 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 progress: !quiet,
             })
         }
+        Command::Bench {
+            which:
+                BenchCommand::Engines {
+                    sizes,
+                    patterns,
+                    threads,
+                    sweep_max,
+                    seed,
+                    quiet,
+                },
+        } => cmd::bench_engines::engines(&cmd::bench_engines::EnginesOptions {
+            sizes,
+            patterns,
+            threads,
+            sweep_max,
+            seed,
+            progress: !quiet,
+        }),
+        Command::Merge { shards } => {
+            let mut texts = Vec::new();
+            for path in &shards {
+                texts.push((path.display().to_string(), cmd::read_text(path)?));
+            }
+            cmd::merge::merge(&texts)
+        }
+        Command::Records {
+            dir,
+            verify,
+            json,
+            plot,
+            baseline_seeds,
+            submit,
+            method,
+            seed,
+            seconds,
+            iterations,
+            evaluations,
+            threads,
+        } => cmd::records::records(&cmd::records::RecordsOptions {
+            dir,
+            verify,
+            json,
+            plot,
+            baseline_seeds,
+            submit: submit.map(|file| cmd::records::Submission {
+                file,
+                method: method.unwrap_or_default(),
+                seed: seed.unwrap_or_default(),
+                seconds,
+                iterations,
+                evaluations,
+            }),
+            threads: cmd::flags::threads(threads),
+        }),
         Command::Verify { points, cert } => {
             let pts = cmd::read_points(&points)?;
             let text = cmd::read_text(&cert)?;

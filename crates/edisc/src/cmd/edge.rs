@@ -1,11 +1,12 @@
 //! `edisc edge`: the exact edge discrepancy of a point set and its certificate.
 
 use super::Failure;
-use crate::certjson::{EdgeJson, rational_display};
+use crate::certjson::{EdgeJson, SearchStatsJson, ShardJson, rational_display, rational_string};
 use crate::progress::Progress;
 use edge_core::{EdgeDiscrepancy, EngineError};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
+use num_rational::BigRational;
 use std::fmt::Write as _;
 use std::time::Instant;
 
@@ -20,6 +21,9 @@ pub enum Engine {
     Dual,
     /// The radial sweep in plain f64 with no filter: fast and NOT exact; for measuring error.
     Float,
+    /// Branch and bound over boxes of lines: exact and output-sensitive (fast on large N);
+    /// with --time-limit or --gap it may stop early with a certified interval.
+    Bound,
 }
 
 impl Engine {
@@ -30,6 +34,7 @@ impl Engine {
             Engine::Naive => "naive",
             Engine::Dual => "dual",
             Engine::Float => "float",
+            Engine::Bound => "bound",
         }
     }
 }
@@ -51,6 +56,81 @@ pub struct EdgeOptions {
     pub memory_limit: Option<u64>,
     /// Worker threads of the sweep (the result does not depend on it).
     pub threads: usize,
+    /// The bound engine stops after this many seconds with a certified interval.
+    pub time_limit: Option<f64>,
+    /// The bound engine stops once its proven interval is at most this wide.
+    pub gap: Option<f64>,
+    /// The bound engine solves only shard `I` of `K` of the line space.
+    pub shard: Option<(usize, usize)>,
+    /// A known lower bound of the value that the bound engine prunes with.
+    pub lower_bound: Option<BigRational>,
+}
+
+/// Parses `I/K` (indices from 0).
+pub fn parse_shard(s: &str) -> Result<(usize, usize), String> {
+    let (i, k) = s
+        .split_once('/')
+        .ok_or_else(|| format!("`{s}` is not of the form `I/K`"))?;
+    let (i, k) = match (i.trim().parse(), k.trim().parse()) {
+        (Ok(i), Ok(k)) => (i, k),
+        _ => return Err(format!("`{s}` is not two whole numbers `I/K`")),
+    };
+    line_bound::shard::shard_cells(i, k).map_err(|e| e.to_string())?;
+    Ok((i, k))
+}
+
+/// The bound engine's options from the command line's.
+pub fn bound_options(opts: &EdgeOptions) -> line_bound::Options {
+    line_bound::Options {
+        deadline: opts
+            .time_limit
+            .map(|s| Instant::now() + std::time::Duration::from_secs_f64(s)),
+        gap: opts.gap,
+        threads: opts.threads,
+        // A proven lower bound: the f64 below the rational (to_f64 is within one ulp).
+        lower_bound: opts.lower_bound.as_ref().map(|r| to_f64(r).next_down()),
+        ..line_bound::Options::default()
+    }
+}
+
+/// Runs the bound engine, over the whole line space or one shard of it.
+pub fn run_bound(
+    points: &[Point],
+    opts: &EdgeOptions,
+) -> Result<line_bound::BoundOutcome, EngineError> {
+    let o = bound_options(opts);
+    match opts.shard {
+        None => line_bound::bound_with(points, &o),
+        Some((i, k)) => line_bound::bound_shard(points, i, k, &o).map_err(|e| match e {
+            line_bound::ShardOrEngineError::Engine(e) => e,
+            line_bound::ShardOrEngineError::Shard(e) => {
+                panic!("bug: shard checked when parsed: {e}")
+            }
+        }),
+    }
+}
+
+/// Checks the values of the bound engine's flags (which engines a flag applies to is
+/// checked earlier, by [`super::flags::refuse_inapplicable`]).
+fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
+    if let Some(lb) = &opts.lower_bound {
+        use num_traits::{One, Zero};
+        if *lb < BigRational::zero() || *lb > BigRational::one() {
+            return Err(Failure::BadInput(format!(
+                "--lower-bound: {} is outside [0, 1]",
+                rational_string(lb)
+            )));
+        }
+    }
+    for (name, v) in [("--time-limit", opts.time_limit), ("--gap", opts.gap)] {
+        let Some(v) = v else { continue };
+        if !(v.is_finite() && v >= 0.0) || (name == "--time-limit" && v > 1e9) {
+            return Err(Failure::BadInput(format!(
+                "{name}: `{v}` is not a non-negative number of reasonable size"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Runs one exact engine, with progress on stderr when asked (see [`crate::progress`]).
@@ -63,6 +143,12 @@ pub struct EdgeOptions {
 pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
     let show = opts.progress;
     match opts.engine {
+        Engine::Bound => {
+            let bar = Progress::spinner("bound search", show);
+            let r = run_bound(points, opts).map(|o| o.result);
+            bar.finish();
+            r
+        }
         Engine::Naive => {
             let bar = Progress::bar("naive", "candidate lines", 0, show);
             let r = primal_sweep::naive_with_progress(points, |done, total| {
@@ -107,9 +193,17 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
     if opts.engine == Engine::Float {
         return edge_float(points, opts);
     }
+    check_flags(opts)?;
     let t = Instant::now();
-    let r = run_engine(points, opts)
-        .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+    let (r, outcome) = if opts.engine == Engine::Bound {
+        let o = run_bound(points, opts)
+            .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+        (o.result.clone(), Some(o))
+    } else {
+        let r = run_engine(points, opts)
+            .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+        (r, None)
+    };
     let seconds = t.elapsed().as_secs_f64();
     if let Some(path) = &opts.svg {
         let title = format!("{} ({} engine)", opts.title, opts.engine.name());
@@ -118,10 +212,34 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
             .map_err(|e| Failure::BadInput(format!("{}: cannot write: {e}", path.display())))?;
     }
     if opts.json {
-        let json = EdgeJson::new(opts.engine.name(), &r, Some(seconds));
+        let mut json = EdgeJson::new(opts.engine.name(), &r, Some(seconds));
+        if let Some(o) = &outcome {
+            add_bound_fields(&mut json, o);
+            json.points_hash = Some(line_bound::shard::points_hash(points));
+            json.shard = opts.shard.map(|(index, count)| ShardJson {
+                index,
+                count,
+                lower_bound: opts.lower_bound.as_ref().map(rational_string),
+            });
+        }
         return Ok(pretty(&json));
     }
-    Ok(describe(&r, opts.engine.name(), seconds))
+    let mut s = describe(&r, opts.engine.name(), seconds);
+    if let Some(o) = &outcome {
+        if o.upper.is_some() {
+            // Not the exact value: the line found proves a lower bound.
+            s = s.replacen("\n  D = ", "\n  D >= ", 1);
+        }
+        if let Some((i, k)) = opts.shard {
+            s = s.replacen(
+                "\n  D ",
+                &format!("\n  shard {i} of {k}: the maximum over its part of the line space\n  D "),
+                1,
+            );
+        }
+        s.push_str(&describe_bound(o));
+    }
+    Ok(s)
 }
 
 fn pretty(json: &EdgeJson) -> String {
@@ -233,6 +351,56 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
         s,
         "  {} candidate lines, {} exact evaluations, {:.3} s",
         r.stats.candidates, r.stats.exact_evaluations, seconds
+    );
+    s
+}
+
+/// The bound engine's interval and work counters in the JSON.
+pub fn add_bound_fields(json: &mut EdgeJson, o: &line_bound::BoundOutcome) {
+    json.exact = o.upper.is_none();
+    if let Some(up) = &o.upper {
+        json.lower = Some(rational_string(&o.result.certificate.value));
+        json.upper = Some(rational_string(up));
+    }
+    let s = o.stats;
+    json.search = Some(SearchStatsJson {
+        cells_visited: s.cells,
+        point_classifications: s.classifications,
+        leaves: s.leaves,
+        leaf_lines: s.leaf_lines,
+        exact_evaluations: s.exact_evaluations,
+        sweep_fallback: s.sweep_fallback,
+    });
+}
+
+/// The bound engine's interval (when it stopped early) and work, as text.
+pub fn describe_bound(o: &line_bound::BoundOutcome) -> String {
+    let mut s = String::new();
+    let s_ = o.stats;
+    if let Some(up) = &o.upper {
+        let lo = &o.result.certificate.value;
+        let _ = writeln!(
+            s,
+            "  stopped early: D in [{}, {}] ~ [{:.12e}, {:.12e}]",
+            rational_string(lo),
+            rational_string(up),
+            to_f64(lo),
+            to_f64(up)
+        );
+        let _ = writeln!(
+            s,
+            "    (the worst line found proves the lower end; the search's bound over the unvisited lines the upper)"
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "  exact: the search visited every part of the line space"
+        );
+    }
+    let _ = writeln!(
+        s,
+        "  search: {} cells, {} point classifications, {} leaves, {} leaf lines",
+        s_.cells, s_.classifications, s_.leaves, s_.leaf_lines
     );
     s
 }

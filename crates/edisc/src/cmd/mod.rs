@@ -5,11 +5,16 @@
 
 pub mod arrangement;
 pub mod bench;
+pub mod bench_engines;
 pub mod edge;
 pub mod estimate;
 pub mod flags;
 pub mod generate;
+pub mod merge;
+pub mod profile;
+pub mod records;
 pub mod reproduce;
+pub mod rms;
 pub mod star;
 pub mod verify;
 
