@@ -434,7 +434,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 },
             )?;
             match rms {
-                Some(r) => cmd::rms::with_rms(out, &r, json),
+                Some(r) => cmd::rms::with_rms(out, &r, rms_seed, json),
                 None => Ok(out),
             }
         }

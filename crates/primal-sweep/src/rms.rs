@@ -40,7 +40,9 @@
 //! use geom_predicates::Point;
 //! use primal_sweep::rms::rms_error;
 //! let centre = [Point::new(0.5, 0.5).unwrap()];
-//! let r = rms_error(&centre, 20_000, 1).unwrap();
+//! // Any uniform stream on [0, 1) will do; the CLI uses the patterns' seeded PCG stream.
+//! let mut rng = sampling_patterns::rng::PatternRng::from_seed(1);
+//! let r = rms_error(&centre, 20_000, || rng.unit()).unwrap();
 //! // The exact value for one point at the centre is sqrt(sqrt(2)/15 - 1/30) = 0.24687...
 //! assert!(r.low <= 0.24688 && 0.24687 <= r.high);
 //! ```
@@ -48,10 +50,9 @@
 use crate::profile::area_above;
 use edge_core::EngineError;
 use geom_predicates::Point;
-use geom_predicates::exact::rational;
+use geom_predicates::exact::{U, rational};
 use num_rational::BigRational;
 use num_traits::Zero;
-use sampling_patterns::rng::PatternRng;
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
 /// A Monte Carlo estimate of the RMS error over random lines.
@@ -69,13 +70,9 @@ pub struct RmsEstimate {
     pub standard_error: f64,
     /// Lines sampled.
     pub lines: u64,
-    /// The seed.
-    pub seed: u64,
     /// Side decisions the f64 filter left to exact arithmetic.
     pub exact_sides: u64,
 }
-
-const U: f64 = f64::EPSILON / 2.0;
 
 /// Whether `z` is strictly on the side `c x + s y > p`, exactly.
 fn above(c: f64, s: f64, p: f64, z: Point, exact: &mut u64) -> bool {
@@ -93,26 +90,31 @@ fn above(c: f64, s: f64, p: f64, z: Point, exact: &mut u64) -> bool {
         > BigRational::zero()
 }
 
-/// The RMS of `A - C/N` over `lines` random lines crossing the square (module doc), with the
-/// random stream of `seed` (`sampling_patterns::rng::PatternRng`: per draw, `theta` then `r`).
+/// The RMS of `A - C/N` over `lines` random lines crossing the square (module doc), drawn from
+/// `unit`, a stream of uniform numbers in `[0, 1)` (per draw, `theta` then `r`; draws whose line
+/// misses the square are rejected). The engine takes the stream rather than a seed so that it
+/// depends on no pattern or RNG crate; the same stream gives the same estimate.
 ///
 /// # Errors
 /// [`EngineError::EmptyInput`] for no points.
 ///
 /// # Panics
 /// If `lines < 2` (no standard error).
-pub fn rms_error(points: &[Point], lines: u64, seed: u64) -> Result<RmsEstimate, EngineError> {
+pub fn rms_error(
+    points: &[Point],
+    lines: u64,
+    mut unit: impl FnMut() -> f64,
+) -> Result<RmsEstimate, EngineError> {
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
     assert!(lines >= 2, "at least two lines");
-    let mut rng = PatternRng::from_seed(seed);
     let (mut sum, mut sum2) = (0.0f64, 0.0f64);
     let mut exact = 0;
     let mut done = 0;
     while done < lines {
-        let theta = PI * rng.unit();
-        let r = FRAC_1_SQRT_2 * (2.0 * rng.unit() - 1.0);
+        let theta = PI * unit();
+        let r = FRAC_1_SQRT_2 * (2.0 * unit() - 1.0);
         let (c, s) = (theta.cos(), theta.sin());
         if r.abs() >= 0.5 * (c.abs() + s.abs()) {
             continue;
@@ -140,7 +142,6 @@ pub fn rms_error(points: &[Point], lines: u64, seed: u64) -> Result<RmsEstimate,
         mean_square: mean,
         standard_error: se,
         lines,
-        seed,
         exact_sides: exact,
     })
 }
@@ -153,6 +154,12 @@ mod tests {
         Point::new(x, y).unwrap()
     }
 
+    /// The RMS estimate over the patterns' seeded stream, as the CLI draws it.
+    fn rms_seeded(points: &[Point], lines: u64, seed: u64) -> Result<RmsEstimate, EngineError> {
+        let mut rng = sampling_patterns::rng::PatternRng::from_seed(seed);
+        rms_error(points, lines, || rng.unit())
+    }
+
     /// One point at the centre: `|e|` is the area of the side without the centre (the smaller
     /// one), and `E[e^2] = int_0^{pi/4} (cos t / 12 + sin^3 t / (60 cos^2 t)) dt
     /// = sqrt(2)/15 - 1/30` (derivation in `docs/records.md`).
@@ -160,11 +167,11 @@ mod tests {
     fn centre_point_falls_within_its_interval() {
         let exact = (2f64.sqrt() / 15.0 - 1.0 / 30.0).sqrt();
         for seed in [1, 2, 3] {
-            let r = rms_error(&[p(0.5, 0.5)], 40_000, seed).unwrap();
+            let r = rms_seeded(&[p(0.5, 0.5)], 40_000, seed).unwrap();
             assert!(r.low <= exact && exact <= r.high, "{r:?} vs {exact}");
             assert!(r.high - r.low < 0.01, "{r:?}");
             // Duplicates at the centre give the same errors, line by line.
-            let r4 = rms_error(&[p(0.5, 0.5); 4], 40_000, seed).unwrap();
+            let r4 = rms_seeded(&[p(0.5, 0.5); 4], 40_000, seed).unwrap();
             assert_eq!(r.mean_square, r4.mean_square);
         }
     }
@@ -183,16 +190,16 @@ mod tests {
             p(0.5f64.next_down(), 0.3),
             &mut exact
         ));
-        assert!(rms_error(&[], 10, 1).is_err());
+        assert!(rms_seeded(&[], 10, 1).is_err());
     }
 
     #[test]
     fn reproducible_and_a_better_pattern_has_a_lower_rms() {
         let uni = sampling_patterns::uniform(64, 5);
         let jit = sampling_patterns::jittered(8, 5).unwrap();
-        let a = rms_error(&uni, 5_000, 7).unwrap();
-        assert_eq!(a, rms_error(&uni, 5_000, 7).unwrap());
-        let b = rms_error(&jit, 5_000, 7).unwrap();
+        let a = rms_seeded(&uni, 5_000, 7).unwrap();
+        assert_eq!(a, rms_seeded(&uni, 5_000, 7).unwrap());
+        let b = rms_seeded(&jit, 5_000, 7).unwrap();
         assert!(b.high < a.low, "jittered {b:?} vs uniform {a:?}");
     }
 }
