@@ -1,6 +1,6 @@
 //! The depth-first branch and bound over the cells of both families, on one or many threads.
 //!
-//! One [`Search`] keeps a stack of cells, each with its undecided points in one arena ([`Soa`])
+//! One search keeps a stack of cells, each with its undecided points in one arena ([`Soa`])
 //! in stack order: a popped cell's points are the top of the live part of the arena, its
 //! children are classified into the space above and moved down, so memory is `O(depth * N)`
 //! and no cell allocates (the arena only grows, to its high-water mark). The child of higher
