@@ -42,11 +42,14 @@ enum Command {
         /// Also draw the points and the worst line (counted side shaded) into this SVG file.
         #[arg(long, value_name = "OUT.svg")]
         svg: Option<PathBuf>,
-        /// Memory limit of the dual engine in MiB (default: half the machine's memory).
+        /// Memory limit of the dual engine in MiB (default: half of the machine's memory or
+        /// of the cgroup's `memory.max`, whichever is less). The dual arrangement's 32-bit
+        /// handles cap it at 65535 MiB whatever the limit. Refused with other engines.
         #[arg(long, value_name = "MIB")]
         memory_limit: Option<u64>,
-        /// Threads of the sweep and bound engines (default: all cores); the answer and the
-        /// certificate do not depend on it.
+        /// Threads of the sweep and bound engines (default or 0: all cores; more than the cores
+        /// is capped, with a note); the answer and the certificate do not depend on it. Refused
+        /// with other engines, which run on one thread.
         #[arg(long)]
         threads: Option<usize>,
         /// Bound engine: stop after SECONDS with a certified interval `D in [lower, upper]`
@@ -86,7 +89,8 @@ enum Command {
         /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
-        /// Memory limit in MiB (default: half the machine's memory).
+        /// Memory limit in MiB (default: half of the machine's memory or of the cgroup's
+        /// `memory.max`, whichever is less; at most 65535 MiB, what 32-bit handles address).
         #[arg(long, value_name = "MIB")]
         memory_limit: Option<u64>,
     },
@@ -99,8 +103,10 @@ enum Command {
         /// The pattern.
         #[arg(value_enum)]
         pattern: cmd::generate::Pattern,
-        /// Number of points.
-        #[arg(short = 'n', long = "count", value_name = "N")]
+        /// Number of points (at least 1; a square for `grid`, a Fibonacci number for
+        /// `fibonacci`).
+        #[arg(short = 'n', long = "count", value_name = "N", allow_negative_numbers = true,
+              value_parser = cmd::flags::parse_count)]
         n: usize,
         /// Seed of the random patterns.
         #[arg(long, default_value_t = 1)]
@@ -121,17 +127,26 @@ enum Command {
         #[arg(long, default_value_t = 100_000)]
         iterations: u64,
     },
-    /// The star discrepancies of a point file (the paper's section 3): L2-star and exact L-inf.
+    /// The star discrepancies of a point file: L2-star, exact L-inf star (the paper's
+    /// section 3), and SciPy's centered, wrap-around and mixture L2 discrepancies.
     ///
-    /// Boxes are [0, x] x [0, y], anchored at the origin. The L2-star discrepancy T is printed
-    /// as an f64 (its square is exact); the L-infinity star discrepancy D* is exact, over open
-    /// and closed boxes, with the worst box. Without FILE, the built-in default pattern.
+    /// Boxes are [0, x] x [0, y], anchored at the origin. Every square is an exact rational
+    /// (printed beside the f64 of the discrepancy); the L-infinity star discrepancy D* is
+    /// exact, over open and closed boxes, with the worst box. SciPy's qmc.discrepancy returns
+    /// T for L2-star but the squares for CD, WD and MD. Without FILE, the built-in default
+    /// pattern.
     Star {
         /// The point file, or `-` for standard input; omit for the built-in default pattern.
         file: Option<PathBuf>,
-        /// Print one JSON object instead of text.
+        /// The measures, comma-separated (default: all).
+        #[arg(long, value_enum, value_delimiter = ',')]
+        measure: Vec<cmd::star::Measure>,
+        /// Print one JSON object instead of text (only the measures asked for).
         #[arg(long)]
         json: bool,
+        /// No progress on stderr.
+        #[arg(long, short)]
+        quiet: bool,
     },
     /// Regenerate the paper's tables (1: L2-star, 3: timings, 4: edge discrepancy) as markdown.
     ///
@@ -161,7 +176,7 @@ enum Command {
         /// Largest N for the dual arrangement in Table 3 (6400 needs about 1.6 GiB).
         #[arg(long, default_value_t = 6400)]
         dual_max: usize,
-        /// Worker threads (default: all cores).
+        /// Worker threads (default or 0: all cores; more than the cores is capped, with a note).
         #[arg(long)]
         threads: Option<usize>,
         /// No progress on stderr.
@@ -178,9 +193,13 @@ enum Command {
     },
     /// Re-check a certificate (the JSON of `edge --json`) against a point file.
     ///
-    /// The count, the area and the value are recomputed from scratch with exact arithmetic
-    /// that shares no code with the engines. Exit code 0 and a confirmation if all match,
-    /// 1 naming each mismatch, 2 if a file cannot be read.
+    /// The count, the area and the value (and `value_f64`, the nearest f64 to it) are
+    /// recomputed from scratch with exact arithmetic that shares no code with the engines.
+    /// What this proves: the certificate's line has that value, so the edge discrepancy D is
+    /// AT LEAST it. It does not prove that no line is worse (that D is not larger): for that,
+    /// recompute D with another exact engine (`edge --engine naive` or `dual`). Exit code 0
+    /// and a confirmation if all match, 1 naming each mismatch, 2 if a file cannot be read or
+    /// holds no certificate (the float engine's output has none).
     Verify {
         /// The point file (`-` for standard input).
         points: PathBuf,
@@ -238,10 +257,6 @@ enum BenchCommand {
     },
 }
 
-fn default_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
-}
-
 fn parse_lower_bound(s: &str) -> Result<num_rational::BigRational, String> {
     edisc::certjson::parse_rational("--lower-bound", s).map_err(|e| e.to_string())
 }
@@ -272,6 +287,50 @@ fn run(cli: Cli) -> Result<String, Failure> {
             shard,
             lower_bound,
         } => {
+            use cmd::edge::Engine::{Bound, Dual, Naive, Sweep};
+            use cmd::flags::FlagUse;
+            cmd::flags::refuse_inapplicable(
+                engine,
+                &[
+                    FlagUse {
+                        name: "--memory-limit",
+                        given: memory_limit.is_some(),
+                        engines: &[Dual],
+                    },
+                    FlagUse {
+                        name: "--threads",
+                        given: threads.is_some(),
+                        engines: &[Sweep, Bound],
+                    },
+                    FlagUse {
+                        name: "--svg",
+                        given: svg.is_some(),
+                        engines: &[Sweep, Naive, Dual, Bound],
+                    },
+                    FlagUse {
+                        name: "--time-limit",
+                        given: time_limit.is_some(),
+                        engines: &[Bound],
+                    },
+                    FlagUse {
+                        name: "--gap",
+                        given: gap.is_some(),
+                        engines: &[Bound],
+                    },
+                    FlagUse {
+                        name: "--shard",
+                        given: shard.is_some(),
+                        engines: &[Bound],
+                    },
+                    FlagUse {
+                        name: "--lower-bound",
+                        given: lower_bound.is_some(),
+                        engines: &[Bound],
+                    },
+                ],
+            )?;
+            let memory_limit = cmd::flags::memory_limit(memory_limit)?;
+            let threads = cmd::flags::threads(threads);
             let points = match &file {
                 Some(path) => cmd::read_points(path)?,
                 None => cmd::default_pattern(),
@@ -283,8 +342,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     json,
                     progress: !quiet,
                     svg,
-                    memory_limit: memory_limit.map(|m| m << 20),
-                    threads: threads.unwrap_or_else(default_threads).max(1),
+                    memory_limit,
+                    threads,
                     time_limit,
                     gap,
                     shard,
@@ -323,18 +382,24 @@ fn run(cli: Cli) -> Result<String, Failure> {
             json,
             memory_limit,
         } => {
+            let memory_limit = cmd::flags::memory_limit(memory_limit)?;
             let points = match &file {
                 Some(path) => cmd::read_points(path)?,
                 None => cmd::default_pattern(),
             };
-            cmd::arrangement::arrangement(&points, memory_limit.map(|m| m << 20), json)
+            cmd::arrangement::arrangement(&points, memory_limit, json)
         }
-        Command::Star { file, json } => {
+        Command::Star {
+            file,
+            measure,
+            json,
+            quiet,
+        } => {
             let points = match &file {
                 Some(path) => cmd::read_points(path)?,
                 None => cmd::default_pattern(),
             };
-            cmd::star::star(&points, json)
+            cmd::star::star(&points, &measure, json, !quiet)
         }
         Command::Reproduce {
             trials,
@@ -366,8 +431,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 plot,
                 naive_max,
                 dual_max,
-                threads: threads
-                    .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+                threads: cmd::flags::threads(threads),
                 progress: !quiet,
                 search_seeds,
             })
@@ -427,6 +491,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
 }
 
 fn main() -> ExitCode {
+    edisc::progress::clear_on_interrupt();
     let cli = Cli::parse();
     match run(cli) {
         Ok(out) => {

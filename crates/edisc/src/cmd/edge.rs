@@ -1,13 +1,13 @@
 //! `edisc edge`: the exact edge discrepancy of a point set and its certificate.
 
 use super::Failure;
-use crate::certjson::{EdgeJson, SearchStatsJson, ShardJson, rational_string};
-use edge_core::{Certificate, EdgeDiscrepancy, EngineError, FilterStats, Side};
+use crate::certjson::{EdgeJson, SearchStatsJson, ShardJson, rational_display, rational_string};
+use crate::progress::Progress;
+use edge_core::{EdgeDiscrepancy, EngineError};
 use geom_predicates::Point;
-use geom_predicates::exact::{rational, to_f64};
+use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
 use std::fmt::Write as _;
-use std::io::IsTerminal;
 use std::time::Instant;
 
 /// The engines `edisc edge --engine` can run.
@@ -110,20 +110,9 @@ pub fn run_bound(
     }
 }
 
-/// Checks the flags that apply to one engine only.
+/// Checks the values of the bound engine's flags (which engines a flag applies to is
+/// checked earlier, by [`super::flags::refuse_inapplicable`]).
 fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
-    if opts.engine != Engine::Bound {
-        for (name, set) in [
-            ("--shard", opts.shard.is_some()),
-            ("--lower-bound", opts.lower_bound.is_some()),
-        ] {
-            if set {
-                return Err(Failure::BadInput(format!(
-                    "{name} applies only to --engine bound"
-                )));
-            }
-        }
-    }
     if let Some(lb) = &opts.lower_bound {
         use num_traits::{One, Zero};
         if *lb < BigRational::zero() || *lb > BigRational::one() {
@@ -135,11 +124,6 @@ fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
     }
     for (name, v) in [("--time-limit", opts.time_limit), ("--gap", opts.gap)] {
         let Some(v) = v else { continue };
-        if opts.engine != Engine::Bound {
-            return Err(Failure::BadInput(format!(
-                "{name} applies only to --engine bound"
-            )));
-        }
         if !(v.is_finite() && v >= 0.0) || (name == "--time-limit" && v > 1e9) {
             return Err(Failure::BadInput(format!(
                 "{name}: `{v}` is not a non-negative number of reasonable size"
@@ -149,36 +133,66 @@ fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
     Ok(())
 }
 
-/// Runs one engine, with progress on stderr for the sweep when asked.
+/// Runs one exact engine, with progress on stderr when asked (see [`crate::progress`]).
+///
+/// # Errors
+/// The engine's error.
+///
+/// # Panics
+/// For [`Engine::Float`], which is not exact ([`edge`] runs it apart).
 pub fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
-    let progress = opts.progress;
+    let show = opts.progress;
     match opts.engine {
-        Engine::Naive => primal_sweep::naive(points),
-        Engine::Dual => dual_arrangement::edge_discrepancy_with(
-            points,
-            &dual_arrangement::Options {
-                memory_limit: opts.memory_limit,
-            },
-        ),
-        Engine::Float => float_as_result(points),
-        Engine::Bound => run_bound(points, opts).map(|o| o.result),
-        Engine::Sweep => {
-            let show = progress && points.len() >= 2000 && std::io::stderr().is_terminal();
-            let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
-                if show {
-                    eprint!("\rsweep: {done}/{total} pivots");
-                }
+        Engine::Bound => {
+            let bar = Progress::spinner("bound search", show);
+            let r = run_bound(points, opts).map(|o| o.result);
+            bar.finish();
+            r
+        }
+        Engine::Naive => {
+            let bar = Progress::bar("naive", "candidate lines", 0, show);
+            let r = primal_sweep::naive_with_progress(points, |done, total| {
+                bar.set_length(total);
+                bar.set(done);
             });
-            if show {
-                eprintln!();
-            }
+            bar.finish();
+            r
+        }
+        Engine::Dual => {
+            let bar = Progress::spinner("dual arrangement", show);
+            let r = dual_arrangement::edge_discrepancy_with(
+                points,
+                &dual_arrangement::Options {
+                    memory_limit: opts.memory_limit,
+                },
+            );
+            bar.finish();
+            r
+        }
+        Engine::Float => panic!("bug: the float engine is not an exact engine"),
+        Engine::Sweep => {
+            let bar = Progress::bar("sweep", "pivots", 0, show);
+            let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
+                bar.set_length(total as u64);
+                bar.set(done as u64);
+            });
+            bar.finish();
             r
         }
     }
 }
 
-/// Computes and formats the edge discrepancy.
+/// Computes and formats the edge discrepancy (the exact engines), or the float engine's
+/// inexact value.
 pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
+    if opts.progress
+        && let Some(w) = super::estimate::warning(opts.engine, points.len(), opts.threads)
+    {
+        super::flags::note(&w);
+    }
+    if opts.engine == Engine::Float {
+        return edge_float(points, opts);
+    }
     check_flags(opts)?;
     let t = Instant::now();
     let (r, outcome) = if opts.engine == Engine::Bound {
@@ -199,9 +213,6 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
     }
     if opts.json {
         let mut json = EdgeJson::new(opts.engine.name(), &r, Some(seconds));
-        if opts.engine == Engine::Float {
-            json.stats = None;
-        }
         if let Some(o) = &outcome {
             add_bound_fields(&mut json, o);
             json.points_hash = Some(line_bound::shard::points_hash(points));
@@ -211,10 +222,7 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
                 lower_bound: opts.lower_bound.as_ref().map(rational_string),
             });
         }
-        let mut s =
-            serde_json::to_string_pretty(&json).expect("serialising plain data cannot fail");
-        s.push('\n');
-        return Ok(s);
+        return Ok(pretty(&json));
     }
     let mut s = describe(&r, opts.engine.name(), seconds);
     if let Some(o) = &outcome {
@@ -231,9 +239,67 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
         }
         s.push_str(&describe_bound(o));
     }
-    if opts.engine == Engine::Float {
-        s.push_str("  float engine: value and area are its rounded f64 results, not exact; its certificate is unchecked\n");
+    Ok(s)
+}
+
+fn pretty(json: &EdgeJson) -> String {
+    let mut s = serde_json::to_string_pretty(json).expect("serialising plain data cannot fail");
+    s.push('\n');
+    s
+}
+
+/// The float engine: its f64 value and the line it found, labelled as neither exact nor a
+/// certificate.
+fn edge_float(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
+    let t = Instant::now();
+    let bar = Progress::spinner("float sweep", opts.progress);
+    let f = primal_sweep::float_sweep(points).map_err(|e| Failure::BadInput(e.to_string()));
+    bar.finish();
+    let f = f?;
+    let seconds = t.elapsed().as_secs_f64();
+    if opts.json {
+        return Ok(pretty(&EdgeJson::inexact(
+            opts.engine.name(),
+            &f,
+            Some(seconds),
+        )));
     }
+    let mut s = String::new();
+    let [a, b] = f.through;
+    let _ = writeln!(
+        s,
+        "edge discrepancy of {} (engine: float, NOT exact)",
+        super::plural(f.n, "point")
+    );
+    let _ = writeln!(s, "  D ~ {:.12e} (the float engine's f64 value)", f.value);
+    let _ = writeln!(
+        s,
+        "  line found: through ({:?}, {:?}) and ({:?}, {:?}) [{}]",
+        a.x(),
+        a.y(),
+        b.x(),
+        b.y(),
+        f.kind.name()
+    );
+    let _ = writeln!(
+        s,
+        "  its count: {} of {} left of the direction from the first point to the second, {}; \
+         its area {:.12}",
+        f.count,
+        super::plural(f.n, "point"),
+        if f.counts_on_line {
+            "points on the line included"
+        } else {
+            "points on the line excluded"
+        },
+        f.area
+    );
+    let _ = writeln!(
+        s,
+        "  float engine: the value, count and area are its rounded f64 results, not exact, \
+         and the line is no certificate; use --engine sweep for the exact value"
+    );
+    let _ = writeln!(s, "  {seconds:.3} s");
     Ok(s)
 }
 
@@ -242,8 +308,12 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     let c = &r.certificate;
     let mut s = String::new();
     let [a, b] = c.through;
-    let _ = writeln!(s, "edge discrepancy of {} points (engine: {engine})", c.n);
-    let _ = writeln!(s, "  D = {}", rational_string(&c.value));
+    let _ = writeln!(
+        s,
+        "edge discrepancy of {} (engine: {engine})",
+        super::plural(c.n, "point")
+    );
+    let _ = writeln!(s, "  D = {}", rational_display(&c.value));
     let _ = writeln!(s, "    ~ {:.12e}", to_f64(&c.value));
     let _ = writeln!(
         s,
@@ -256,9 +326,9 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     );
     let _ = writeln!(
         s,
-        "  counted: {} of {} points {} of the direction from the first point to the second, {}",
+        "  counted: {} of {} {} of the direction from the first point to the second, {}",
         c.count,
-        c.n,
+        super::plural(c.n, "point"),
         c.side.name(),
         if c.counts_on_line {
             "points on the line included"
@@ -269,12 +339,13 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     let _ = writeln!(
         s,
         "  area on that side: {} ~ {:.12}",
-        rational_string(&c.area),
+        rational_display(&c.area),
         to_f64(&c.area)
     );
     let _ = writeln!(
         s,
-        "  D = |area - count/n|; check with `edisc verify POINTS CERT.json`"
+        "  D = |area - count/n|; `edisc verify POINTS CERT.json` re-checks that this line has \
+         this value (so D is at least it)"
     );
     let _ = writeln!(
         s,
@@ -284,26 +355,9 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
     s
 }
 
-fn float_as_result(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
-    let f = primal_sweep::float_sweep(points)?;
-    Ok(EdgeDiscrepancy {
-        certificate: Certificate {
-            n: f.n,
-            through: f.through,
-            side: Side::Left,
-            count: f.count,
-            counts_on_line: f.counts_on_line,
-            area: rational(f.area),
-            value: rational(f.value),
-            kind: f.kind,
-        },
-        stats: FilterStats::default(),
-    })
-}
-
 /// The bound engine's interval and work counters in the JSON.
 pub fn add_bound_fields(json: &mut EdgeJson, o: &line_bound::BoundOutcome) {
-    json.exact = Some(o.upper.is_none());
+    json.exact = o.upper.is_none();
     if let Some(up) = &o.upper {
         json.lower = Some(rational_string(&o.result.certificate.value));
         json.upper = Some(rational_string(up));

@@ -130,7 +130,7 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
     }
     let mut upper: Option<BigRational> = None;
     for s in &shards {
-        if s.json.exact != Some(true) {
+        if !s.json.exact {
             let u = match &s.json.upper {
                 Some(u) => parse_rational("upper", u).map_err(|e| bad(&s.name, e.to_string()))?,
                 None => return Err(bad(&s.name, "neither exact nor with an upper bound".into())),
@@ -142,7 +142,7 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
     let mut out = best.json.clone();
     out.shard = None;
     out.seconds = None;
-    out.exact = Some(upper.is_none());
+    out.exact = upper.is_none();
     out.lower = upper.as_ref().map(|_| rational_string(&value));
     out.upper = upper.as_ref().map(rational_string);
     let sum = |f: fn(&StatsJson) -> u64| -> u64 {
