@@ -7,37 +7,43 @@
 
 use crate::convert::points_from;
 use crate::run::off_the_gil;
-use box_discrepancy::{BoxKind, l2_star, star_discrepancy};
+use box_discrepancy::{BoxKind, L2Kind, l2_discrepancy, l2_star, star_discrepancy};
 use geom_predicates::exact::to_f64;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
-/// The measures this build computes.
-pub const AVAILABLE: [&str; 2] = ["l2-star", "linf-star"];
-
-/// Measures the star-discrepancy work (issue 8) is adding to `box-discrepancy`.
-const PENDING: [&str; 3] = ["centered", "wraparound", "mixture"];
+/// The measures, as `edisc star --measure` names them.
+pub const AVAILABLE: [&str; 5] = ["l2-star", "linf-star", "centered", "wraparound", "mixture"];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Measure {
     L2Star,
     LinfStar,
+    L2(L2Kind),
+}
+
+const ALL: [Measure; 5] = [
+    Measure::L2Star,
+    Measure::LinfStar,
+    Measure::L2(L2Kind::Centered),
+    Measure::L2(L2Kind::WrapAround),
+    Measure::L2(L2Kind::Mixture),
+];
+
+fn name_of(m: Measure) -> &'static str {
+    AVAILABLE[ALL
+        .iter()
+        .position(|&a| a == m)
+        .expect("every measure is listed")]
 }
 
 fn parse_measure(name: &str) -> PyResult<Measure> {
-    match name {
-        "l2-star" => Ok(Measure::L2Star),
-        "linf-star" => Ok(Measure::LinfStar),
-        p if PENDING.contains(&p) => Err(PyValueError::new_err(format!(
-            "measure '{p}' is not in the Python binding yet (the CLI has it: \
-             `edisc star --measure`); measures available: {}",
+    match AVAILABLE.iter().position(|&a| a == name) {
+        Some(i) => Ok(ALL[i]),
+        None => Err(PyValueError::new_err(format!(
+            "measure '{name}' is not known; measures: {}, or \"all\"",
             AVAILABLE.join(", ")
-        ))),
-        other => Err(PyValueError::new_err(format!(
-            "measure '{other}' is not known; measures: {}, or \"all\" (to come: {})",
-            AVAILABLE.join(", "),
-            PENDING.join(", ")
         ))),
     }
 }
@@ -57,7 +63,7 @@ fn parse_measures(measures: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<Measure>>
     let mut out = Vec::new();
     for name in names {
         let add: Vec<Measure> = if name == "all" {
-            vec![Measure::L2Star, Measure::LinfStar]
+            ALL.to_vec()
         } else {
             vec![parse_measure(&name)?]
         };
@@ -81,8 +87,10 @@ fn parse_measures(measures: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<Measure>>
 /// and its exact square. `"linf-star"`: `{"value": Fraction, "value_f64": float,
 /// "worst_box": {"x", "y", "kind", "count", "area"}}`, the exact L-infinity star discrepancy
 /// over open and closed boxes [0, x] x [0, y] and the box attaining it. `"centered"`,
-/// `"wraparound"` and `"mixture"` are named but not in this build yet (ValueError). Returns a
-/// dict from measure name to its dict, in the order asked. The GIL is released meanwhile.
+/// `"wraparound"`, `"mixture"` (scipy's CD, WD, MD): `{"value_f64": D, "squared": Fraction,
+/// "squared_f64": float}`, the exact square (what scipy returns, there in floating point) and
+/// the discrepancy. Returns a dict from measure name to its dict, in the order asked. The GIL
+/// is released meanwhile.
 #[pyfunction]
 #[pyo3(signature = (points, measures = None))]
 pub fn star<'py>(
@@ -93,12 +101,19 @@ pub fn star<'py>(
     let measures = parse_measures(measures)?;
     let pts = points_from(points)?;
     let want = measures.clone();
-    let (mut l2, mut linf) = off_the_gil(py, None, move || {
+    let (mut l2, mut linf, family) = off_the_gil(py, None, move || {
         let l2 = want.contains(&Measure::L2Star).then(|| l2_star(&pts));
         let linf = want
             .contains(&Measure::LinfStar)
             .then(|| star_discrepancy(&pts));
-        (l2, linf)
+        let family: Vec<_> = want
+            .iter()
+            .filter_map(|m| match m {
+                Measure::L2(k) => Some((*k, l2_discrepancy(&pts, *k))),
+                _ => None,
+            })
+            .collect();
+        (l2, linf, family)
     })?;
     let out = PyDict::new(py);
     let err = |e: box_discrepancy::BoxError| PyValueError::new_err(e.to_string());
@@ -129,6 +144,17 @@ pub fn star<'py>(
                 w.set_item("area", s.worst.area.clone())?;
                 d.set_item("worst_box", w)?;
                 out.set_item("linf-star", d)?;
+            }
+            Measure::L2(kind) => {
+                let (_, r) = family
+                    .iter()
+                    .find(|(k, _)| *k == kind)
+                    .expect("computed when asked");
+                let r = r.clone().map_err(err)?;
+                d.set_item("value_f64", r.value)?;
+                d.set_item("squared", r.squared)?;
+                d.set_item("squared_f64", r.squared_f64)?;
+                out.set_item(name_of(m), d)?;
             }
         }
     }

@@ -56,17 +56,44 @@ def test_linf_star_of_one_point_is_max_a_one_minus_a_squared(a):
     assert abs(w["area"] - w["count"]) == got["value"]
 
 
+def wd_squared_exact(pts):
+    """SciPy's wrap-around L2 in exact rationals (notes, section 6):
+    WD^2 = -(4/3)^2 + (1/N^2) sum_ij prod_k (3/2 - |d_k| (1 - |d_k|)), d = x_i - x_j."""
+    fr = [(Fraction(float(x)), Fraction(float(y))) for x, y in pts]
+    n = len(fr)
+    total = Fraction(0)
+    for a in fr:
+        for b in fr:
+            p = Fraction(1)
+            for k in range(2):
+                d = abs(a[k] - b[k])
+                p *= Fraction(3, 2) - d * (1 - d)
+            total += p
+    return -Fraction(16, 9) + total / (n * n)
+
+
+def test_wraparound_square_is_exact():
+    pts = edisc.generate("uniform", 20, seed=6)
+    assert edisc.star(pts, "wraparound")["wraparound"]["squared"] == wd_squared_exact(pts)
+
+
+@pytest.mark.parametrize("name,method", [("centered", "CD"), ("wraparound", "WD"), ("mixture", "MD")])
+def test_l2_family_agrees_with_scipy_within_its_float_error(name, method):
+    qmc = pytest.importorskip("scipy.stats.qmc")
+    pts = edisc.generate("halton", 1500)
+    ours = edisc.star(pts, name)[name]
+    theirs = qmc.discrepancy(pts, method=method)  # the square, in floating point
+    assert abs(Fraction(theirs) - ours["squared"]) < Fraction(1, 10**12)
+    assert ours["squared_f64"] == float(ours["squared"])
+    assert abs(ours["value_f64"] ** 2 - ours["squared_f64"]) <= 4e-16 * ours["squared_f64"]
+
+
 def test_all_measures_by_default_and_in_the_order_asked():
     pts = edisc.generate("sobol", 64)
-    assert list(edisc.star(pts)) == ["l2-star", "linf-star"]
+    assert list(edisc.star(pts)) == edisc.STAR_MEASURES
     assert list(edisc.star(pts, ["linf-star", "l2-star"])) == ["linf-star", "l2-star"]
     assert list(edisc.star(pts, "all")) == edisc.STAR_MEASURES
-
-
-@pytest.mark.parametrize("name", ["centered", "wraparound", "mixture"])
-def test_measures_still_to_come_are_refused_by_name(name):
-    with pytest.raises(ValueError, match=f"'{name}' is not in the Python binding yet"):
-        edisc.star([(0.5, 0.5)], measures=[name])
+    assert edisc.STAR_MEASURES == ["l2-star", "linf-star", "centered", "wraparound", "mixture"]
 
 
 def test_unknown_measures_are_refused():

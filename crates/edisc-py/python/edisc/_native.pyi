@@ -122,7 +122,8 @@ def verify(
 def star(
     points: _Points, measures: Union[str, Iterable[str], None] = None
 ) -> dict[str, dict[str, Any]]:
-    """Star discrepancies (boxes anchored at the origin): "l2-star", "linf-star"."""
+    """Star and L2-family discrepancies: "l2-star", "linf-star", "centered", "wraparound",
+    "mixture"."""
 
 def generate(
     pattern: str, n: int, seed: int = 1, **options: Any
