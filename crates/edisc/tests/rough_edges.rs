@@ -2,31 +2,11 @@
 //! binary: what `verify` proves, flags that do not apply, thread and memory limits, `gen -n`,
 //! progress and its clearing, long-run estimates, input edge cases and wording.
 
+mod common;
+use common::{edisc, run, text};
+
 use std::io::{BufRead, BufReader, Write};
 use std::process::{Command, Output, Stdio};
-
-fn run(args: &[&str], stdin: &str, env: &[(&str, &str)]) -> Output {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_edisc"));
-    cmd.args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    for (k, v) in env {
-        cmd.env(k, v);
-    }
-    let mut child = cmd.spawn().expect("the binary runs");
-    // A refused flag exits before reading stdin: a broken pipe here is expected then.
-    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
-    child.wait_with_output().unwrap()
-}
-
-fn edisc(args: &[&str], stdin: &str) -> Output {
-    run(args, stdin, &[])
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
 
 fn temp_file(name: &str, content: &[u8]) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("edisc-rough-{}", std::process::id()));

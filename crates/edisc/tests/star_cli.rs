@@ -1,29 +1,10 @@
 //! `edisc star` end to end: every measure, `--measure` subsets, the JSON fields, errors.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
-
-fn edisc(args: &[&str], stdin: &str, env: &[(&str, &str)]) -> Output {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_edisc"));
-    cmd.args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    for (k, v) in env {
-        cmd.env(k, v);
-    }
-    let mut child = cmd.spawn().expect("the binary runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
-}
+mod common;
+use common::run;
 
 fn json(args: &[&str], stdin: &str) -> serde_json::Value {
-    let out = edisc(args, stdin, &[]);
+    let out = run(args, stdin, &[]);
     assert_eq!(
         out.status.code(),
         Some(0),
@@ -108,7 +89,7 @@ fn only_the_measures_asked_for() {
 
 #[test]
 fn text_output_names_every_measure() {
-    let out = edisc(&["star", "-"], "0.5 0.5\n0.1 0.2\n", &[]);
+    let out = run(&["star", "-"], "0.5 0.5\n0.1 0.2\n", &[]);
     assert_eq!(out.status.code(), Some(0));
     let t = String::from_utf8_lossy(&out.stdout);
     for label in [
@@ -124,11 +105,11 @@ fn text_output_names_every_measure() {
 
 #[test]
 fn bad_measure_and_bad_input_are_refused() {
-    let bad = edisc(&["star", "-", "--measure", "l3"], "0.5 0.5\n", &[]);
+    let bad = run(&["star", "-", "--measure", "l3"], "0.5 0.5\n", &[]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(bad.stdout.is_empty());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--measure"));
-    let bad = edisc(&["star", "-", "--json"], "0.5 0.5\n0.5 1.5\n", &[]);
+    let bad = run(&["star", "-", "--json"], "0.5 0.5\n0.5 1.5\n", &[]);
     assert_ne!(bad.status.code(), Some(0));
     assert!(bad.stdout.is_empty());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("line 2"));
