@@ -77,33 +77,28 @@ pub fn keep_not_above(
     a: f64,
     s: f64,
 ) -> (usize, u64) {
-    let (sx, dx) = soa.xs.split_at_mut(dst);
-    let (sy, dy) = soa.ys.split_at_mut(dst);
-    let (sw, dw) = soa.ws.split_at_mut(dst);
-    let (sx, sy, sw) = (
-        &sx[src..src + len],
-        &sy[src..src + len],
-        &sw[src..src + len],
-    );
-    let (dx, dy, dw) = (&mut dx[..len], &mut dy[..len], &mut dw[..len]);
-    let mut k = 0;
-    let mut above_w = 0u64;
-    for i in 0..len {
-        let (x, y) = (sx[i], sy[i]);
-        let above = y - (a + s * x) > MARGIN;
-        dx[k] = x;
-        dy[k] = y;
-        dw[k] = sw[i];
-        k += usize::from(!above);
-        above_w += u64::from(sw[i]) * u64::from(above);
-    }
-    (k, above_w)
+    keep_undecided::<true>(soa, src, len, dst, a, s)
 }
 
 /// Copies the points `src..src + len` NOT proven strictly below `y = a + s x` to `dst..` (as
 /// [`keep_not_above`]); returns how many, and the total weight of those proven below.
 #[inline]
 pub fn keep_not_below(
+    soa: &mut Soa,
+    src: usize,
+    len: usize,
+    dst: usize,
+    a: f64,
+    s: f64,
+) -> (usize, u64) {
+    keep_undecided::<false>(soa, src, len, dst, a, s)
+}
+
+/// The one compaction loop: drops the points proven strictly above the line (`ABOVE`) or
+/// strictly below it (`!ABOVE`), by the margin of the module doc, and weighs them. The side is a
+/// constant, so each instance is a branch-free loop.
+#[inline(always)]
+fn keep_undecided<const ABOVE: bool>(
     soa: &mut Soa,
     src: usize,
     len: usize,
@@ -121,17 +116,21 @@ pub fn keep_not_below(
     );
     let (dx, dy, dw) = (&mut dx[..len], &mut dy[..len], &mut dw[..len]);
     let mut k = 0;
-    let mut below_w = 0u64;
+    let mut dropped_w = 0u64;
     for i in 0..len {
         let (x, y) = (sx[i], sy[i]);
-        let below = (a + s * x) - y > MARGIN;
+        let decided = if ABOVE {
+            y - (a + s * x) > MARGIN
+        } else {
+            (a + s * x) - y > MARGIN
+        };
         dx[k] = x;
         dy[k] = y;
         dw[k] = sw[i];
-        k += usize::from(!below);
-        below_w += u64::from(sw[i]) * u64::from(below);
+        k += usize::from(!decided);
+        dropped_w += u64::from(sw[i]) * u64::from(decided);
     }
-    (k, below_w)
+    (k, dropped_w)
 }
 
 #[cfg(test)]
