@@ -154,3 +154,41 @@ pub fn any_family(max: usize) -> impl Strategy<Value = Vec<Point>> {
 /// The README's Rust example, run as a doctest.
 #[doc = include_str!("../../README.md")]
 pub mod readme {}
+
+/// Declares one property test per shared generator family (random, coarse dyadic grid,
+/// duplicates, edges and corners, collinear, shared x, two families mixed), each with `cases`
+/// cases and each calling `check(&points)`, a `fn(&[Point]) -> Result<(), TestCaseError>`:
+/// every engine's agreement test runs the same table.
+#[macro_export]
+macro_rules! family_proptests {
+    ($cases:expr, $check:ident) => {
+        proptest::proptest! {
+            #![proptest_config(proptest::prelude::ProptestConfig::with_cases($cases))]
+
+            #[test]
+            fn random_points(points in $crate::uniform(24)) { $check(&points)?; }
+
+            #[test]
+            fn coarse_dyadic_grid(points in $crate::coarse_grid(24)) { $check(&points)?; }
+
+            #[test]
+            fn many_duplicates(points in $crate::duplicates(16)) { $check(&points)?; }
+
+            #[test]
+            fn edges_and_corners(points in $crate::boundary(16)) { $check(&points)?; }
+
+            #[test]
+            fn all_collinear(points in $crate::collinear(16)) { $check(&points)?; }
+
+            #[test]
+            fn sharing_x(points in $crate::shared_x(16)) { $check(&points)?; }
+
+            #[test]
+            fn mixed_families(a in $crate::any_family(10), b in $crate::any_family(10)) {
+                let mut points = a;
+                points.extend(b);
+                $check(&points)?;
+            }
+        }
+    };
+}

@@ -4,7 +4,7 @@
 //! shows that the pruning rule, not luck, gives the value).
 
 use edisc_tests::hard_cases::{NAIVE_MAX, hard_cases};
-use edisc_tests::{any_family, boundary, coarse_grid, collinear, duplicates, shared_x, uniform};
+use edisc_tests::uniform;
 use geom_predicates::Point;
 use line_bound::{Options, bound, bound_with};
 use proptest::prelude::*;
@@ -61,33 +61,10 @@ fn check(points: &[Point]) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+edisc_tests::family_proptests!(150, check);
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(150))]
-
-    #[test]
-    fn random_points(points in uniform(24)) { check(&points)?; }
-
-    #[test]
-    fn coarse_dyadic_grid(points in coarse_grid(24)) { check(&points)?; }
-
-    #[test]
-    fn many_duplicates(points in duplicates(16)) { check(&points)?; }
-
-    #[test]
-    fn edges_and_corners(points in boundary(16)) { check(&points)?; }
-
-    #[test]
-    fn all_collinear(points in collinear(16)) { check(&points)?; }
-
-    #[test]
-    fn sharing_x(points in shared_x(16)) { check(&points)?; }
-
-    #[test]
-    fn mixed_families(a in any_family(10), b in any_family(10)) {
-        let mut points = a;
-        points.extend(b);
-        check(&points)?;
-    }
 
     #[test]
     fn larger_random_sets_equal_the_sweep(points in uniform(300)) {

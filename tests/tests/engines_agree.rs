@@ -1,7 +1,6 @@
 //! The engines return the same exact rational on random and degenerate inputs, and every
 //! certificate they return verifies independently.
 
-use edisc_tests::{any_family, boundary, coarse_grid, collinear, duplicates, shared_x, uniform};
 use geom_predicates::Point;
 use proptest::prelude::*;
 
@@ -33,31 +32,4 @@ fn check(points: &[Point]) -> Result<(), TestCaseError> {
     Ok(())
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
-
-    #[test]
-    fn random_points(points in uniform(24)) { check(&points)?; }
-
-    #[test]
-    fn coarse_dyadic_grid(points in coarse_grid(24)) { check(&points)?; }
-
-    #[test]
-    fn many_duplicates(points in duplicates(16)) { check(&points)?; }
-
-    #[test]
-    fn edges_and_corners(points in boundary(16)) { check(&points)?; }
-
-    #[test]
-    fn all_collinear(points in collinear(16)) { check(&points)?; }
-
-    #[test]
-    fn sharing_x(points in shared_x(16)) { check(&points)?; }
-
-    #[test]
-    fn mixed_families(a in any_family(10), b in any_family(10)) {
-        let mut points = a;
-        points.extend(b);
-        check(&points)?;
-    }
-}
+edisc_tests::family_proptests!(200, check);
