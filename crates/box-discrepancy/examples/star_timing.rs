@@ -36,11 +36,8 @@ fn main() {
     }
 }
 
-/// This process's CPU time so far, in seconds (Linux `/proc/self/schedstat`; 0 elsewhere):
-/// on a loaded machine, a truer measure of the work than the wall clock.
+/// This process's CPU time so far (all threads, user + system), in seconds: on a loaded machine,
+/// a truer measure of the work than the wall clock (`cpu_time::ProcessTime`).
 fn cpu_seconds() -> f64 {
-    std::fs::read_to_string("/proc/self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
-        .map_or(0.0, |ns| ns * 1e-9)
+    cpu_time::ProcessTime::now().as_duration().as_secs_f64()
 }

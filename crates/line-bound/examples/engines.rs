@@ -4,27 +4,15 @@
 //! (patterns: uniform, jittered, halton, sobol, zaremba, dart, grid, diagonal, rows,
 //! fibonacci (N = the Fibonacci index); seed 1). Environment:
 //! `THREADS` (bound's threads, default all cores; the sweep runs on one), `LEAF`, `STALL`.
-//! Reports process CPU time (1/100 s resolution) and wall time.
+//! Reports process CPU time (all threads) and wall time.
 
 use geom_predicates::Point;
 use std::time::Instant;
 
-/// CPU time of this process (all threads) in seconds, from Linux `/proc/self/stat` (user +
-/// system time in clock ticks of 1/100 s): the honest clock on a shared machine; `NaN`
-/// elsewhere.
+/// This process's CPU time so far (all threads, user + system), in seconds: on a loaded machine,
+/// a truer measure of the work than the wall clock (`cpu_time::ProcessTime`).
 fn cpu_seconds() -> f64 {
-    let Ok(s) = std::fs::read_to_string("/proc/self/stat") else {
-        return f64::NAN;
-    };
-    // Fields after the parenthesised command name; utime and stime are fields 14 and 15.
-    let rest = s.rsplit_once(')').map_or("", |(_, r)| r);
-    let f: Vec<&str> = rest.split_whitespace().collect();
-    let tick = |i: usize| {
-        f.get(i)
-            .and_then(|v| v.parse::<f64>().ok())
-            .unwrap_or(f64::NAN)
-    };
-    (tick(11) + tick(12)) / 100.0
+    cpu_time::ProcessTime::now().as_duration().as_secs_f64()
 }
 
 fn pattern(name: &str, n: usize) -> Vec<Point> {

@@ -1,7 +1,7 @@
 //! `edisc bench engines`: the `bound` engine against the sweep, with the work counters.
 //!
-//! For each pattern and size: the bound engine's wall and process CPU time (Linux
-//! `/proc/self/stat`, 1/100 s resolution; the honest clock on a shared machine), its counters,
+//! For each pattern and size: the bound engine's wall and process CPU time (all threads, from
+//! `cpu_time::ProcessTime`; the honest clock on a shared machine), its counters,
 //! and, up to `--sweep-max`, the one-thread sweep's time and the speed-up, after checking that
 //! both engines return the same exact rational.
 
@@ -27,20 +27,10 @@ pub struct EnginesOptions {
     pub progress: bool,
 }
 
-/// Process CPU seconds (user + system, all threads) on Linux, `NaN` elsewhere.
+/// This process's CPU time so far (all threads, user + system), in seconds: on a loaded machine,
+/// a truer measure of the work than the wall clock (`cpu_time::ProcessTime`).
 fn cpu_seconds() -> f64 {
-    let Ok(s) = std::fs::read_to_string("/proc/self/stat") else {
-        return f64::NAN;
-    };
-    // utime and stime are fields 14 and 15; the fields after the command name start at 3.
-    let rest = s.rsplit_once(')').map_or("", |(_, r)| r);
-    let f: Vec<&str> = rest.split_whitespace().collect();
-    let tick = |i: usize| {
-        f.get(i)
-            .and_then(|v| v.parse::<f64>().ok())
-            .unwrap_or(f64::NAN)
-    };
-    (tick(11) + tick(12)) / 100.0
+    cpu_time::ProcessTime::now().as_duration().as_secs_f64()
 }
 
 /// Runs the benchmark and returns its markdown table.
@@ -86,20 +76,20 @@ pub fn engines(opts: &EnginesOptions) -> Result<String, Failure> {
                         "bug: bound and sweep disagree on {name} N = {n}"
                     )));
                 }
-                // Below a few clock ticks the ratio means nothing.
-                let ratio = if cpu >= 0.03 && sc >= 0.03 {
+                // Below a millisecond the ratio means little.
+                let ratio = if cpu >= 0.001 && sc >= 0.001 {
                     format!("{:.1}x", sc / cpu)
                 } else {
                     "-".into()
                 };
-                (format!("{sc:.2}"), ratio)
+                (format!("{sc:.3}"), ratio)
             } else {
                 ("-".into(), "-".into())
             };
             let s = b.stats;
             let _ = writeln!(
                 out,
-                "| {name} | {n} | {wall:.3} | {cpu:.2} | {sweep} | {ratio} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {} | {} |",
+                "| {name} | {n} | {wall:.3} | {cpu:.3} | {sweep} | {ratio} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {} | {} |",
                 s.cells as f64,
                 s.classifications as f64,
                 s.leaves as f64,
