@@ -406,10 +406,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             )?;
             let memory_limit = cmd::flags::memory_limit(memory_limit)?;
             let threads = cmd::flags::threads(threads);
-            let points = match &file {
-                Some(path) => cmd::read_points(path)?,
-                None => cmd::default_pattern(),
-            };
+            let points = cmd::points_or_default(file.as_deref())?;
             let rms = rms
                 .then(|| cmd::rms::estimate(&points, rms_lines, rms_seed))
                 .transpose()?;
@@ -426,11 +423,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     gap,
                     shard,
                     lower_bound,
-                    title: match &file {
-                        None => "built-in default: 256-point Zaremba".into(),
-                        Some(f) if f.as_os_str() == "-" => "standard input".into(),
-                        Some(f) => f.display().to_string(),
-                    },
+                    title: cmd::input_title(file.as_deref()),
                 },
             )?;
             match rms {
@@ -444,15 +437,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
             json,
             svg,
         } => {
-            let points = match &file {
-                Some(path) => cmd::read_points(path)?,
-                None => cmd::default_pattern(),
-            };
-            let title = match &file {
-                None => "built-in default: 256-point Zaremba".into(),
-                Some(f) if f.as_os_str() == "-" => "standard input".into(),
-                Some(f) => f.display().to_string(),
-            };
+            let points = cmd::points_or_default(file.as_deref())?;
+            let title = cmd::input_title(file.as_deref());
             cmd::profile::run(
                 &points,
                 &cmd::profile::ProfileOptions {
@@ -490,10 +476,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             memory_limit,
         } => {
             let memory_limit = cmd::flags::memory_limit(memory_limit)?;
-            let points = match &file {
-                Some(path) => cmd::read_points(path)?,
-                None => cmd::default_pattern(),
-            };
+            let points = cmd::points_or_default(file.as_deref())?;
             cmd::arrangement::arrangement(&points, memory_limit, json)
         }
         Command::Star {
@@ -502,10 +485,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             json,
             quiet,
         } => {
-            let points = match &file {
-                Some(path) => cmd::read_points(path)?,
-                None => cmd::default_pattern(),
-            };
+            let points = cmd::points_or_default(file.as_deref())?;
             cmd::star::star(&points, &measure, json, !quiet)
         }
         Command::Reproduce {

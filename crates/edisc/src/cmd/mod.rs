@@ -90,3 +90,21 @@ pub fn read_points(path: &Path) -> Result<Vec<Point>, Failure> {
 pub fn default_pattern() -> Vec<Point> {
     sampling_patterns::zaremba(256)
 }
+
+/// The points of `file` (a path, or `-` for standard input), or the built-in default pattern
+/// when no file is given.
+pub fn points_or_default(file: Option<&Path>) -> Result<Vec<Point>, Failure> {
+    match file {
+        Some(path) => read_points(path),
+        None => Ok(default_pattern()),
+    }
+}
+
+/// How pictures and reports name the input: the path, "standard input", or the default.
+pub fn input_title(file: Option<&Path>) -> String {
+    match file {
+        None => "built-in default: 256-point Zaremba".into(),
+        Some(f) if f.as_os_str() == "-" => "standard input".into(),
+        Some(f) => f.display().to_string(),
+    }
+}
