@@ -124,6 +124,44 @@ pub(crate) struct SumOps<V, W, A, B, M> {
     pub(crate) _v: std::marker::PhantomData<V>,
 }
 
+/// The merge's arithmetic on native integers: `u64` coordinates, `u128` sums (callers keep the
+/// sums below `2^128`: at most `N` coordinates below `2^62` each, times the merge counts).
+#[allow(clippy::type_complexity)] // the closures' types cannot be named
+pub(crate) fn native_ops() -> SumOps<
+    u64,
+    u128,
+    impl Fn(&mut u128, &u64),
+    impl Fn(&mut u128, &u128),
+    impl Fn(&mut u128, &u64, u64),
+> {
+    SumOps {
+        zero: 0u128,
+        add_v: |w: &mut u128, v: &u64| *w += u128::from(*v),
+        add_w: |w: &mut u128, x: &u128| *w += *x,
+        add_vk: |w: &mut u128, v: &u64, k: u64| *w += u128::from(*v) * u128::from(k),
+        _v: std::marker::PhantomData,
+    }
+}
+
+/// The merge's arithmetic on fixed-width naturals: `C`-limb coordinates, `S`-limb sums (callers
+/// choose `S` so that no sum overflows).
+#[allow(clippy::type_complexity)] // the closures' types cannot be named
+pub(crate) fn nat_ops<const C: usize, const S: usize>() -> SumOps<
+    Nat<C>,
+    Nat<S>,
+    impl Fn(&mut Nat<S>, &Nat<C>),
+    impl Fn(&mut Nat<S>, &Nat<S>),
+    impl Fn(&mut Nat<S>, &Nat<C>, u64),
+> {
+    SumOps {
+        zero: Nat::<S>::ZERO,
+        add_v: |w: &mut Nat<S>, v: &Nat<C>| w.add(v),
+        add_w: |w: &mut Nat<S>, x: &Nat<S>| w.add(x),
+        add_vk: |w: &mut Nat<S>, v: &Nat<C>, k: u64| w.mul_add_u64(v, k),
+        _v: std::marker::PhantomData,
+    }
+}
+
 /// For the points in x order, `w_i = sum over earlier j of min(V_i, V_j)`, by a bottom-up
 /// merge sort on `V`: when an earlier block `L` is merged with the next block `R`, an
 /// element of `R` gains the sum of the `V` of `L` already merged (those `<= V_i`) plus
@@ -193,13 +231,7 @@ fn pair_sum_fast<const C: usize, const S: usize, const P: usize>(
     us: &[Nat<C>],
     vs: &[Nat<C>],
 ) -> BigUint {
-    let ops = SumOps {
-        zero: Nat::<S>::ZERO,
-        add_v: |w: &mut Nat<S>, v: &Nat<C>| w.add(v),
-        add_w: |w: &mut Nat<S>, x: &Nat<S>| w.add(x),
-        add_vk: |w: &mut Nat<S>, v: &Nat<C>, k: u64| w.mul_add_u64(v, k),
-        _v: std::marker::PhantomData,
-    };
+    let ops = nat_ops::<C, S>();
     let items = x_order(points).into_iter().map(|i| (vs[i], i)).collect();
     let mut acc = Nat::<P>::ZERO;
     for (w, v, i) in earlier_min_sums(items, &ops) {
@@ -268,13 +300,7 @@ fn sums_one_limb(points: &[Point], g: u32, fast: bool) -> Sums {
         c2.add(1, u * (t >> 64));
     };
     if fast {
-        let ops = SumOps {
-            zero: 0u128,
-            add_v: |w: &mut u128, v: &u64| *w += u128::from(*v),
-            add_w: |w: &mut u128, x: &u128| *w += *x,
-            add_vk: |w: &mut u128, v: &u64, k: u64| *w += u128::from(*v) * u128::from(k),
-            _v: std::marker::PhantomData,
-        };
+        let ops = native_ops();
         let items = x_order(points).into_iter().map(|i| (vs[i], i)).collect();
         for (w, v, i) in earlier_min_sums(items, &ops) {
             // w <= N 2^62 and t = 2 w + v < 2^125 for N < 2^60.

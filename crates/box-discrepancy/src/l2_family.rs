@@ -41,7 +41,7 @@
 //! `N^2 2^(5H + 2)`). The integers are combined once, in `BigRational`, by the formulas.
 
 use crate::exact::{fraction_bits, odd_mantissa};
-use crate::l2::{SumOps, earlier_min_sums};
+use crate::l2::{earlier_min_sums, nat_ops, native_ops};
 use crate::wide::Nat;
 use crate::{BoxError, Point};
 use geom_predicates::exact::to_f64 as to_f64_nearest;
@@ -174,13 +174,7 @@ fn min_sums<const F: usize, const W: usize>(
 /// `K = sum_ij min(X_i, X_j) min(Y_i, Y_j)` for `H <= 62`, in native integers: `u64`
 /// coordinates, `u128` merge sums (below `N 2^62`), the products into a wide accumulator.
 fn k_one_limb<const W: usize>(xs: &[Nat<2>], ys: &[Nat<2>], by_x_desc: Vec<usize>) -> Nat<W> {
-    let ops = SumOps {
-        zero: 0u128,
-        add_v: |w: &mut u128, v: &u64| *w += u128::from(*v),
-        add_w: |w: &mut u128, x: &u128| *w += *x,
-        add_vk: |w: &mut u128, v: &u64, k: u64| *w += u128::from(*v) * u128::from(k),
-        _v: std::marker::PhantomData,
-    };
+    let ops = native_ops();
     let items = by_x_desc.into_iter().map(|i| (ys[i].0[0], i)).collect();
     let mut k = Nat::<W>::ZERO;
     for (w, v, i) in earlier_min_sums(items, &ops) {
@@ -197,13 +191,7 @@ fn k_generic<const F: usize, const W: usize>(
     ys: &[Nat<F>],
     by_x_desc: Vec<usize>,
 ) -> Nat<W> {
-    let ops = SumOps {
-        zero: Nat::<W>::ZERO,
-        add_v: |w: &mut Nat<W>, v: &Nat<F>| w.add(v),
-        add_w: |w: &mut Nat<W>, x: &Nat<W>| w.add(x),
-        add_vk: |w: &mut Nat<W>, v: &Nat<F>, k: u64| w.mul_add_u64(v, k),
-        _v: std::marker::PhantomData,
-    };
+    let ops = nat_ops::<F, W>();
     let items = by_x_desc.into_iter().map(|i| (ys[i], i)).collect();
     let mut k = Nat::<W>::ZERO;
     for (w, v, i) in earlier_min_sums(items, &ops) {
