@@ -46,7 +46,8 @@
 //! most about two sweeps, and those with one dominant line about one
 //! ([`BoundStats::sweep_fallback`] says so). The fallback's certificate is the sweep's (it does
 //! not depend on the thread count either, but it is not the canonical line of
-//! [`search::canonical_key`]), and it ignores the time limit.
+//! [`search::canonical_key`]). It stops under the same rules (deadline, stop flag) between its
+//! chunks, with the interval the branch and bound had when it gave up.
 //!
 //! ```
 //! use geom_predicates::Point;

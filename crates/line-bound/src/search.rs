@@ -42,12 +42,28 @@ use geom_predicates::exact::U;
 use geom_predicates::filtered_max::{Contender, FilteredMax};
 use geom_predicates::{Enclosure, Point};
 use std::cmp::Ordering as Cmp;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// The depth (halvings of both sides together) at which the first search hands out tasks:
 /// at most `2^6 = 64` cells per family.
 pub const TASK_DEPTH: u8 = 6;
+
+/// A callback that sees the certified interval `[lower, upper]` of a running search (proven
+/// f64 bounds of the best value found and of the value still open), a few times a second.
+/// It is called from the worker threads, never with the search's locks held.
+#[derive(Clone)]
+pub struct ProgressFn(pub Arc<dyn Fn(f64, f64) + Send + Sync>);
+
+impl std::fmt::Debug for ProgressFn {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ProgressFn(..)")
+    }
+}
+
+/// How often [`Options::progress`] is called at most.
+pub const PROGRESS_EVERY: Duration = Duration::from_millis(200);
 
 /// How the search runs. The default is the exact engine on all cores.
 #[derive(Clone, Debug)]
@@ -70,6 +86,15 @@ pub struct Options {
     /// cells from the start. Must not exceed the true maximum over the cells searched, or the
     /// search may find no line at all (it then reports the corner lines).
     pub lower_bound: Option<f64>,
+    /// Stop (as with a deadline) once this flag is set, e.g. on Ctrl-C.
+    pub stop: Option<Arc<AtomicBool>>,
+    /// Stop as soon as a line whose value is proven at least this is found: the answer to
+    /// "is D >= target?" (yes: the outcome is an interval whose lower end is at least the
+    /// target; no: the search finishes, exact, below it). For searches that only need to know
+    /// whether a set beats a value.
+    pub target: Option<f64>,
+    /// Called with the certified interval as the search runs ([`ProgressFn`]).
+    pub progress: Option<ProgressFn>,
 }
 
 impl Default for Options {
@@ -82,6 +107,9 @@ impl Default for Options {
             gap: None,
             threads: 0,
             lower_bound: None,
+            stop: None,
+            target: None,
+            progress: None,
         }
     }
 }
@@ -160,6 +188,12 @@ pub struct Shared {
     best_lo: AtomicU64,
     deadline: Option<Instant>,
     gap: Option<f64>,
+    stop: Option<Arc<AtomicBool>>,
+    target: Option<f64>,
+    progress: Option<ProgressFn>,
+    /// When `progress` was last called (nanoseconds since `start`).
+    last_progress: AtomicU64,
+    start: Instant,
     /// The open bound of every task (f64 bits): its root bound before it starts, the largest
     /// bound over its stack while it runs, 0 when finished.
     open: Vec<AtomicU64>,
@@ -177,6 +211,11 @@ impl Shared {
             best_lo: AtomicU64::new(opts.lower_bound.unwrap_or(0.0).max(0.0).to_bits()),
             deadline: opts.deadline,
             gap: opts.gap,
+            stop: opts.stop.clone(),
+            target: opts.target,
+            progress: opts.progress.clone(),
+            last_progress: AtomicU64::new(0),
+            start: Instant::now(),
             open: Vec::new(),
             leaf_work: AtomicU64::new(0),
             leaf_budget: u64::MAX,
@@ -201,6 +240,34 @@ impl Shared {
             .iter()
             .map(|a| f64::from_bits(a.load(Ordering::Relaxed)))
             .fold(0.0, f64::max)
+    }
+
+    /// Whether an outside rule (the stop flag, the deadline, the target) ends the search.
+    fn stopped_from_outside(&self) -> bool {
+        self.stop
+            .as_ref()
+            .is_some_and(|s| s.load(Ordering::Relaxed))
+            || self.deadline.is_some_and(|d| Instant::now() >= d)
+            || self.target.is_some_and(|t| self.best_lo() >= t)
+    }
+
+    /// Calls the progress callback if it is due (at most every [`PROGRESS_EVERY`]; one
+    /// thread wins the slot).
+    fn report(&self) {
+        let Some(p) = &self.progress else { return };
+        let now = self.start.elapsed().as_nanos() as u64;
+        let last = self.last_progress.load(Ordering::Relaxed);
+        if now < last + PROGRESS_EVERY.as_nanos() as u64 && last != 0 {
+            return;
+        }
+        if self
+            .last_progress
+            .compare_exchange(last, now.max(1), Ordering::Relaxed, Ordering::Relaxed)
+            .is_ok()
+        {
+            let lo = self.best_lo();
+            (p.0)(lo, self.open_bound().max(lo).min(1.0));
+        }
     }
 }
 
@@ -430,10 +497,9 @@ impl<'a, 's> Search<'a, 's> {
         let shared = self.tracker.shared;
         if let Some(s) = self.slot {
             shared.open[s].store(self.open_bound().to_bits(), Ordering::Relaxed);
+            shared.report();
         }
-        if let Some(d) = shared.deadline
-            && Instant::now() >= d
-        {
+        if shared.stopped_from_outside() {
             return true;
         }
         if let Some(g) = shared.gap
@@ -651,16 +717,39 @@ pub fn search(
     tracker_stats.add(&merged.stats);
     merged.stats = tracker_stats;
     if shared.give_up.load(Ordering::Relaxed) {
-        // Pruning does not pay on this input (points on few lines): the exact sweep instead.
-        let r = primal_sweep::sweep_threads(all, rayon_threads(opts.threads), |_, _| {})?;
+        // Pruning does not pay on this input (points on few lines): the exact sweep instead,
+        // under the same stop rules (checked after each of its chunks).
+        let halt = AtomicBool::new(false);
+        let swept =
+            primal_sweep::sweep_threads_until(all, rayon_threads(opts.threads), &halt, |_, _| {
+                if shared
+                    .stop
+                    .as_ref()
+                    .is_some_and(|s| s.load(Ordering::Relaxed))
+                    || shared.deadline.is_some_and(|d| Instant::now() >= d)
+                {
+                    halt.store(true, Ordering::Relaxed);
+                }
+            })?;
         let mut stats = merged.stats;
         stats.sweep_fallback = true;
-        stats.exact_evaluations += r.stats.exact_evaluations;
-        stats.offered += r.stats.candidates;
+        if let Some(r) = swept {
+            stats.exact_evaluations += r.stats.exact_evaluations;
+            stats.offered += r.stats.candidates;
+            return Ok(Outcome {
+                certificate: r.certificate,
+                stats,
+                open: None,
+            });
+        }
+        // Stopped: the interval of the branch and bound when it gave up (its unfinished cells
+        // are all open, including the leaf it gave up on).
+        merged.stats = stats;
+        let (certificate, stats) = merged.finish()?;
         return Ok(Outcome {
-            certificate: r.certificate,
+            certificate,
             stats,
-            open: None,
+            open: Some(open),
         });
     }
     let (certificate, stats) = merged.finish()?;

@@ -127,3 +127,105 @@ fn points_on_one_line_fall_back_to_the_sweep_with_the_same_value() {
             .sweep_fallback
     );
 }
+
+fn diagonal(n: u32) -> Vec<Point> {
+    (0..n)
+        .map(|i| {
+            let t = f64::from(i) / f64::from(n);
+            Point::new(t, t).unwrap()
+        })
+        .collect()
+}
+
+/// The interval `[value, upper]` of an outcome, as rationals.
+fn interval(o: &crate::BoundOutcome) -> (num_rational::BigRational, num_rational::BigRational) {
+    let lo = o.result.certificate.value.clone();
+    let hi = o.upper.clone().unwrap_or_else(|| lo.clone());
+    (lo, hi)
+}
+
+#[test]
+fn a_target_answers_whether_the_value_reaches_it() {
+    use geom_predicates::exact::to_f64;
+    for (n, seed) in [(50, 41), (300, 42)] {
+        let pts = random(n, seed);
+        let d = primal_sweep::sweep(&pts).unwrap().certificate.value;
+        let df = to_f64(&d);
+        // Below the value: the search stops with a proven lower end at least the target.
+        let below = Options {
+            target: Some(df * 0.9),
+            ..Options::default()
+        };
+        let o = bound_with(&pts, &below).unwrap();
+        let (lo, hi) = interval(&o);
+        assert!(to_f64(&lo) >= df * 0.9 && lo <= d && d <= hi, "n = {n}");
+        // Above it: the search finishes, exact.
+        let above = Options {
+            target: Some(df * 1.1),
+            ..Options::default()
+        };
+        let o = bound_with(&pts, &above).unwrap();
+        assert!(o.upper.is_none());
+        assert_eq!(o.result.certificate.value, d);
+    }
+}
+
+#[test]
+fn a_set_stop_flag_gives_an_interval_that_holds_the_value() {
+    use std::sync::Arc;
+    use std::sync::atomic::AtomicBool;
+    // Random points, and points on one line (the sweep fallback stops too).
+    for pts in [random(500, 51), diagonal(600)] {
+        let d = primal_sweep::sweep(&pts).unwrap().certificate.value;
+        let opts = Options {
+            stop: Some(Arc::new(AtomicBool::new(true))),
+            ..Options::default()
+        };
+        let o = bound_with(&pts, &opts).unwrap();
+        let (lo, hi) = interval(&o);
+        assert!(o.upper.is_some());
+        assert!(lo <= d && d <= hi);
+    }
+}
+
+#[test]
+fn the_fallback_sweep_honours_the_deadline() {
+    // The search gives up for the sweep within milliseconds; the deadline then falls inside
+    // the sweep (about a second here), which stops between chunks.
+    let pts = diagonal(6000);
+    let d = bound(&pts).unwrap().certificate.value;
+    let opts = Options {
+        deadline: Some(std::time::Instant::now() + std::time::Duration::from_millis(50)),
+        ..Options::default()
+    };
+    let t = std::time::Instant::now();
+    let o = bound_with(&pts, &opts).unwrap();
+    let (lo, hi) = interval(&o);
+    assert!(lo <= d && d <= hi);
+    // Not a timing assertion on the answer: only that it stopped, with an interval.
+    assert!(o.upper.is_some() || t.elapsed().as_millis() < 50);
+}
+
+#[test]
+fn every_reported_interval_holds_the_value() {
+    use geom_predicates::exact::to_f64;
+    use std::sync::{Arc, Mutex};
+    let pts = random(20000, 61);
+    let d = to_f64(&bound(&pts).unwrap().certificate.value);
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let sink = Arc::clone(&seen);
+    let opts = Options {
+        progress: Some(crate::search::ProgressFn(Arc::new(move |lo, hi| {
+            sink.lock().unwrap().push((lo, hi));
+        }))),
+        threads: 2,
+        ..Options::default()
+    };
+    bound_with(&pts, &opts).unwrap();
+    let seen = seen.lock().unwrap();
+    assert!(!seen.is_empty(), "the first report is due at once");
+    for &(lo, hi) in seen.iter() {
+        // Proven f64 bounds; d is the nearest f64 of the value (one rounding away).
+        assert!(lo <= d.next_up() && d.next_down() <= hi, "{lo} {d} {hi}");
+    }
+}
