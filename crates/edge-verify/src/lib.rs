@@ -28,6 +28,8 @@
 //! assert!(verify(&pts, &cert).is_ok());
 //! ```
 
+pub mod proof;
+
 use edge_core::{Certificate, Side};
 use geom_predicates::Point;
 use num_bigint::BigInt;

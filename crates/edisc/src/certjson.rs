@@ -118,6 +118,22 @@ pub struct EdgeJson {
     /// certificate are then the maximum over that part only.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shard: Option<ShardJson>,
+    /// The proof of maximality written with `--proof` (bound engine only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub proof: Option<ProofJson>,
+}
+
+/// The proof file a bound result wrote, in JSON.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ProofJson {
+    /// Where it was written.
+    pub file: String,
+    /// Its size in bytes.
+    pub bytes: u64,
+    /// The cells of both trees (two bits each).
+    pub cells: u64,
+    /// Seconds to write it (the search's time is `seconds`).
+    pub write_seconds: f64,
 }
 
 /// Which shard a result is, in JSON.
@@ -317,6 +333,7 @@ impl EdgeJson {
             search: None,
             points_hash: None,
             shard: None,
+            proof: None,
         }
     }
 
@@ -344,6 +361,7 @@ impl EdgeJson {
             search: None,
             points_hash: None,
             shard: None,
+            proof: None,
         }
     }
 

@@ -67,6 +67,11 @@ enum Command {
         /// faster run) to prune with; a wrong (too large) bound is detected by `edisc merge`.
         #[arg(long, value_name = "p/q", value_parser = parse_lower_bound)]
         lower_bound: Option<num_rational::BigRational>,
+        /// Bound engine: write the search tree to OUT as a proof that no line is worse than
+        /// the certificate's (a few bits per cell); `edisc verify POINTS CERT --proof OUT`
+        /// replays it. Needs the whole search to finish (no --time-limit, --gap, --shard).
+        #[arg(long, value_name = "OUT")]
+        proof: Option<PathBuf>,
         /// Also estimate the RMS error over random lines crossing the square (seeded Monte
         /// Carlo with a 95% confidence interval).
         #[arg(long)]
@@ -269,14 +274,19 @@ enum Command {
     /// recomputed from scratch with exact arithmetic that shares no code with the engines.
     /// What this proves: the certificate's line has that value, so the edge discrepancy D is
     /// AT LEAST it. It does not prove that no line is worse (that D is not larger): for that,
-    /// recompute D with another exact engine (`edge --engine naive` or `dual`). Exit code 0
-    /// and a confirmation if all match, 1 naming each mismatch, 2 if a file cannot be read or
-    /// holds no certificate (the float engine's output has none).
+    /// give --proof (written by `edge --engine bound --proof`), or recompute D with another
+    /// exact engine (`edge --engine naive` or `dual`). Exit code 0 and a confirmation if all
+    /// match, 1 naming each mismatch, 2 if a file cannot be read or holds no certificate (the
+    /// float engine's output has none).
     Verify {
         /// The point file (`-` for standard input).
         points: PathBuf,
         /// The certificate JSON file.
         cert: PathBuf,
+        /// A proof of maximality (`edge --engine bound --proof OUT`): replayed with the
+        /// independent verifier, it shows that no line is worse, so D equals the value.
+        #[arg(long, value_name = "PROOF")]
+        proof: Option<PathBuf>,
     },
 }
 
@@ -358,6 +368,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             gap,
             shard,
             lower_bound,
+            proof,
             rms,
             rms_lines,
             rms_seed,
@@ -393,6 +404,11 @@ fn run(cli: Cli) -> Result<String, Failure> {
                         engines: &[Bound],
                     },
                     FlagUse {
+                        name: "--proof",
+                        given: proof.is_some(),
+                        engines: &[Bound],
+                    },
+                    FlagUse {
                         name: "--shard",
                         given: shard.is_some(),
                         engines: &[Bound],
@@ -423,6 +439,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     gap,
                     shard,
                     lower_bound,
+                    proof,
                     title: cmd::input_title(file.as_deref()),
                 },
             )?;
@@ -598,10 +615,23 @@ fn run(cli: Cli) -> Result<String, Failure> {
             }),
             threads: cmd::flags::threads(threads),
         }),
-        Command::Verify { points, cert } => {
+        Command::Verify {
+            points,
+            cert,
+            proof,
+        } => {
             let pts = cmd::read_points(&points)?;
             let text = cmd::read_text(&cert)?;
-            cmd::verify::verify(&pts, &text, &cert.display().to_string())
+            let proof = match &proof {
+                Some(path) => Some((
+                    path.display().to_string(),
+                    std::fs::read(path).map_err(|e| {
+                        Failure::BadInput(format!("{}: cannot read: {e}", path.display()))
+                    })?,
+                )),
+                None => None,
+            };
+            cmd::verify::verify(&pts, &text, &cert.display().to_string(), proof.as_ref())
         }
     }
 }

@@ -62,6 +62,7 @@
 pub mod cell;
 pub mod classify;
 pub mod leaf;
+pub mod proof;
 pub mod search;
 pub mod shard;
 
@@ -84,6 +85,9 @@ pub struct BoundOutcome {
     pub upper: Option<BigRational>,
     /// What the search did.
     pub stats: BoundStats,
+    /// The search tree as a proof of maximality, when asked for ([`Options::proof`]) and the
+    /// search finished over both whole roots ([`proof`]).
+    pub proof: Option<Box<proof::Proof>>,
 }
 
 /// The exact edge discrepancy by branch and bound, on all cores. The same rational as
@@ -164,6 +168,7 @@ fn run(
         rational(open).min(one).max(value)
     });
     let stats = out.stats;
+    let proof = out.proof.map(Box::new);
     Ok(BoundOutcome {
         result: EdgeDiscrepancy {
             certificate: out.certificate,
@@ -174,6 +179,7 @@ fn run(
         },
         upper,
         stats,
+        proof,
     })
 }
 

@@ -31,9 +31,10 @@
 //! bound), so every run offers exactly the same set of lines of value `D`, and keeps its minimum.
 //! The work counters do depend on the order (how early good lines are found).
 
-use crate::cell::{Cell, Half};
+use crate::cell::{Cell, Family, Half};
 use crate::classify::{Soa, keep_not_above, keep_not_below};
 use crate::leaf::Leaf;
+use crate::proof::{Node, Proof, points_sha256, terminal_key, trees};
 use edge_core::best::ExactLine;
 use edge_core::discrepancy::{d_enclosure, d_enclosure_from_area};
 use edge_core::{Candidate, CandidateKind, Certificate, EngineError, Side, SideCounts, count_left};
@@ -95,6 +96,10 @@ pub struct Options {
     pub target: Option<f64>,
     /// Called with the certified interval as the search runs ([`ProgressFn`]).
     pub progress: Option<ProgressFn>,
+    /// Record the search tree as a proof of maximality ([`crate::proof`]). A run with a proof
+    /// never gives up for the sweep (the proof is the tree), so it can be slower on points on
+    /// few lines; the proof is kept only when the search finishes over both whole roots.
+    pub proof: bool,
 }
 
 impl Default for Options {
@@ -110,6 +115,7 @@ impl Default for Options {
             stop: None,
             target: None,
             progress: None,
+            proof: false,
         }
     }
 }
@@ -431,6 +437,8 @@ struct Search<'a, 's> {
     tasks: Vec<Task>,
     /// This search's slot in `Shared::open`.
     slot: Option<usize>,
+    /// The terminal cells so far ([`crate::proof::terminal_key`]), when a proof is recorded.
+    terminals: Option<Vec<u128>>,
 }
 
 impl<'a, 's> Search<'a, 's> {
@@ -445,6 +453,13 @@ impl<'a, 's> Search<'a, 's> {
             emit_depth: None,
             tasks: Vec::new(),
             slot: None,
+            terminals: opts.proof.then(Vec::new),
+        }
+    }
+
+    fn record(&mut self, cell: &Cell, node: Node) {
+        if let Some(t) = &mut self.terminals {
+            t.push(terminal_key(cell, node));
         }
     }
 
@@ -514,6 +529,7 @@ impl<'a, 's> Search<'a, 's> {
     fn step(&mut self, f: Frame) {
         let opts = self.opts;
         if opts.prune && f.ub < self.tracker.shared.best_lo() {
+            self.record(&f.cell, Node::Dropped);
             return;
         }
         if let Some(d) = self.emit_depth
@@ -548,6 +564,7 @@ impl<'a, 's> Search<'a, 's> {
                 return;
             }
             self.tracker.stats.leaves += 1;
+            self.record(&f.cell, Node::Leaf);
             self.leaf.evaluate(
                 &f.cell,
                 &self.arena.xs[o..o + k],
@@ -588,6 +605,8 @@ impl<'a, 's> Search<'a, 's> {
         for (slot, (c, src)) in kids.iter_mut().zip([(c_lo, src_lo), (c_hi, src_hi)]) {
             if keep(&c) {
                 *slot = Some((c, src));
+            } else {
+                self.record(&c.cell, Node::Dropped);
             }
         }
         // Lower bound first (pushed first, popped last); on ties the lower half is pushed
@@ -616,6 +635,8 @@ pub struct Outcome {
     pub stats: BoundStats,
     /// A proven upper bound of `d` over the lines not searched, when stopped early.
     pub open: Option<f64>,
+    /// The search tree, when asked for ([`Options::proof`]) and the search finished.
+    pub proof: Option<Proof>,
 }
 
 /// The search over `roots` for the distinct points `distinct` (multiplicities summing to
@@ -637,7 +658,7 @@ pub fn search(
         return Err(EngineError::EmptyInput);
     }
     let mut shared = Shared::new(opts);
-    if opts.prune {
+    if opts.prune && !opts.proof {
         // A sweep visits about m^2 lines for m distinct points; a leaf of k points costs about
         // k^2 lines. When the leaves add up to m^2, or one leaf alone to m^2 / 4 (it holds half
         // the points), the sweep is used.
@@ -645,7 +666,7 @@ pub fn search(
         shared.leaf_budget = (m * m).max(4096);
     }
     // Phase 1: one thread, down to TASK_DEPTH.
-    let (mut tracker_stats, max, tasks, stopped_open) = {
+    let (mut tracker_stats, max, tasks, stopped_open, mut terminals) = {
         let mut first = Search::new(n, opts, &shared);
         first.emit_depth = Some(TASK_DEPTH);
         let c = Point::CORNERS;
@@ -668,7 +689,13 @@ pub fn search(
         }
         let done = first.run();
         let open = (!done).then(|| first.open_bound());
-        (first.tracker.stats, first.tracker.max, first.tasks, open)
+        (
+            first.tracker.stats,
+            first.tracker.max,
+            first.tasks,
+            open,
+            first.terminals,
+        )
     };
     // Highest bound first (ties by the cell, a fixed order): good lines early.
     let mut tasks = tasks;
@@ -691,9 +718,9 @@ pub fn search(
         drop(t);
         let done = s.run();
         let open = if done { 0.0 } else { s.open_bound() };
-        (s.tracker, open)
+        (s.tracker, open, s.terminals)
     };
-    let results: Vec<(Tracker<'_>, f64)> = if opts.threads == 1 {
+    let results: Vec<(Tracker<'_>, f64, Option<Vec<u128>>)> = if opts.threads == 1 {
         tasks.into_iter().enumerate().map(run_task).collect()
     } else {
         use rayon::prelude::*;
@@ -707,12 +734,15 @@ pub fn search(
     merged.max = max;
     let mut open = stopped_open.unwrap_or(0.0);
     let mut stopped = stopped_open.is_some();
-    for (t, o) in results {
+    for (t, o, cells) in results {
         if o > 0.0 {
             stopped = true;
             open = open.max(o);
         }
         merged.merge(t);
+        if let (Some(all), Some(cells)) = (&mut terminals, cells) {
+            all.extend(cells);
+        }
     }
     tracker_stats.add(&merged.stats);
     merged.stats = tracker_stats;
@@ -740,6 +770,7 @@ pub fn search(
                 certificate: r.certificate,
                 stats,
                 open: None,
+                proof: None,
             });
         }
         // Stopped: the interval of the branch and bound when it gave up (its unfinished cells
@@ -750,13 +781,22 @@ pub fn search(
             certificate,
             stats,
             open: Some(open),
+            proof: None,
         });
     }
     let (certificate, stats) = merged.finish()?;
+    let whole = shard.is_none() && roots == Family::BOTH.map(Cell::root).as_slice();
+    let proof = terminals.filter(|_| whole && !stopped).map(|cells| Proof {
+        n: n as u64,
+        points_sha256: points_sha256(all),
+        value: certificate.value.clone(),
+        trees: trees(cells),
+    });
     Ok(Outcome {
         certificate,
         stats,
         open: stopped.then_some(open),
+        proof,
     })
 }
 

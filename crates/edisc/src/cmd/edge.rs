@@ -64,6 +64,8 @@ pub struct EdgeOptions {
     pub shard: Option<(usize, usize)>,
     /// A known lower bound of the value that the bound engine prunes with.
     pub lower_bound: Option<BigRational>,
+    /// Where the bound engine writes its proof of maximality ([`line_bound::proof`]).
+    pub proof: Option<std::path::PathBuf>,
 }
 
 /// Parses `I/K` (indices from 0).
@@ -89,6 +91,7 @@ pub fn bound_options(opts: &EdgeOptions) -> line_bound::Options {
         threads: opts.threads,
         // A proven lower bound: the f64 below the rational (to_f64 is within one ulp).
         lower_bound: opts.lower_bound.as_ref().map(|r| to_f64(r).next_down()),
+        proof: opts.proof.is_some(),
         ..line_bound::Options::default()
     }
 }
@@ -120,6 +123,19 @@ fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
                 "--lower-bound: {} is outside [0, 1]",
                 rational_string(lb)
             )));
+        }
+    }
+    if opts.proof.is_some() {
+        for (flag, given) in [
+            ("--time-limit", opts.time_limit.is_some()),
+            ("--gap", opts.gap.is_some()),
+            ("--shard", opts.shard.is_some()),
+        ] {
+            if given {
+                return Err(Failure::BadInput(format!(
+                    "--proof needs the whole search to finish: it cannot be combined with {flag}"
+                )));
+            }
         }
     }
     for (name, v) in [("--time-limit", opts.time_limit), ("--gap", opts.gap)] {
@@ -200,6 +216,10 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
         (r, None)
     };
     let seconds = t.elapsed().as_secs_f64();
+    let proof = match (&opts.proof, &outcome) {
+        (Some(path), Some(o)) => Some(write_proof(path, o)?),
+        _ => None,
+    };
     if let Some(path) = &opts.svg {
         let title = format!("{} ({} engine)", opts.title, opts.engine.name());
         let picture = crate::svg::worst_line_svg(points, &r.certificate, &title);
@@ -217,6 +237,7 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
                 lower_bound: opts.lower_bound.as_ref().map(rational_string),
             });
         }
+        json.proof = proof;
         return Ok(pretty(&json));
     }
     let mut s = describe(&r, opts.engine.name(), seconds);
@@ -234,7 +255,36 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
         }
         s.push_str(&describe_bound(o));
     }
+    if let Some(p) = &proof {
+        let _ = writeln!(
+            s,
+            "  proof of maximality: {} ({} bytes, {} cells, written in {:.3} s); replay it with \
+             `edisc verify POINTS CERT.json --proof {}`",
+            p.file, p.bytes, p.cells, p.write_seconds, p.file
+        );
+    }
     Ok(s)
+}
+
+/// Writes the search tree of a finished bound run to `path`.
+fn write_proof(
+    path: &std::path::Path,
+    o: &line_bound::BoundOutcome,
+) -> Result<crate::certjson::ProofJson, Failure> {
+    let t = Instant::now();
+    let proof = o.proof.as_ref().ok_or_else(|| {
+        Failure::BadInput("bug: a finished search over both roots has a proof".into())
+    })?;
+    let bytes = proof.to_bytes();
+    std::fs::write(path, &bytes).map_err(|e| {
+        Failure::BadInput(format!("{}: cannot write the proof: {e}", path.display()))
+    })?;
+    Ok(crate::certjson::ProofJson {
+        file: path.display().to_string(),
+        bytes: bytes.len() as u64,
+        cells: proof.cells() as u64,
+        write_seconds: t.elapsed().as_secs_f64(),
+    })
 }
 
 fn pretty(json: &EdgeJson) -> String {

@@ -2,19 +2,26 @@
 //!
 //! What a passing check proves: the certificate's line, side and count have the claimed exact
 //! value, so the edge discrepancy D of the points is at least that value. It does not prove
-//! that no other line is worse; only recomputing D (with another exact engine) does.
+//! that no other line is worse; a proof of maximality does (`--proof`, the bound engine's
+//! search tree replayed by [`edge_verify::proof`]), or recomputing D with another exact engine.
 
 use super::Failure;
 use crate::certjson::{parse_edge_json, rational_display};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 
-/// Verifies the JSON certificate `cert_text` for `points`; the confirmation on success.
+/// Verifies the JSON certificate `cert_text` for `points`, and replays the proof of
+/// maximality `(name, bytes)` if one is given; the confirmation on success.
 ///
 /// # Errors
 /// [`Failure::BadInput`] when the text holds no certificate; [`Failure::Rejected`] naming
-/// each claim that does not hold (`value_f64` included).
-pub fn verify(points: &[Point], cert_text: &str, cert_name: &str) -> Result<String, Failure> {
+/// each claim that does not hold (`value_f64` included), or what in the proof fails.
+pub fn verify(
+    points: &[Point],
+    cert_text: &str,
+    cert_name: &str,
+    proof: Option<&(String, Vec<u8>)>,
+) -> Result<String, Failure> {
     let bad = |e: crate::certjson::CertError| Failure::BadInput(format!("{cert_name}: {e}"));
     let json = parse_edge_json(cert_text).map_err(bad)?;
     let cert = json.to_certificate().map_err(bad)?;
@@ -36,10 +43,8 @@ pub fn verify(points: &[Point], cert_text: &str, cert_name: &str) -> Result<Stri
             wrong.join("\n  ")
         )));
     }
-    Ok(format!(
-        "ok: {} of {} on the {} side{}, area {}, value {} confirmed\n\
-         this proves D >= {} (the line attains it); it does not prove that no line is worse: \
-         recompute D with another exact engine for that\n",
+    let confirmed = format!(
+        "ok: {} of {} on the {} side{}, area {}, value {} confirmed\n",
         cert.count,
         super::plural(points.len(), "point"),
         cert.side.name(),
@@ -50,6 +55,27 @@ pub fn verify(points: &[Point], cert_text: &str, cert_name: &str) -> Result<Stri
         },
         rational_display(&cert.area),
         rational_display(&cert.value),
-        rational_display(&cert.value),
+    );
+    let Some((name, bytes)) = proof else {
+        return Ok(format!(
+            "{confirmed}this proves D >= {} (the line attains it); it does not prove that no \
+             line is worse: give --proof (from `edge --engine bound --proof`) or recompute D \
+             with another exact engine for that\n",
+            rational_display(&cert.value)
+        ));
+    };
+    let t = std::time::Instant::now();
+    let stats = edge_verify::proof::verify_proof(points, &cert.value, bytes)
+        .map_err(|e| Failure::Rejected(format!("{name}: the proof does not hold: {e}")))?;
+    Ok(format!(
+        "{confirmed}proof {name}: replayed {} cells ({} dropped, {} leaves, {} leaf lines \
+         checked) in {:.3} s: no line is worse\n\
+         this proves D = {} exactly\n",
+        stats.cells,
+        stats.dropped,
+        stats.leaves,
+        stats.leaf_lines,
+        t.elapsed().as_secs_f64(),
+        rational_display(&cert.value)
     ))
 }
