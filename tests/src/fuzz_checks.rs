@@ -257,8 +257,9 @@ pub fn exact_engines() -> Vec<Engine> {
     ]
 }
 
-/// Every exact engine returns the same rational on `points` and every certificate verifies
-/// with `edge_verify::verify`; with no points every engine returns `EmptyInput`.
+/// Every exact engine returns the same rational on `points`, every certificate verifies with
+/// `edge_verify::verify`, and the bound engine's proof of maximality replays
+/// ([`check_proof`]); with no points every engine returns `EmptyInput`.
 pub fn check_engines(points: &[Point]) -> Result<(), CheckFailure> {
     let input = PointSet(points.to_vec());
     let mut reference: Option<(&str, EdgeDiscrepancy)> = None;
@@ -291,7 +292,32 @@ pub fn check_engines(points: &[Point]) -> Result<(), CheckFailure> {
             Some(_) => {}
         }
     }
+    if !points.is_empty() {
+        check_proof(points)?;
+    }
     Ok(())
+}
+
+/// The bound engine's proof of maximality replays in the independent verifier.
+pub fn check_proof(points: &[Point]) -> Result<(), CheckFailure> {
+    let input = PointSet(points.to_vec());
+    let opts = line_bound::Options {
+        proof: true,
+        ..line_bound::Options::default()
+    };
+    let o = line_bound::bound_with(points, &opts).map_err(|e| {
+        CheckFailure(format!(
+            "bound with a proof failed with {e:?}\npoints: {input:?}"
+        ))
+    })?;
+    let proof = o.proof.ok_or_else(|| {
+        CheckFailure(format!(
+            "a finished search wrote no proof\npoints: {input:?}"
+        ))
+    })?;
+    edge_verify::proof::verify_proof(points, &proof.value, &proof.to_bytes())
+        .map(|_| ())
+        .map_err(|e| CheckFailure(format!("the proof does not replay: {e}\npoints: {input:?}")))
 }
 
 /// The insertion orders [`check_arrangement`] tries: as given, reversed, and a shuffle seeded
