@@ -39,11 +39,17 @@
 //! - an orientation `(b - a) x (c - a)` in f64 is within `8 e S` of the exact value, `S` the
 //!   sum of the two products' magnitudes, when `S >= 2^-900` (underflow then adds far less);
 //!   otherwise, or when the result is within that, rationals;
-//! - the area at a cell's corner line, `(h(v) - h(u)) / (v - u)` with `v - u >= 2^-20`, is
-//!   within `1e-8` (the numerator within `8e`, divided by at least `2^-20`); for closer `u`,
-//!   `v` the area (the mean of `clamp(t, 0, 1)` over `[u, v]`) lies between `clamp(u)` and
-//!   `clamp(v)`. A bound decided with these and a margin of `1e-12` is proven; anything closer
-//!   is decided in rationals.
+//! - the area below the line through `(0, u)` and `(1, v)` for f64 `u < v`,
+//!   `(h(v) - h(u)) / (v - u)` with `v - u >= 2^-20`, is within `2e-15 / (v - u) + 1e-15` (the
+//!   numerator within `8e`, the quotient at most 1); for closer `u`, `v` the area (the mean of
+//!   `clamp(t, 0, 1)` over `[u, v]`) lies between `clamp(u)` and `clamp(v)`;
+//! - a leaf line through `l` and `r` (in the closed cell, so `|s| <= 3`) has
+//!   `s = (r_y - l_y) / (r_x - l_x)`, `u = l_y - s l_x` and `v = u + s` in f64 within `30e` of
+//!   the exact ones, and the area moves by at most half of each change of `u` or `v`: its
+//!   f64 enclosure at the rounded `u`, `v` widened by `1e-12` holds the exact area.
+//!
+//! A bound decided with these and a margin of `1e-12` is proven; anything closer is decided
+//! in rationals.
 
 use geom_predicates::Point;
 use num_bigint::BigInt;
@@ -390,7 +396,8 @@ fn area_below_f64(u: f64, v: f64) -> (f64, f64) {
         }
     };
     let q = (h(b) - h(a)) / (b - a);
-    ((q - 1e-8).max(clamp(a)), (q + 1e-8).min(clamp(b)))
+    let err = 2e-15 / (b - a) + 1e-15;
+    ((q - err).max(clamp(a)), (q + err).min(clamp(b)))
 }
 
 /// The sign of `(b - a) x (c - a)`, exactly; `exact` counts the fallbacks past the filter.
@@ -789,27 +796,35 @@ impl<'a> Replay<'a> {
         };
         for (k, &(x, y, _)) in ids.iter().enumerate() {
             let p = (x, y);
-            for &(qx, qy, _) in &ids[k + 1..] {
-                self.line(&leaf, p, (qx, qy))?;
+            for (j, &(qx, qy, _)) in ids.iter().enumerate().skip(k + 1) {
+                self.line(&leaf, (k, p), (Some(j), (qx, qy)))?;
             }
             for c in corners {
                 if c != p {
-                    self.line(&leaf, p, c)?;
+                    self.line(&leaf, (k, p), (None, c))?;
                 }
             }
             for end in chord_ends(p) {
                 if end != p {
-                    self.line(&leaf, p, end)?;
+                    self.line(&leaf, (k, p), (None, end))?;
                 }
             }
-            self.horizontal(&leaf, p.1)?;
+            self.horizontal(&leaf, k, p.1)?;
         }
         Ok(())
     }
 
-    /// Checks the line through `p` and `q` (frame coordinates) if it lies in the leaf's
-    /// closed cell; vertical lines (in the frame) belong to the other family's tree.
-    fn line(&mut self, leaf: &Leaf<'_>, p: (f64, f64), q: (f64, f64)) -> Result<(), ProofError> {
+    /// Checks the line through the leaf's point `i`, `p`, and `q` (the leaf's point `j`, or
+    /// a corner or chord end), in frame coordinates, if it lies in the leaf's closed cell;
+    /// vertical lines (in the frame) belong to the other family's tree. A line through an
+    /// earlier point `m < i` of the leaf was checked already, as the pair `(m, i)`, with the
+    /// same counts: found on the line while counting, it ends the check.
+    fn line(
+        &mut self,
+        leaf: &Leaf<'_>,
+        (i, p): (usize, (f64, f64)),
+        (j, q): (Option<usize>, (f64, f64)),
+    ) -> Result<(), ProofError> {
         if p.0 == q.0 {
             return Ok(());
         }
@@ -825,14 +840,25 @@ impl<'a> Replay<'a> {
             return Ok(());
         }
         let (mut open, mut on) = (leaf.below, 0u64);
-        for &(x, y, w) in leaf.ids {
+        for (m, &(x, y, w)) in leaf.ids.iter().enumerate() {
+            if m == i || Some(m) == j {
+                on += w;
+                continue;
+            }
             match orient(l, r, (x, y), ex) {
                 Ordering::Less => open += w,
+                Ordering::Equal if m < i => return Ok(()),
                 Ordering::Equal => on += w,
                 Ordering::Greater => {}
             }
         }
-        self.check(leaf, open, open + on, [l, r], || {
+        // The line's own area enclosure: u, v in f64 are within 30e of the exact ones (module
+        // doc), and A moves by at most half of each change; 1e-12 covers it.
+        let s = (r.1 - l.1) / (r.0 - l.0);
+        let u = l.1 - s * l.0;
+        let (a, b) = area_below_f64(u, u + s);
+        let own = (a - MARGIN, b + MARGIN);
+        self.check(leaf, own, open, open + on, [l, r], || {
             let (lx, ly, rx, ry) = (rat(l.0), rat(l.1), rat(r.0), rat(r.1));
             let s = (&ry - &ly) / (&rx - &lx);
             let u = &ly - &s * &lx;
@@ -841,28 +867,33 @@ impl<'a> Replay<'a> {
         })
     }
 
-    /// Checks the horizontal line `y = c` (frame) if it lies in the leaf's closed cell.
-    fn horizontal(&mut self, leaf: &Leaf<'_>, c: f64) -> Result<(), ProofError> {
+    /// Checks the horizontal line `y = c` through the leaf's point `i` (frame) if it lies in
+    /// the leaf's closed cell (one through an earlier point was checked as a pair).
+    fn horizontal(&mut self, leaf: &Leaf<'_>, i: usize, c: f64) -> Result<(), ProofError> {
         let ([u0, u1], [v0, v1]) = (leaf.b.u, leaf.b.v);
         if !(u0 <= c && c <= u1 && v0 <= c && c <= v1) {
             return Ok(());
         }
         let (mut open, mut on) = (leaf.below, 0u64);
-        for &(_, y, w) in leaf.ids {
+        for (m, &(_, y, w)) in leaf.ids.iter().enumerate() {
             match y.partial_cmp(&c).expect("finite") {
                 Ordering::Less => open += w,
+                Ordering::Equal if m < i => return Ok(()),
                 Ordering::Equal => on += w,
                 Ordering::Greater => {}
             }
         }
-        self.check(leaf, open, open + on, [(0.0, c), (1.0, c)], || rat(c))
+        self.check(leaf, (c, c), open, open + on, [(0.0, c), (1.0, c)], || {
+            rat(c)
+        })
     }
 
     /// `d <= value` for a line of the leaf with these counts; the exact area only when the
-    /// cell's area enclosure does not decide.
+    /// enclosures of its area (its own, `own`, and the cell's) do not decide.
     fn check(
         &mut self,
         leaf: &Leaf<'_>,
+        own: (f64, f64),
         open: u64,
         closed: u64,
         through: [(f64, f64); 2],
@@ -870,7 +901,7 @@ impl<'a> Replay<'a> {
     ) -> Result<(), ProofError> {
         self.stats.leaf_lines += 1;
         let nf = self.nf;
-        let (a_lo, a_hi) = leaf.areas;
+        let (a_lo, a_hi) = (leaf.areas.0.max(own.0), leaf.areas.1.min(own.1));
         let bound = (a_hi - open as f64 / nf).max(closed as f64 / nf - a_lo) + MARGIN;
         if bound <= self.value_lo {
             return Ok(());
