@@ -3,19 +3,16 @@
 //! paired with another certificate are refused (exit 1) naming what failed; `--proof` where
 //! it cannot be written is refused (exit 2).
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 fn edisc(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_edisc"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
+    common::edisc(args, "")
 }
 
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use common::text;
 
 fn dir() -> PathBuf {
     let d = std::env::temp_dir().join(format!("edisc-proof-cli-{}", std::process::id()));
