@@ -2,7 +2,8 @@
 //!
 //! The verifier recomputes the count and the area of a certificate from scratch and checks the
 //! claimed value. It deliberately shares no arithmetic with the engines: orientation is the sign
-//! of a `BigRational` cross product (not the `robust` crate), and the area comes from the
+//! of the cross product, from an f64 filter with its own error bound and exact integers past it
+//! ([`proof`]'s `orient`, not the `robust` crate), and the area comes from the
 //! closed form of the notes (section 4) in slope-intercept form, `(h(m + b) - h(b)) / m` with
 //! `h(u) = 0, u^2/2, u - 1/2` on `u < 0`, `[0, 1]`, `u > 1`, rather than from the kernel's polygon
 //! clipping. Only the [`Point`] and [`Certificate`] types come from the kernel.
@@ -112,19 +113,6 @@ fn r(v: f64) -> BigRational {
     BigRational::from_float(v).expect("points have finite coordinates")
 }
 
-/// Sign of the cross product `(b - a) x (c - a)`: positive when `c` is left of `a -> b`.
-fn side_of(a: (&BigRational, &BigRational), b: (&BigRational, &BigRational), c: Point) -> i32 {
-    let (cx, cy) = (r(c.x()), r(c.y()));
-    let det = (b.0 - a.0) * (&cy - a.1) - (b.1 - a.1) * (&cx - a.0);
-    if det.is_positive() {
-        1
-    } else if det.is_negative() {
-        -1
-    } else {
-        0
-    }
-}
-
 fn h(u: &BigRational) -> BigRational {
     let half = BigRational::new(BigInt::one(), BigInt::from(2));
     if u.is_negative() {
@@ -166,16 +154,21 @@ pub fn area_left(a: Point, b: Point) -> Option<BigRational> {
 pub fn recompute(points: &[Point], cert: &Certificate) -> Option<Recomputed> {
     let [a, b] = cert.through;
     let left_area = area_left(a, b)?;
-    let (ax, ay, bx, by) = (r(a.x()), r(a.y()), r(b.x()), r(b.y()));
     let want = match cert.side {
-        Side::Left => 1,
-        Side::Right => -1,
+        Side::Left => std::cmp::Ordering::Greater,
+        Side::Right => std::cmp::Ordering::Less,
     };
+    let mut fallbacks = 0;
     let count = points
         .iter()
         .filter(|&&p| {
-            let s = side_of((&ax, &ay), (&bx, &by), p);
-            s == want || (s == 0 && cert.counts_on_line)
+            let s = proof::orient(
+                (a.x(), a.y()),
+                (b.x(), b.y()),
+                (p.x(), p.y()),
+                &mut fallbacks,
+            );
+            s == want || (s.is_eq() && cert.counts_on_line)
         })
         .count();
     let area = match cert.side {

@@ -401,7 +401,7 @@ fn area_below_f64(u: f64, v: f64) -> (f64, f64) {
 }
 
 /// The sign of `(b - a) x (c - a)`, exactly; `exact` counts the fallbacks past the filter.
-fn orient(a: (f64, f64), b: (f64, f64), c: (f64, f64), exact: &mut u64) -> Ordering {
+pub(crate) fn orient(a: (f64, f64), b: (f64, f64), c: (f64, f64), exact: &mut u64) -> Ordering {
     let t1 = (b.0 - a.0) * (c.1 - a.1);
     let t2 = (b.1 - a.1) * (c.0 - a.0);
     let det = t1 - t2;
