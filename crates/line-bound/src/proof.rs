@@ -133,21 +133,52 @@ pub(crate) fn terminal_key(cell: &Cell, node: Node) -> u128 {
     let index = |lo: f64, d: u8| ((lo + 1.0) / (3.0 / (1u64 << d) as f64)) as u64;
     let (i, j) = (index(cell.u[0], cell.du), index(cell.v[0], cell.dv));
     let fam = u128::from(cell.family == Family::Steep);
+    let depth = u32::from(cell.du + cell.dv);
+    let path = if cell.du < MAX_DEPTH && cell.dv < MAX_DEPTH {
+        // Both sides below the cap: the halvings alternated u, v, u, ... (u first, since
+        // u is halved when du <= dv), so du = dv or du = dv + 1 and the path interleaves the
+        // bits of i and j, most significant first.
+        let odd = u32::from(cell.du != cell.dv);
+        (spread(i) << 1 | spread(j << odd)) >> odd
+    } else {
+        path_bits(i, j, cell.du, cell.dv)
+    };
     let mut key = fam << FAMILY_BIT;
+    if depth > 0 {
+        key |= path << (PATH_TOP + 1 - depth);
+    }
+    key |= 1 << (PATH_TOP - depth);
+    key | node as u128
+}
+
+/// Bit `b` of `x` at bit `2 b` (x below 2^64).
+fn spread(x: u64) -> u128 {
+    let mut x = u128::from(x);
+    x = (x | x << 32) & 0x0000_0000_ffff_ffff_0000_0000_ffff_ffff;
+    x = (x | x << 16) & 0x0000_ffff_0000_ffff_0000_ffff_0000_ffff;
+    x = (x | x << 8) & 0x00ff_00ff_00ff_00ff_00ff_00ff_00ff_00ff;
+    x = (x | x << 4) & 0x0f0f_0f0f_0f0f_0f0f_0f0f_0f0f_0f0f_0f0f;
+    x = (x | x << 2) & 0x3333_3333_3333_3333_3333_3333_3333_3333;
+    (x | x << 1) & 0x5555_5555_5555_5555_5555_5555_5555_5555
+}
+
+/// The path of halvings to the cell with indices `i`, `j` at depths `du`, `dv`, first halving
+/// most significant, by the halving rule step by step.
+fn path_bits(i: u64, j: u64, du: u8, dv: u8) -> u128 {
     let (mut a, mut b) = (0u8, 0u8);
-    for t in 0..u32::from(cell.du + cell.dv) {
+    let mut path = 0u128;
+    for _ in 0..u32::from(du + dv) {
         let along_u = a < MAX_DEPTH && (b >= MAX_DEPTH || a <= b);
         let bit = if along_u {
             a += 1;
-            (i >> (cell.du - a)) & 1
+            (i >> (du - a)) & 1
         } else {
             b += 1;
-            (j >> (cell.dv - b)) & 1
+            (j >> (dv - b)) & 1
         };
-        key |= u128::from(bit) << (PATH_TOP - t);
+        path = path << 1 | u128::from(bit);
     }
-    key |= 1 << (PATH_TOP - u32::from(cell.du + cell.dv));
-    key | node as u128
+    path
 }
 
 /// The depth of a terminal key's cell (halvings from the root).
@@ -215,6 +246,39 @@ mod tests {
         use Node::*;
         assert_eq!(shallow, [Split, Split, Leaf, Dropped, Leaf]);
         assert!(steep.is_empty());
+    }
+
+    #[test]
+    fn the_interleaved_path_is_the_halving_rule() {
+        let mut seed = 7u64;
+        for _ in 0..2000 {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let dv = ((seed >> 33) % 44) as u8;
+            let du = dv + ((seed >> 40) & 1) as u8;
+            if du >= MAX_DEPTH {
+                continue;
+            }
+            let i = (seed >> 3) & ((1u64 << du) - 1);
+            let j = (seed >> 17) & ((1u64 << dv) - 1);
+            let w = |d: u8| 3.0 / (1u64 << d) as f64;
+            let cell = Cell {
+                family: Family::Shallow,
+                u: [-1.0 + w(du) * i as f64, -1.0 + w(du) * (i + 1) as f64],
+                v: [-1.0 + w(dv) * j as f64, -1.0 + w(dv) * (j + 1) as f64],
+                du,
+                dv,
+            };
+            let depth = u32::from(du + dv);
+            let want = if depth == 0 {
+                0
+            } else {
+                path_bits(i, j, du, dv) << (PATH_TOP + 1 - depth)
+            };
+            let got = terminal_key(&cell, Node::Leaf) & !(1u128 << (PATH_TOP - depth)) & !3;
+            assert_eq!(got, want, "du {du} dv {dv} i {i} j {j}");
+        }
     }
 
     #[test]
