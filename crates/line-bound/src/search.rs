@@ -63,6 +63,10 @@ impl std::fmt::Debug for ProgressFn {
     }
 }
 
+/// The cells a search pops before a passed deadline stops it, if it evaluates no leaf first
+/// (a dive to a leaf is at most `2 * 44` halvings; see `Shared::stopped_from_outside`).
+pub const FIRST_DIVE_CELLS: u64 = 1024;
+
 /// How often [`Options::progress`] is called at most.
 pub const PROGRESS_EVERY: Duration = Duration::from_millis(200);
 
@@ -248,12 +252,17 @@ impl Shared {
             .fold(0.0, f64::max)
     }
 
-    /// Whether an outside rule (the stop flag, the deadline, the target) ends the search.
-    fn stopped_from_outside(&self) -> bool {
+    /// Whether an outside rule (the stop flag, the deadline, the target) ends a search that
+    /// has done `work` so far. The deadline ends a search only once it has evaluated a leaf or
+    /// popped [`FIRST_DIVE_CELLS`] cells: even a zero time limit then gives each task's best
+    /// line along its first dive (higher bound first), not only the corner lines, for a few
+    /// classifications of each task's points (a small multiple of `N` in all).
+    fn stopped_from_outside(&self, work: &BoundStats) -> bool {
+        let dived = work.leaves > 0 || work.cells >= FIRST_DIVE_CELLS;
         self.stop
             .as_ref()
             .is_some_and(|s| s.load(Ordering::Relaxed))
-            || self.deadline.is_some_and(|d| Instant::now() >= d)
+            || (dived && self.deadline.is_some_and(|d| Instant::now() >= d))
             || self.target.is_some_and(|t| self.best_lo() >= t)
     }
 
@@ -514,7 +523,7 @@ impl<'a, 's> Search<'a, 's> {
             shared.open[s].store(self.open_bound().to_bits(), Ordering::Relaxed);
             shared.report();
         }
-        if shared.stopped_from_outside() {
+        if shared.stopped_from_outside(&self.tracker.stats) {
             return true;
         }
         if let Some(g) = shared.gap
