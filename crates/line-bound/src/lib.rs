@@ -37,6 +37,12 @@
 //! every line of the cell). [`BestLine`](edge_core::BestLine) keeps the exact
 //! maximum. So the result is `d(L*)`, the same rational as the sweep's.
 //!
+//! # A proof of maximality
+//! With [`Options::proof`] a finished search also returns its tree ([`proof::Proof`]): one
+//! two-bit code per cell, from which the independent verifier (`edge_verify::proof`) rebuilds
+//! every cell and re-checks every drop and every leaf, so that a user can check `D <= value`
+//! as well as the certificate's `D >= value`.
+//!
 //! # When pruning does not pay
 //! On points on very few lines (all on one line, a handful of rows) the undecided sets stop
 //! shrinking and the leaves hold most of the points: leaf work `sum k^2` over leaves of `k`
