@@ -14,7 +14,7 @@
 use crate::discrepancy::{SideCounts, d_enclosure, d_enclosure_from_area, d_exact};
 use crate::{CandidateKind, Certificate, Side};
 use geom_predicates::filtered_max::{Contender, FilteredMax};
-use geom_predicates::{Orientation, Point, area_left_enclosure_with_sides, area_left_exact};
+use geom_predicates::{CornerSides, Point, area_left_enclosure_with_sides, area_left_exact};
 use num_rational::BigRational;
 
 /// A candidate line and its counts on the left of `through[0] -> through[1]`.
@@ -138,21 +138,37 @@ impl BestLine {
         self.max.offer(cand, enclosure);
     }
 
-    /// Offers a candidate whose corner sides the caller already knows exactly:
-    /// `corner_sides[i]` must be `orient(through[0], through[1], Point::CORNERS[i])`. This spares
-    /// the four orientation tests of [`offer`](Self::offer); sweeps that carry the corners as
-    /// items of their turn know the sides for free. Debug builds check the claim.
+    /// Offers the candidate line `line.through()`, whose exact corner sides `line` carries,
+    /// with its counts. This spares the four orientation tests of [`offer`](Self::offer):
+    /// sweeps that carry the corners as rays of the kernel's pencil get the sides for free
+    /// (`geom_predicates::pencil`), and a [`CornerSides`] cannot hold wrong ones.
+    ///
+    /// ```
+    /// use edge_core::{BestLine, Candidate, CandidateKind, count_left};
+    /// use geom_predicates::{CornerSides, Point};
+    /// let p = |x, y| Point::new(x, y).unwrap();
+    /// let pts = [p(0.25, 0.25), p(0.75, 0.75)];
+    /// let (a, b) = (p(0.0, 0.0), p(1.0, 1.0));
+    /// let (mut with, mut without) = (BestLine::new(2), BestLine::new(2));
+    /// with.offer_with_corner_sides(CornerSides::of(a, b), count_left(&pts, a, b), CandidateKind::PointPair);
+    /// without.offer(Candidate { through: [a, b], counts: count_left(&pts, a, b), kind: CandidateKind::PointPair });
+    /// assert_eq!(with.finish(), without.finish());
+    /// ```
     #[inline]
-    pub fn offer_with_corner_sides(&mut self, cand: Candidate, corner_sides: [Orientation; 4]) {
-        debug_assert_eq!(
-            corner_sides,
-            Point::CORNERS.map(|c| geom_predicates::orient(cand.through[0], cand.through[1], c)),
-            "bug: wrong corner sides for {cand:?}"
-        );
+    pub fn offer_with_corner_sides(
+        &mut self,
+        line: CornerSides,
+        counts: SideCounts,
+        kind: CandidateKind,
+    ) {
         self.candidates += 1;
-        let [a, b] = cand.through;
-        let area = area_left_enclosure_with_sides(a, b, corner_sides);
-        let enclosure = d_enclosure_from_area(area, cand.counts, self.n());
+        let area = area_left_enclosure_with_sides(line);
+        let enclosure = d_enclosure_from_area(area, counts, self.n());
+        let cand = Candidate {
+            through: line.through(),
+            counts,
+            kind,
+        };
         self.max.offer(cand, enclosure);
     }
 

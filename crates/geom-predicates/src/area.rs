@@ -21,7 +21,7 @@
 
 use crate::exact::U;
 use crate::exact::{to_common_scale, to_f64};
-use crate::{Orientation, Point, orient};
+use crate::{CornerSides, Orientation, Point};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
@@ -53,7 +53,7 @@ impl Enclosure {
 
 /// The sides of the four corners, in the order of [`Point::CORNERS`].
 fn corner_sides(a: Point, b: Point) -> [Orientation; 4] {
-    Point::CORNERS.map(|c| orient(a, b, c))
+    CornerSides::of(a, b).sides()
 }
 
 /// Walks the clipped polygon: calls `vertex` with each corner on or left of the line, and
@@ -225,22 +225,25 @@ pub fn left_polygon_f64(a: Point, b: Point) -> Vec<(f64, f64)> {
 /// assert!(e.contains(0.8)); // above y = 0.1 + 0.2 x: 1 - 0.2
 /// ```
 pub fn area_left_enclosure(a: Point, b: Point) -> Enclosure {
-    area_left_enclosure_with_sides(a, b, corner_sides(a, b))
+    area_left_enclosure_with_sides(CornerSides::of(a, b))
 }
 
-/// [`area_left_enclosure`] given the exact sides of the corners,
-/// `sides[i] = orient(a, b, Point::CORNERS[i])`, as a sweep that carries the corners knows them
-/// (`primal_sweep::PivotLine::corner_sides`). The sides are the caller's responsibility: wrong
-/// sides give a wrong enclosure; debug builds check them.
+/// [`area_left_enclosure`] of the line `line.through()`, whose exact corner sides `line`
+/// carries, so that no orientation test is made here. A [`CornerSides`] cannot hold wrong
+/// sides (see its invariant); the kernel's radial [`Pencil`](crate::pencil::Pencil) yields
+/// them for free, which is how the sweeps spare four orientation tests per line.
+///
+/// ```
+/// use geom_predicates::{area_left_enclosure, area_left_enclosure_with_sides, CornerSides, Point};
+/// let p = |x, y| Point::new(x, y).unwrap();
+/// let (a, b) = (p(0.0, 0.1), p(1.0, 0.3));
+/// assert_eq!(area_left_enclosure_with_sides(CornerSides::of(a, b)), area_left_enclosure(a, b));
+/// ```
 #[inline]
-pub fn area_left_enclosure_with_sides(a: Point, b: Point, sides: [Orientation; 4]) -> Enclosure {
-    debug_assert_eq!(
-        sides,
-        corner_sides(a, b),
-        "bug: wrong corner sides for {a:?} -> {b:?}"
-    );
+pub fn area_left_enclosure_with_sides(line: CornerSides) -> Enclosure {
+    let [a, b] = line.through();
     let (lo, hi) = if a.is_well_scaled() && b.is_well_scaled() {
-        let v = area_left_f64_with_sides(a, b, sides);
+        let v = area_left_f64_with_sides(a, b, line.sides());
         (v - AREA_ERROR, v + AREA_ERROR)
     } else {
         let v = to_f64(&area_left_exact(a, b));

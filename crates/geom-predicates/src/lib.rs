@@ -1,6 +1,8 @@
 //! The exact kernel of edisc: predicates on binary64 points of the unit square, exact slopes
-//! and lines, the exact area of the square cut by a line, exact conversions between binary64
-//! and rationals, and the filtered running maximum every engine's decisions go through.
+//! and lines, the exact area of the square cut by a line (with [`CornerSides`], a line bound to
+//! the exact sides of the corners it is clipped by), the exact angular order of the lines
+//! through a pivot ([`pencil`]), exact conversions between binary64 and rationals, and the
+//! filtered running maximum every engine's decisions go through.
 //!
 //! It is the leaf of the workspace: it knows points, predicates and numbers, not engines. What
 //! engines share (the discrepancy of a line, candidates, certificates, results) is `edge-core`.
@@ -26,14 +28,17 @@
 //! Deliberately, every item has one path to use: the crate root (`geom_predicates::Point`). The
 //! modules are public for their documentation (what each computes, its invariant, its proofs), and
 //! re-exported items are also reachable through them (`geom_predicates::point::Point`); do not use
-//! those paths. Items that only a module holds (`exact` and `filtered_max`) have that one path.
+//! those paths. Items that only a module holds (`exact`, `filtered_max` and `pencil`) have that
+//! one path.
 
 pub mod area;
 pub mod area_uv;
 pub mod chords;
+pub mod corner_sides;
 pub mod exact;
 pub mod filtered_max;
 pub mod orient;
+pub mod pencil;
 pub mod point;
 pub mod slope;
 
@@ -42,6 +47,7 @@ pub use area::{
     area_left_f64,
 };
 pub use chords::{special_chords, vertical_chord};
+pub use corner_sides::CornerSides;
 pub use orient::{Orientation, orient};
 pub use point::{Point, PointError, WELL_SCALED_MIN};
 pub use slope::{DegenerateSegment, Line, Slope, compare_slopes};

@@ -66,11 +66,8 @@ impl Leaf {
                     // Vertical in the frame: a line of the other family.
                     return ControlFlow::Continue(());
                 }
-                if line
-                    .items
-                    .iter()
-                    .any(|it| it.tag() != NOT_DATA && (it.tag() as usize) < i)
-                {
+                let mut tags = line.items.iter().map(|it| it.payload().tag());
+                if tags.any(|t| t != NOT_DATA && (t as usize) < i) {
                     return ControlFlow::Continue(());
                 }
                 tracker.stats.leaf_lines += 1;

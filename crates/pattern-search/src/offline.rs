@@ -238,7 +238,7 @@ impl OfflineSearch {
         stats.pivot_sweeps += 1;
         let through_q = self.sweep.run(q, 1, others(&self.points, Some(i)), |line| {
             let [a, b] = line.through;
-            let area = area_left_enclosure_with_sides(a, b, line.corner_sides);
+            let area = area_left_enclosure_with_sides(line.corner_sides);
             if reaches(a, b, area, line.counts, n, t, stats) {
                 ControlFlow::Break(())
             } else {

@@ -160,7 +160,7 @@ impl OnlineSearch {
         stats.pivot_sweeps += 1;
         let r = self.sweep.run(q, 1, others(&self.points, None), |line| {
             let [a, b] = line.through;
-            let area = area_left_enclosure_with_sides(a, b, line.corner_sides);
+            let area = area_left_enclosure_with_sides(line.corner_sides);
             if reaches(a, b, area, line.counts, n1, t, stats) {
                 ControlFlow::Break(())
             } else {
@@ -190,7 +190,7 @@ impl OnlineSearch {
                 m.consider(
                     a,
                     b,
-                    area_left_enclosure_with_sides(a, b, line.corner_sides),
+                    area_left_enclosure_with_sides(line.corner_sides),
                     line.counts,
                     stats,
                 );

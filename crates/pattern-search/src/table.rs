@@ -129,13 +129,7 @@ impl LineTable {
             .run::<()>(points[k], 1, others(points, Some(k)), |line| {
                 let mut area = None;
                 let mut area_of = || {
-                    *area.get_or_insert_with(|| {
-                        area_left_enclosure_with_sides(
-                            line.through[0],
-                            line.through[1],
-                            line.corner_sides,
-                        )
-                    })
+                    *area.get_or_insert_with(|| area_left_enclosure_with_sides(line.corner_sides))
                 };
                 let mut push = |other_owner: u32| {
                     lines.push(Line {
@@ -149,10 +143,10 @@ impl LineTable {
                 };
                 let mut other = false;
                 for it in line.items {
-                    if it.tag() == NONE {
+                    if it.payload().tag() == NONE {
                         other = true;
-                    } else if !only_later || it.tag() > owner {
-                        push(it.tag());
+                    } else if !only_later || it.payload().tag() > owner {
+                        push(it.payload().tag());
                     }
                 }
                 if other {

@@ -294,7 +294,8 @@ pub fn profile(points: &[Point], k: usize) -> Result<Profile, EngineError> {
                 || line
                     .items
                     .iter()
-                    .any(|it| it.tag() != NOT_DATA && it.tag() < i as u32)
+                    .map(|it| it.payload().tag())
+                    .any(|t| t != NOT_DATA && t < i as u32)
             {
                 // A line through an earlier point was seen from that point.
                 return ControlFlow::Continue(());

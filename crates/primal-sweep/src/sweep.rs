@@ -16,14 +16,11 @@
 //! The pivot's own multiplicity is always on the line. Starting at `theta = 0-`, `left` is the
 //! weight of all unflipped items.
 //!
-//! # Exact order with a float key
-//! The sort key is the pseudo-angle `-r_x / (|r_x| + r_y)` of the reduced vector, increasing in
-//! `alpha` on `[0, pi)` and within `5u` of its exact value for well-scaled inputs (two rounded
-//! differences perturb the ratio by at most `2u` relatively, the sum and the quotient by `u`
-//! each; it is at most 1 in size). Keys further apart than `GAP = 16u` are therefore in their
-//! exact order; each run of keys closer than that is re-sorted with the exact comparator
-//! (`orient`), which also splits it into groups of exactly equal direction. Inputs that are not
-//! well scaled are sorted with the exact comparator throughout.
+//! # Exact order and corner sides
+//! The order, the groups and the exact side of each corner on each line come from the kernel's
+//! [`Pencil`] (a float pseudo-angle key, exact re-sorting of the runs it cannot separate; see
+//! `geom_predicates::pencil`). The corners are rays of the pencil, so every line reaches
+//! [`BestLine`] as a [`CornerSides`] and the area is clipped without an orientation test.
 //!
 //! # Versus the paper
 //! The paper's primal algorithm sorts by slope around each point too; here ties (collinear runs,
@@ -32,54 +29,24 @@
 //! same turn, so every candidate line through the pivot is counted in O(1) after the sort.
 
 use crate::Multiset;
-use edge_core::{BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, SideCounts};
-use geom_predicates::{Orientation, Point, orient, special_chords};
-use std::cmp::Ordering;
+use edge_core::{BestLine, CandidateKind, EdgeDiscrepancy, EngineError, SideCounts};
+use geom_predicates::pencil::{Pencil, Ray};
+use geom_predicates::{CornerSides, Point, special_chords};
 use std::ops::ControlFlow;
-
-use geom_predicates::exact::U;
-/// Keys closer than this may be out of exact order and are re-sorted exactly.
-const GAP: f64 = 16.0 * U;
 
 /// The tag of an item that is not a data point (a corner, a chord end, the vertical).
 pub const NOT_DATA: u32 = u32::MAX;
 
-/// One direction seen from the pivot: a data point (with its weight and the caller's tag) or a
-/// point that only defines a line (weight 0, tag [`NOT_DATA`]).
+/// What the sweep attaches to each ray of its pencil: a data point's weight (multiplicity) and
+/// the caller's tag, or weight 0 and tag [`NOT_DATA`] for a point that only defines a line.
 #[derive(Clone, Copy, Debug)]
 pub struct Item {
-    q: Point,
-    key: f64,
-    flipped: bool,
     weight: u32,
     tag: u32,
     kind: CandidateKind,
-    /// Which corner of the square this item is (index into `Point::CORNERS`), if any.
-    corner: Option<u8>,
 }
 
 impl Item {
-    fn new(p: Point, q: Point, weight: u32, tag: u32, kind: CandidateKind) -> Item {
-        let (vx, vy) = (q.x() - p.x(), q.y() - p.y());
-        // The signs of rounded differences are the exact signs.
-        let flipped = vy < 0.0 || (vy == 0.0 && vx < 0.0);
-        let (rx, ry) = if flipped { (-vx, -vy) } else { (vx, vy) };
-        Item {
-            q,
-            key: -rx / (rx.abs() + ry),
-            flipped,
-            weight,
-            tag,
-            kind,
-            corner: None,
-        }
-    }
-
-    /// The point.
-    pub fn point(&self) -> Point {
-        self.q
-    }
-
     /// Its weight (multiplicity; 0 for points that only define lines).
     pub fn weight(&self) -> u32 {
         self.weight
@@ -89,21 +56,27 @@ impl Item {
     pub fn tag(&self) -> u32 {
         self.tag
     }
+
+    /// What makes its line a candidate.
+    pub fn kind(&self) -> CandidateKind {
+        self.kind
+    }
 }
 
 /// One line through the pivot, as the turn reaches it.
 #[derive(Clone, Copy, Debug)]
 pub struct PivotLine<'a> {
-    /// Two points on the line; the counts are for its left side.
+    /// Two points on the line; the counts are for its left side. The same as
+    /// `corner_sides.through()`.
     pub through: [Point; 2],
     /// Data weight strictly left of the line, and left or on it (the pivot included).
     pub counts: SideCounts,
-    /// The exact side of each corner of the square, in the order of `Point::CORNERS`.
-    pub corner_sides: [Orientation; 4],
+    /// The line with the exact side of each corner of the square.
+    pub corner_sides: CornerSides,
     /// The strongest kind among the items on the line (data points first).
     pub kind: CandidateKind,
     /// The items on the line (the pivot itself is not among them).
-    pub items: &'a [Item],
+    pub items: &'a [Ray<Item>],
 }
 
 /// The radial sweep about one pivot, with its buffer reused from call to call.
@@ -116,7 +89,7 @@ pub struct PivotLine<'a> {
 /// let mut sweep = PivotSweep::new();
 /// // About the centre, with one other point (weight 1, tag 7): find the line through both.
 /// let found = sweep.run(p(0.5, 0.5), 1, [(p(0.75, 0.75), 1, 7)], |line| {
-///     if line.items.iter().any(|it| it.tag() == 7) {
+///     if line.items.iter().any(|it| it.payload().tag() == 7) {
 ///         // The pivot and the other point are on it: the closed count holds both.
 ///         ControlFlow::Break(line.counts.closed)
 ///     } else {
@@ -127,7 +100,7 @@ pub struct PivotLine<'a> {
 /// ```
 #[derive(Clone, Debug, Default)]
 pub struct PivotSweep {
-    items: Vec<Item>,
+    pencil: Pencil<Item>,
 }
 
 impl PivotSweep {
@@ -148,34 +121,31 @@ impl PivotSweep {
         others: impl IntoIterator<Item = (Point, u32, u32)>,
         mut visit: impl FnMut(PivotLine<'_>) -> ControlFlow<B>,
     ) -> ControlFlow<B> {
-        let items = &mut self.items;
-        items.clear();
+        let pencil = &mut self.pencil;
+        pencil.reset(p);
         let mut mult = u64::from(pivot_weight);
-        let mut well_scaled = p.is_well_scaled();
+        let line_only = |kind| Item {
+            weight: 0,
+            tag: NOT_DATA,
+            kind,
+        };
         for (q, weight, tag) in others {
-            if q == p {
+            let kind = CandidateKind::PointPair;
+            if !pencil.push(q, Item { weight, tag, kind }) {
+                // A copy of the pivot.
                 mult += u64::from(weight);
-                continue;
-            }
-            well_scaled &= q.is_well_scaled();
-            items.push(Item::new(p, q, weight, tag, CandidateKind::PointPair));
-        }
-        for (i, c) in Point::CORNERS.into_iter().enumerate() {
-            if c != p {
-                items.push(Item {
-                    corner: Some(i as u8),
-                    ..Item::new(p, c, 0, NOT_DATA, CandidateKind::PointCorner)
-                });
             }
         }
+        pencil.push_corners(|_| line_only(CandidateKind::PointCorner));
+        // The chord ends and the vertical's end are never the pivot: a chord has `p` as its
+        // midpoint, and the vertical's end differs from `p` in `y`.
         for (e, _) in special_chords(p) {
-            items.push(Item::new(p, e, 0, NOT_DATA, CandidateKind::SpecialSlope));
+            let _ = pencil.push(e, line_only(CandidateKind::SpecialSlope));
         }
         let other_y = if p.y() == 0.0 { 1.0 } else { 0.0 };
         let v = Point::new(p.x(), other_y).expect("0 and 1 are in range");
-        items.push(Item::new(p, v, 0, NOT_DATA, CandidateKind::Vertical));
-        sort_items(p, items, well_scaled);
-        turn(p, mult, items, well_scaled, &mut visit)
+        let _ = pencil.push(v, line_only(CandidateKind::Vertical));
+        turn(mult, pencil, &mut visit)
     }
 }
 
@@ -232,126 +202,56 @@ pub fn sweep_pivots(set: &Multiset, pivots: impl IntoIterator<Item = usize>, bes
             .filter(|&(j, _)| j != k)
             .map(|(j, &(q, m))| (q, m, j as u32));
         let _ = sweep.run::<()>(p, mult, others, |line| {
-            best.offer_with_corner_sides(
-                Candidate {
-                    through: line.through,
-                    counts: line.counts,
-                    kind: line.kind,
-                },
-                line.corner_sides,
-            );
+            best.offer_with_corner_sides(line.corner_sides, line.counts, line.kind);
             ControlFlow::Continue(())
         });
     }
 }
 
-/// The exact order of two items by the angle of their reduced vectors.
-fn exact_cmp(p: Point, a: &Item, b: &Item) -> Ordering {
-    let o = orient(p, a.q, b.q);
-    let o = if a.flipped != b.flipped {
-        o.reverse()
-    } else {
-        o
-    };
-    match o {
-        Orientation::CounterClockwise => Ordering::Less,
-        Orientation::Collinear => Ordering::Equal,
-        Orientation::Clockwise => Ordering::Greater,
-    }
-}
-
-fn sort_items(p: Point, items: &mut [Item], well_scaled: bool) {
-    if !well_scaled {
-        items.sort_by(|a, b| exact_cmp(p, a, b));
-        return;
-    }
-    items.sort_unstable_by(|a, b| a.key.total_cmp(&b.key));
-    let mut start = 0;
-    while start < items.len() {
-        let mut end = start + 1;
-        while end < items.len() && items[end].key - items[end - 1].key <= GAP {
-            end += 1;
-        }
-        if end - start > 1 {
-            items[start..end].sort_by(|a, b| exact_cmp(p, a, b));
-        }
-        start = end;
-    }
-}
-
-/// Walks the sorted items as the line turns about `p`, visiting one line per direction.
-///
-/// Besides the counts, the turn knows the exact side of each corner (the corners are items):
-/// before its group an unflipped corner is left and a flipped one right, at its group it is on
-/// the line, after it the sides swap. A corner equal to `p` is on every line through `p`. The
-/// kernel then needs no orientation test to clip the square.
+/// Walks the pencil's lines as the line turns about the pivot, keeping the counts (module doc).
 fn turn<B>(
-    p: Point,
     mult: u64,
-    items: &[Item],
-    well_scaled: bool,
+    pencil: &mut Pencil<Item>,
     visit: &mut impl FnMut(PivotLine<'_>) -> ControlFlow<B>,
 ) -> ControlFlow<B> {
-    let mut left: u64 = items
+    let mut left: u64 = pencil
+        .rays()
         .iter()
-        .filter(|it| !it.flipped)
-        .map(|it| u64::from(it.weight))
+        .filter(|r| !r.flipped())
+        .map(|r| u64::from(r.payload().weight))
         .sum();
-    let mut corner_sides = [Orientation::Collinear; 4];
-    for it in items {
-        if let Some(c) = it.corner {
-            corner_sides[c as usize] = if it.flipped {
-                Orientation::Clockwise
-            } else {
-                Orientation::CounterClockwise
-            };
-        }
-    }
-    let mut start = 0;
-    while start < items.len() {
-        let mut end = start + 1;
-        while end < items.len()
-            && (!well_scaled || items[end].key - items[end - 1].key <= GAP)
-            && exact_cmp(p, &items[start], &items[end]) == Ordering::Equal
-        {
-            end += 1;
-        }
-        let group = &items[start..end];
+    for line in pencil.lines() {
+        let group = line.rays();
         let (mut on, mut leaving, mut joining) = (0u64, 0u64, 0u64);
         let mut kind = CandidateKind::Vertical;
-        let mut sides = corner_sides;
-        for it in group {
+        let mut add = |r: &Ray<Item>| {
+            let it = r.payload();
             on += u64::from(it.weight);
-            if it.flipped {
+            if r.flipped() {
                 joining += u64::from(it.weight);
             } else {
                 leaving += u64::from(it.weight);
             }
             kind = stronger(kind, it.kind);
-            if let Some(c) = it.corner {
-                sides[c as usize] = Orientation::Collinear;
-                corner_sides[c as usize] = if it.flipped {
-                    Orientation::CounterClockwise
-                } else {
-                    Orientation::Clockwise
-                };
-            }
+        };
+        // Most groups hold one ray: no loop for them.
+        if let [r] = group {
+            add(r);
+        } else {
+            group.iter().for_each(add);
         }
         let open = left - leaving;
-        // The direction u points from p towards an unflipped item and away from a flipped one.
-        let q = group[0];
         visit(PivotLine {
-            through: if q.flipped { [q.q, p] } else { [p, q.q] },
+            through: line.through(),
             counts: SideCounts {
                 open: open as usize,
                 closed: (open + on + mult) as usize,
             },
-            corner_sides: sides,
+            corner_sides: line.corner_sides(),
             kind,
             items: group,
         })?;
         left = open + joining;
-        start = end;
     }
     ControlFlow::Continue(())
 }
@@ -393,19 +293,20 @@ mod tests {
         .collect();
         let centre = p(0.5, 0.5);
         let others = pts.iter().filter(|&&q| q != centre).map(|&q| (q, 1, 0));
-        let mut sweep = PivotSweep::new();
-        let _ = sweep.run::<()>(centre, 1, others, |_| ControlFlow::Continue(()));
-        let items = &sweep.items;
-        for w in items.windows(2) {
-            assert_ne!(exact_cmp(p(0.5, 0.5), &w[0], &w[1]), Ordering::Greater);
-        }
+        let mut lines: Vec<Vec<(f64, f64)>> = Vec::new();
+        let _ = PivotSweep::new().run::<()>(centre, 1, others, |line| {
+            let mut on: Vec<(f64, f64)> = line.items.iter().map(|r| r.point().to_pair()).collect();
+            on.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            // A corner can also be a chord end: one point, two items.
+            on.dedup();
+            lines.push(on);
+            ControlFlow::Continue(())
+        });
         // (0.9,0.5) and (0.1,0.5) are one direction (angle 0), first; (0.7,0.7) and (0.3,0.3)
-        // one direction at 45 degrees.
-        assert_eq!(
-            exact_cmp(p(0.5, 0.5), &items[0], &items[1]),
-            Ordering::Equal
-        );
-        assert_eq!(items[0].key, -1.0);
+        // one direction at 45 degrees, with the corners (0, 0) and (1, 1). (The order itself
+        // is the kernel pencil's, tested there.)
+        assert_eq!(lines[0], [(0.1, 0.5), (0.9, 0.5)]);
+        assert!(lines.contains(&vec![(0.0, 0.0), (0.3, 0.3), (0.7, 0.7), (1.0, 1.0)]));
     }
 
     #[test]
@@ -433,6 +334,7 @@ mod tests {
 mod pivot_tests {
     use super::*;
     use edge_core::count_left;
+    use geom_predicates::{Orientation, orient};
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y).unwrap()
@@ -465,7 +367,8 @@ mod pivot_tests {
                 lines += 1;
                 let [a, b] = line.through;
                 assert_eq!(line.counts, count_left(&pts, a, b), "pivot {k}");
-                assert_eq!(line.corner_sides, Point::CORNERS.map(|c| orient(a, b, c)));
+                assert_eq!(line.corner_sides, CornerSides::of(a, b));
+                assert_eq!(line.corner_sides.through(), line.through);
                 assert_eq!(orient(a, b, pivot), Orientation::Collinear);
                 for it in line.items {
                     assert_eq!(orient(a, b, it.point()), Orientation::Collinear);
