@@ -32,6 +32,7 @@ use crate::Options;
 use crate::dcel::{Dcel, LineId};
 use crate::geometry::PrimalPoints;
 use crate::memory::SizeEstimate;
+use crate::progress::{build_work, insertion_work};
 use crate::specials::Specials;
 use crate::zone::insert_line;
 use edge_core::EngineError;
@@ -191,6 +192,33 @@ impl Arrangement {
     /// assert!(matches!(Arrangement::build(&pts, &small), Err(EngineError::MemoryLimit { .. })));
     /// ```
     pub fn build(points: &[Point], options: &Options) -> Result<Arrangement, EngineError> {
+        Arrangement::build_with_progress(points, options, |_, _| {})
+    }
+
+    /// [`build`](Self::build), calling `progress(done, total)` after each line inserted, in the
+    /// work units of [`Phase::Build`](crate::Phase::Build) (inserting among `k` lines counts
+    /// `k`; `total` is [`build_work`](crate::build_work) of the new lines, about `N^2 / 2`):
+    /// `done` strictly increases and equals `total` exactly once, in the last call (`(0, 0)`
+    /// once when no line is inserted). Not called when the memory check refuses.
+    ///
+    /// # Errors
+    /// As [`build`](Self::build).
+    ///
+    /// ```
+    /// use dual_arrangement::{Arrangement, Options};
+    /// use geom_predicates::Point;
+    /// let pts: Vec<Point> = (1..=3).map(|i| Point::new(i as f64 / 4.0, 0.3).unwrap()).collect();
+    /// let mut reports = Vec::new();
+    /// Arrangement::build_with_progress(&pts, &Options::default(), |done, total| reports.push((done, total)))?;
+    /// // Three new lines among 4, 5 and 6 lines.
+    /// assert_eq!(reports, [(4, 15), (9, 15), (15, 15)]);
+    /// # Ok::<(), edge_core::EngineError>(())
+    /// ```
+    pub fn build_with_progress(
+        points: &[Point],
+        options: &Options,
+        mut progress: impl FnMut(u64, u64),
+    ) -> Result<Arrangement, EngineError> {
         let est = SizeEstimate::for_points(points);
         est.check(options.effective_memory_limit())?;
         let mut b = ArrangementBuilder::with_capacity(
@@ -205,8 +233,15 @@ impl Arrangement {
                 new_lines.push(l);
             }
         }
-        for l in new_lines {
+        let total = build_work(new_lines.len());
+        let mut done = 0;
+        for (i, l) in new_lines.into_iter().enumerate() {
             b.insert_line(l);
+            done += insertion_work(i);
+            progress(done, total);
+        }
+        if total == 0 {
+            progress(0, 0);
         }
         // Room for every face and the outer one.
         b.dcel.reserve_faces(est.faces as usize + 1);

@@ -30,6 +30,7 @@
 
 use crate::arrangement::Arrangement;
 use crate::dcel::{LineId, VertexId, VertexTag};
+use crate::progress::EVALUATE_REPORT_VERTICES;
 use crate::specials::Place;
 use edge_core::{BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, SideCounts};
 use geom_predicates::{Point, vertical_chord};
@@ -52,16 +53,47 @@ impl Arrangement {
     /// assert_eq!(d.certificate.value, BigRational::new(1.into(), 2.into()));
     /// ```
     pub fn edge_discrepancy(&self) -> Result<EdgeDiscrepancy, EngineError> {
+        self.edge_discrepancy_with_progress(|_, _| {})
+    }
+
+    /// [`edge_discrepancy`](Self::edge_discrepancy), calling `progress(done, total)` in the
+    /// units of [`Phase::Evaluate`](crate::Phase::Evaluate): vertex records, every
+    /// [`EVALUATE_REPORT_VERTICES`](crate::EVALUATE_REPORT_VERTICES) of them, and
+    /// `(total, total)` exactly once, last, when the result is known.
+    ///
+    /// # Errors
+    /// As [`edge_discrepancy`](Self::edge_discrepancy) (then `progress` is not called).
+    ///
+    /// ```
+    /// use dual_arrangement::Arrangement;
+    /// use geom_predicates::Point;
+    /// let arr = Arrangement::build(&[Point::new(0.5, 0.25).unwrap()], &Default::default()).unwrap();
+    /// let mut reports = Vec::new();
+    /// let d = arr.edge_discrepancy_with_progress(|done, total| reports.push((done, total))).unwrap();
+    /// // Fewer vertices than one report's worth: the last report only.
+    /// assert!(matches!(reports[..], [(done, total)] if done == total && total > 0));
+    /// assert_eq!(d, arr.edge_discrepancy().unwrap());
+    /// ```
+    pub fn edge_discrepancy_with_progress(
+        &self,
+        mut progress: impl FnMut(u64, u64),
+    ) -> Result<EdgeDiscrepancy, EngineError> {
         let n = self.dcel.points();
         if n == 0 {
             return Err(EngineError::EmptyInput);
         }
         let mut best = BestLine::new(n);
-        self.offer_vertices(&mut best);
+        let total = self.dcel.vertex_count() as u64;
+        self.offer_vertices(&mut best, |done| {
+            if done < total {
+                progress(done, total);
+            }
+        });
         self.offer_special_slopes(&mut best);
         let points = self.points();
         offer_verticals(&mut best, &points);
         best.offer_corner_pairs(&points);
+        progress(total, total);
         best.into_result()
     }
 
@@ -99,11 +131,14 @@ impl Arrangement {
         });
     }
 
-    fn offer_vertices(&self, best: &mut BestLine) {
+    /// Offers every vertex's line, calling `reached(done)` with the vertices done after every
+    /// [`EVALUATE_REPORT_VERTICES`] of them.
+    fn offer_vertices(&self, best: &mut BestLine, mut reached: impl FnMut(u64)) {
         // The face above a simple vertex and its level are two dependent loads at random
         // places; gathering them for a batch of vertices in tight loops lets the misses overlap
         // instead of waiting behind each candidate's evaluation.
         const BATCH: usize = 256;
+        const _: () = assert!(EVALUATE_REPORT_VERTICES.is_multiple_of(BATCH));
         let d = &self.dcel;
         let mut faces = [crate::dcel::FaceId::OUTER; BATCH];
         let mut levels = [0u32; BATCH];
@@ -135,6 +170,9 @@ impl Arrangement {
                 }
             }
             start = chunk.end;
+            if start.is_multiple_of(EVALUATE_REPORT_VERTICES) {
+                reached(start as u64);
+            }
         }
     }
 

@@ -78,7 +78,8 @@
 //! coordinate; the geometry (`geometry`, the primal points) answers a small trait of exact
 //! comparisons (`traits`); the zone walk (`zone`) inserts a line asking only that trait;
 //! `arrangement` holds the builder and the frozen value, `query` the walk, `evaluate` the
-//! discrepancy, `validate` every invariant (`invalid` its error), `memory` the size estimate. Every public item is
+//! discrepancy, `validate` every invariant (`invalid` its error), `memory` the size estimate,
+//! `progress` the work units a long run reports ([`Phase`]). Every public item is
 //! re-exported here, at one path. See `docs/dual-arrangement.md` for the module map.
 
 mod arrangement;
@@ -87,6 +88,7 @@ mod evaluate;
 mod geometry;
 mod invalid;
 mod memory;
+mod progress;
 mod query;
 mod specials;
 mod traits;
@@ -102,6 +104,7 @@ pub use invalid::{
 pub use memory::{
     ADDRESSABLE_BYTES, FALLBACK_MEMORY_LIMIT, SizeEstimate, default_memory_limit, describe_error,
 };
+pub use progress::{EVALUATE_REPORT_VERTICES, Phase, build_work};
 pub use query::{Counts, VertexKind};
 
 use edge_core::{EdgeDiscrepancy, EngineError};
@@ -158,8 +161,42 @@ pub fn edge_discrepancy_with(
     points: &[Point],
     options: &Options,
 ) -> Result<EdgeDiscrepancy, EngineError> {
+    edge_discrepancy_with_progress(points, options, |_, _, _| {})
+}
+
+/// [`edge_discrepancy_with`], calling `progress(phase, done, total)` as it runs: the build's
+/// reports ([`Arrangement::build_with_progress`]), then the evaluation's
+/// ([`Arrangement::edge_discrepancy_with_progress`]). In each phase `total` is fixed, `done`
+/// strictly increases and reaches `total` exactly once, in the phase's last report; the units
+/// take about equal time within a phase (see [`Phase`]), so a display can show an ETA.
+///
+/// # Errors
+/// As [`edge_discrepancy`]; then `progress` is not called.
+///
+/// ```
+/// use dual_arrangement::{Options, Phase, edge_discrepancy_with, edge_discrepancy_with_progress};
+/// let pts = sampling_patterns::uniform(40, 1);
+/// let mut last = Vec::new();
+/// let d = edge_discrepancy_with_progress(&pts, &Options::default(), |phase, done, total| {
+///     assert!(done <= total);
+///     if done == total {
+///         last.push(phase);
+///     }
+/// })?;
+/// assert_eq!(last, [Phase::Build, Phase::Evaluate]);
+/// assert_eq!(d, edge_discrepancy_with(&pts, &Options::default())?);
+/// # Ok::<(), edge_core::EngineError>(())
+/// ```
+pub fn edge_discrepancy_with_progress(
+    points: &[Point],
+    options: &Options,
+    mut progress: impl FnMut(Phase, u64, u64),
+) -> Result<EdgeDiscrepancy, EngineError> {
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
-    Arrangement::build(points, options)?.edge_discrepancy()
+    let arr = Arrangement::build_with_progress(points, options, |done, total| {
+        progress(Phase::Build, done, total)
+    })?;
+    arr.edge_discrepancy_with_progress(|done, total| progress(Phase::Evaluate, done, total))
 }

@@ -72,6 +72,29 @@ struct Dir {
 
 /// The float radial sweep: O(N^2 log N), every decision on rounded values.
 pub fn float_sweep(points: &[Point]) -> Result<FloatLine, EngineError> {
+    float_sweep_with_progress(points, |_, _| {})
+}
+
+/// [`float_sweep`], calling `progress(done, total)` after each pivot, with `done` the distinct
+/// pivots swept and `total` all of them (each costs the same O(N log N) sort, so the fraction
+/// done is the fraction of the time): `done` strictly increases and equals `total` exactly
+/// once, in the last call.
+///
+/// # Errors
+/// As [`float_sweep`]; then `progress` is not called.
+///
+/// ```
+/// use geom_predicates::Point;
+/// let pts = [Point::new(0.25, 0.5).unwrap(), Point::new(0.75, 0.5).unwrap(), Point::new(0.75, 0.5).unwrap()];
+/// let mut reports = Vec::new();
+/// let f = primal_sweep::float_sweep_with_progress(&pts, |done, total| reports.push((done, total))).unwrap();
+/// assert_eq!(reports, [(1, 2), (2, 2)]); // two distinct pivots
+/// assert_eq!(f, primal_sweep::float_sweep(&pts).unwrap());
+/// ```
+pub fn float_sweep_with_progress(
+    points: &[Point],
+    mut progress: impl FnMut(u64, u64),
+) -> Result<FloatLine, EngineError> {
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
@@ -101,6 +124,7 @@ pub fn float_sweep(points: &[Point]) -> Result<FloatLine, EngineError> {
         }
     };
     let mut dirs: Vec<Dir> = Vec::new();
+    let pivots = set.distinct().len() as u64;
     for (k, &(p, mult)) in set.distinct().iter().enumerate() {
         dirs.clear();
         let mut push = |q: Point, weight: u32, kind| {
@@ -158,6 +182,7 @@ pub fn float_sweep(points: &[Point]) -> Result<FloatLine, EngineError> {
             left = open + joining;
             i = j;
         }
+        progress(k as u64 + 1, pivots);
     }
     // The four edges and two diagonals, counted with the float cross product.
     let c = Point::CORNERS;
@@ -196,6 +221,20 @@ mod tests {
             f.value
         );
         assert_eq!(f.n, 4);
+    }
+
+    #[test]
+    fn progress_is_monotone_and_reaches_the_total_once_at_the_end() {
+        let mut pts = sampling_patterns::uniform(60, 3);
+        pts.extend_from_within(..10); // duplicates are not pivots of their own
+        let mut reports = Vec::new();
+        let f = float_sweep_with_progress(&pts, |done, total| reports.push((done, total))).unwrap();
+        assert_eq!(f, float_sweep(&pts).unwrap());
+        assert_eq!(reports.len(), 60);
+        assert!(reports.iter().all(|&(_, total)| total == 60));
+        assert!(reports.windows(2).all(|w| w[0].0 < w[1].0));
+        assert_eq!(reports.iter().filter(|&&(d, t)| d == t).count(), 1);
+        assert_eq!(reports.last(), Some(&(60, 60)));
     }
 
     #[test]

@@ -35,7 +35,7 @@ pub mod rms;
 mod sweep;
 
 pub use bound::lines_bound;
-pub use float::{FloatLine, float_sweep};
+pub use float::{FloatLine, float_sweep, float_sweep_with_progress};
 pub use multiset::Multiset;
 pub use naive::{naive, naive_with_progress};
 pub use parallel::{CHUNK_ITEMS, sweep_threads, sweep_threads_until};
