@@ -116,7 +116,9 @@ impl Progress {
     }
 
     fn register(bar: ProgressBar) -> Progress {
-        // Redraw by time even when the work reports rarely, so the clock and ETA move.
+        // Drawn at once (a phase that ends before the first tick is still seen), then
+        // redrawn by time even when the work reports rarely, so the clock and ETA move.
+        bar.tick();
         bar.enable_steady_tick(Duration::from_millis(250));
         *ACTIVE.lock().unwrap_or_else(|e| e.into_inner()) = Some(bar.clone());
         Progress { bar }

@@ -235,6 +235,38 @@ fn progress_is_drawn_by_time_and_cleared_at_the_end() {
 }
 
 #[test]
+fn the_dual_and_float_engines_show_a_bar_with_an_eta_too() {
+    for (engine, labels) in [
+        (
+            "dual",
+            &[
+                "dual arrangement: build: ",
+                " work units [",
+                "dual arrangement: evaluate: ",
+                " vertices [",
+            ][..],
+        ),
+        ("float", &["float sweep: ", " pivots ["][..]),
+    ] {
+        let out = run(
+            &["edge", "-", "--engine", engine, "--json"],
+            &grid(250),
+            &[("EDISC_PROGRESS", "always")],
+        );
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+        let err = text(&out.stderr);
+        for label in labels {
+            assert!(err.contains(label), "{engine}: {label} in {err:?}");
+        }
+        assert!(err.contains("ETA"), "{engine}: {err:?}");
+        assert!(
+            err.ends_with("\r\x1b[2K"),
+            "{engine}: the last thing written clears the line: {err:?}"
+        );
+    }
+}
+
+#[test]
 fn a_long_run_is_announced_and_ctrl_c_clears_the_progress() {
     // About 2 ns x N^3 = 2 minutes at N = 4000 on the reference machine: announced.
     let mut child = Command::new(env!("CARGO_BIN_EXE_edisc"))

@@ -3,6 +3,7 @@
 use super::Failure;
 use crate::certjson::{EdgeJson, SearchStatsJson, ShardJson, rational_display, rational_string};
 use crate::progress::Progress;
+use dual_arrangement::Phase;
 use edge_core::{EdgeDiscrepancy, EngineError};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
@@ -134,16 +135,10 @@ fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
 }
 
 /// Runs one exact engine, with progress on stderr when asked (see [`crate::progress`]).
-/// [`edge`] runs the float engine apart; it never reaches here.
+/// [`edge`] runs the float and bound engines apart; they never reach here.
 fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
     let show = opts.progress;
     match opts.engine {
-        Engine::Bound => {
-            let bar = Progress::spinner("bound search", show);
-            let r = run_bound(points, opts).map(|o| o.result);
-            bar.finish();
-            r
-        }
         Engine::Naive => {
             let bar = Progress::bar("naive", "candidate lines", 0, show);
             let r = primal_sweep::naive_with_progress(points, |done, total| {
@@ -154,17 +149,33 @@ fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, E
             r
         }
         Engine::Dual => {
-            let bar = Progress::spinner("dual arrangement", show);
-            let r = dual_arrangement::edge_discrepancy_with(
+            // One bar per phase, each in its own work units (see `dual_arrangement::Phase`).
+            let mut bar: Option<(Phase, Progress)> = None;
+            let r = dual_arrangement::edge_discrepancy_with_progress(
                 points,
                 &dual_arrangement::Options {
                     memory_limit: opts.memory_limit,
                 },
+                |phase, done, total| {
+                    if bar.as_ref().map(|(p, _)| *p) != Some(phase) {
+                        // Clears the previous phase's bar before the next one is drawn.
+                        drop(bar.take());
+                        let (label, unit) = match phase {
+                            Phase::Build => ("dual arrangement: build", "work units"),
+                            Phase::Evaluate => ("dual arrangement: evaluate", "vertices"),
+                        };
+                        bar = Some((phase, Progress::bar(label, unit, total, show)));
+                    }
+                    if let Some((_, b)) = &bar {
+                        b.set(done);
+                    }
+                },
             );
-            bar.finish();
+            drop(bar);
             r
         }
         Engine::Float => unreachable!("bug: the float engine is run by edge_float"),
+        Engine::Bound => unreachable!("bug: the bound engine is run by edge, for its outcome"),
         Engine::Sweep => {
             let bar = Progress::bar("sweep", "pivots", 0, show);
             let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
@@ -191,8 +202,11 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
     check_flags(opts)?;
     let t = Instant::now();
     let (r, outcome) = if opts.engine == Engine::Bound {
-        let o = run_bound(points, opts)
-            .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+        // The search is output-sensitive: its length is not known as it runs, so a spinner.
+        let bar = Progress::spinner("bound search", opts.progress);
+        let o = run_bound(points, opts);
+        bar.finish();
+        let o = o.map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
         (o.result.clone(), Some(o))
     } else {
         let r = run_engine(points, opts)
@@ -247,8 +261,12 @@ fn pretty(json: &EdgeJson) -> String {
 /// certificate.
 fn edge_float(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
     let t = Instant::now();
-    let bar = Progress::spinner("float sweep", opts.progress);
-    let f = primal_sweep::float_sweep(points).map_err(|e| Failure::BadInput(e.to_string()));
+    let bar = Progress::bar("float sweep", "pivots", 0, opts.progress);
+    let f = primal_sweep::float_sweep_with_progress(points, |done, total| {
+        bar.set_length(total);
+        bar.set(done);
+    })
+    .map_err(|e| Failure::BadInput(e.to_string()));
     bar.finish();
     let f = f?;
     let seconds = t.elapsed().as_secs_f64();
