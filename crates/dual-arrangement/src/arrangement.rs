@@ -209,7 +209,8 @@ impl Arrangement {
     /// use geom_predicates::Point;
     /// let pts: Vec<Point> = (1..=3).map(|i| Point::new(i as f64 / 4.0, 0.3).unwrap()).collect();
     /// let mut reports = Vec::new();
-    /// Arrangement::build_with_progress(&pts, &Options::default(), |done, total| reports.push((done, total)))?;
+    /// let record = |done, total| reports.push((done, total));
+    /// Arrangement::build_with_progress(&pts, &Options::default(), record)?;
     /// // Three new lines among 4, 5 and 6 lines.
     /// assert_eq!(reports, [(4, 15), (9, 15), (15, 15)]);
     /// # Ok::<(), edge_core::EngineError>(())

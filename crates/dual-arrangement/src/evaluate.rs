@@ -67,9 +67,11 @@ impl Arrangement {
     /// ```
     /// use dual_arrangement::Arrangement;
     /// use geom_predicates::Point;
-    /// let arr = Arrangement::build(&[Point::new(0.5, 0.25).unwrap()], &Default::default()).unwrap();
+    /// let pts = [Point::new(0.5, 0.25).unwrap()];
+    /// let arr = Arrangement::build(&pts, &Default::default()).unwrap();
     /// let mut reports = Vec::new();
-    /// let d = arr.edge_discrepancy_with_progress(|done, total| reports.push((done, total))).unwrap();
+    /// let d = arr.edge_discrepancy_with_progress(|done, total| reports.push((done, total)));
+    /// let d = d.unwrap();
     /// // Fewer vertices than one report's worth: the last report only.
     /// assert!(matches!(reports[..], [(done, total)] if done == total && total > 0));
     /// assert_eq!(d, arr.edge_discrepancy().unwrap());

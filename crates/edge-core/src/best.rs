@@ -149,9 +149,10 @@ impl BestLine {
     /// let p = |x, y| Point::new(x, y).unwrap();
     /// let pts = [p(0.25, 0.25), p(0.75, 0.75)];
     /// let (a, b) = (p(0.0, 0.0), p(1.0, 1.0));
+    /// let (counts, kind) = (count_left(&pts, a, b), CandidateKind::PointPair);
     /// let (mut with, mut without) = (BestLine::new(2), BestLine::new(2));
-    /// with.offer_with_corner_sides(CornerSides::of(a, b), count_left(&pts, a, b), CandidateKind::PointPair);
-    /// without.offer(Candidate { through: [a, b], counts: count_left(&pts, a, b), kind: CandidateKind::PointPair });
+    /// with.offer_with_corner_sides(CornerSides::of(a, b), counts, kind);
+    /// without.offer(Candidate { through: [a, b], counts, kind });
     /// assert_eq!(with.finish(), without.finish());
     /// ```
     #[inline]

@@ -20,15 +20,12 @@ use crate::{Orientation, Point, orient};
 /// does.
 ///
 /// ```
-/// use geom_predicates::{CornerSides, Orientation, Point};
+/// use geom_predicates::{CornerSides, Orientation::*, Point};
 /// let p = |x, y| Point::new(x, y).unwrap();
 /// // The diagonal from (0, 0) to (1, 1): (1, 0) is right of it, (0, 1) left.
 /// let s = CornerSides::of(p(0.0, 0.0), p(1.0, 1.0));
 /// assert_eq!(s.through(), [p(0.0, 0.0), p(1.0, 1.0)]);
-/// assert_eq!(
-///     s.sides(),
-///     [Orientation::Collinear, Orientation::Clockwise, Orientation::Collinear, Orientation::CounterClockwise]
-/// );
+/// assert_eq!(s.sides(), [Collinear, Clockwise, Collinear, CounterClockwise]);
 /// ```
 ///
 /// Nothing outside the kernel can pair a line with sides of its own choosing:
@@ -36,7 +33,8 @@ use crate::{Orientation, Point, orient};
 /// ```compile_fail
 /// use geom_predicates::{CornerSides, Orientation, Point};
 /// let p = |x, y| Point::new(x, y).unwrap();
-/// let wrong = CornerSides { through: [p(0.0, 0.0), p(1.0, 1.0)], sides: [Orientation::Collinear; 4] };
+/// let through = [p(0.0, 0.0), p(1.0, 1.0)];
+/// let wrong = CornerSides { through, sides: [Orientation::Collinear; 4] };
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct CornerSides {

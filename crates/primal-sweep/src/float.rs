@@ -85,9 +85,11 @@ pub fn float_sweep(points: &[Point]) -> Result<FloatLine, EngineError> {
 ///
 /// ```
 /// use geom_predicates::Point;
-/// let pts = [Point::new(0.25, 0.5).unwrap(), Point::new(0.75, 0.5).unwrap(), Point::new(0.75, 0.5).unwrap()];
+/// let p = |x, y| Point::new(x, y).unwrap();
+/// let pts = [p(0.25, 0.5), p(0.75, 0.5), p(0.75, 0.5)];
 /// let mut reports = Vec::new();
-/// let f = primal_sweep::float_sweep_with_progress(&pts, |done, total| reports.push((done, total))).unwrap();
+/// let record = |done, total| reports.push((done, total));
+/// let f = primal_sweep::float_sweep_with_progress(&pts, record).unwrap();
 /// assert_eq!(reports, [(1, 2), (2, 2)]); // two distinct pivots
 /// assert_eq!(f, primal_sweep::float_sweep(&pts).unwrap());
 /// ```
