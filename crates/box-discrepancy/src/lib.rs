@@ -34,10 +34,16 @@
 //!
 //! # Paths
 //!
-//! Deliberately, every item has one path to use: the crate root (`box_discrepancy::l2_star`). The
-//! modules are public for their documentation (what each computes, its invariant, its proofs), and
-//! re-exported items are also reachable through them (`box_discrepancy::l2::l2_star`); do not use
-//! those paths. `Point` is re-exported for convenience; it is `geom_predicates::Point`.
+//! Deliberately, every item is used at the crate root (`box_discrepancy::l2_star`), and the
+//! modules [`l2`], [`l2_family`](mod@l2_family) and [`star`] are public only for their docs
+//! (what each computes, its invariant, its proofs). So their items have a second path through
+//! the module, not to be used: [`L2Star`], [`l2_star`], [`l2_star_warnock`] (in [`l2`]);
+//! [`L2Discrepancy`], [`L2Kind`], [`l2_discrepancy`], [`l2_family()`] (in
+//! [`l2_family`](mod@l2_family)); [`AnchoredBox`], [`BoxKind`], [`StarDiscrepancy`],
+//! [`star_discrepancy_naive`], [`star_discrepancy_quadratic`] (in [`star`]).
+//! [`star_discrepancy`], [`star_discrepancy_with_progress`] and [`BoxError`] have the root path
+//! only. [`Point`] is re-exported so that callers need not depend on `geom-predicates` to name
+//! the input type; it is `geom_predicates::Point`.
 
 #![forbid(unsafe_code)]
 

@@ -5,9 +5,9 @@
 //! - [`best`]: [`BestLine`], the running maximum of `d(L)` over the candidate lines an engine
 //!   streams in, exact by the kernel's filtered-maximum rule, mergeable across threads and
 //!   machines.
-//! - [`certificate`]: the [`Certificate`] of a worst line (and what kind of candidate it was),
-//!   which `edge-verify` re-checks from scratch.
-//! - [`engine`]: [`EdgeDiscrepancy`], what an engine returns, and [`EngineError`].
+//! - [`Certificate`]: the certificate of a worst line (and what kind of candidate it was,
+//!   [`CandidateKind`]), which `edge-verify` re-checks from scratch.
+//! - [`EdgeDiscrepancy`]: what an engine returns, and [`EngineError`].
 //!
 //! The kernel knows points, predicates and areas; this crate knows lines as candidates of the
 //! edge discrepancy. Engines (`primal-sweep`, `dual-arrangement`, ...) depend on both.
@@ -32,16 +32,20 @@
 //!
 //! # Paths
 //!
-//! Deliberately, every item has one path to use: the crate root (`edge_core::BestLine`). The
-//! modules are public for their documentation (what each computes, its invariant, its proofs), and
-//! re-exported items are also reachable through them (`edge_core::best::BestLine`); do not use
-//! those paths. Items that only a module holds (`best::ExactLine` and the `discrepancy::d_*`
-//! enclosures) have that one path.
+//! Each item has one path, with one deliberate exception. The certificate and engine types
+//! ([`Certificate`], [`CandidateKind`], [`Side`], [`EdgeDiscrepancy`], [`EngineError`],
+//! [`MAX_COUNTED_POINTS`]) live at the crate root only. The modules [`best`] and
+//! [`discrepancy`] are public for their docs (the filtered-maximum rule, the proven enclosure of
+//! `d`) and hold their items; the ones every engine uses are also re-exported at the root, where
+//! the workspace names them: [`BestLine`], [`Candidate`], [`FilterStats`] (from [`best`]) and
+//! [`line_discrepancy`], [`LineDiscrepancy`], [`SideCounts`], [`count_left`], [`D_ERROR`] (from
+//! [`discrepancy`]); use the root paths. [`best::ExactLine`] and the `discrepancy::d_*`
+//! enclosures have their module path only.
 
 pub mod best;
-pub mod certificate;
+mod certificate;
 pub mod discrepancy;
-pub mod engine;
+mod engine;
 
 pub use best::{BestLine, Candidate, FilterStats};
 pub use certificate::{CandidateKind, Certificate, Side};

@@ -9,9 +9,9 @@
 //!
 //! Every combinatorial answer (a sign, a count, an order, a comparison of two discrepancies) is
 //! exact for the binary64 inputs. Floats are used only as filters whose error bounds are proven
-//! in the module docs ([`area`], [`slope`], [`filtered_max`]); when a bound does not decide, the
-//! exact path (robust's adaptive orientation, `num-bigint` integers, `num-rational` rationals)
-//! does.
+//! in the docs of [`area`], [`area_uv`], [`compare_slopes`], [`pencil`] and [`filtered_max`];
+//! when a bound does not decide, the exact path (robust's adaptive orientation, `num-bigint`
+//! integers, `num-rational` rationals) does.
 //!
 //! ```
 //! use geom_predicates::{area_left_exact, orient, Orientation, Point};
@@ -25,22 +25,26 @@
 //!
 //! # Paths
 //!
-//! Deliberately, every item has one path to use: the crate root (`geom_predicates::Point`). The
-//! modules are public for their documentation (what each computes, its invariant, its proofs), and
-//! re-exported items are also reachable through them (`geom_predicates::point::Point`); do not use
-//! those paths. Items that only a module holds (`exact`, `filtered_max` and `pencil`) have that
-//! one path.
+//! Each item has one path, with one deliberate exception. The points, predicates, slopes, lines,
+//! chords and [`CornerSides`] live at the crate root only (their modules are private). The
+//! modules whose docs carry a proof or an algorithm are public and hold their items:
+//! [`area_uv`], [`exact`], [`filtered_max`], [`pencil`], and [`area`], whose six most used
+//! items are also re-exported at the root, where the rest of the workspace names them:
+//! [`area_left_exact`], [`area_left_f64`], [`area_left_enclosure`],
+//! [`area_left_enclosure_with_sides`], [`Enclosure`] and [`AREA_ERROR`] (so
+//! `geom_predicates::area_left_exact` and `geom_predicates::area::area_left_exact` are the same
+//! function; use the first). [`area::left_polygon_f64`], for drawing, stays in its module.
 
 pub mod area;
 pub mod area_uv;
-pub mod chords;
-pub mod corner_sides;
+mod chords;
+mod corner_sides;
 pub mod exact;
 pub mod filtered_max;
-pub mod orient;
+mod orient;
 pub mod pencil;
-pub mod point;
-pub mod slope;
+mod point;
+mod slope;
 
 pub use area::{
     AREA_ERROR, Enclosure, area_left_enclosure, area_left_enclosure_with_sides, area_left_exact,
@@ -48,6 +52,6 @@ pub use area::{
 };
 pub use chords::{special_chords, vertical_chord};
 pub use corner_sides::CornerSides;
-pub use orient::{Orientation, orient};
+pub use orient::{Orientation, orient, orient_exact};
 pub use point::{Point, PointError, WELL_SCALED_MIN};
 pub use slope::{DegenerateSegment, Line, Slope, compare_slopes};

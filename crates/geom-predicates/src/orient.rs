@@ -56,6 +56,12 @@ impl Orientation {
 
 /// Exact orientation of `c` relative to the directed line `a -> b`.
 ///
+/// Well-scaled inputs (see [`WELL_SCALED_MIN`](crate::WELL_SCALED_MIN)) go to Shewchuk's
+/// adaptive predicate from the `robust` crate, which is exact as long as nothing underflows;
+/// the well-scaled condition proves that. Anything else (coordinates below `2^-300`,
+/// subnormals) is decided on big integers ([`orient_exact`]). Either way the sign is the sign
+/// of the exact determinant of the binary64 inputs.
+///
 /// ```
 /// use geom_predicates::{orient, Orientation, Point};
 /// let p = |x, y| Point::new(x, y).unwrap();

@@ -44,8 +44,12 @@ fn rightward(p: Point, q: Point) -> Result<(Point, Point), DegenerateSegment> {
 ///
 /// Slopes are of undirected lines: `p -> q` and `q -> p` have the same slope, and a vertical
 /// segment has slope `+infinity` (equal to every other vertical one). The answer is exact for
-/// the binary64 inputs; a float filter with the bound of `SLOPE_FILTER` decides almost every
-/// call, and big integers decide the rest.
+/// the binary64 inputs; a float filter decides almost every call, and big integers decide the
+/// rest. The filter's bound: when nothing underflows (well-scaled points), the computed
+/// `dy1*dx2 - dy2*dx1` is within `(4u + 16u^2)(|dy1*dx2| + |dy2*dx1|)` of the exact value
+/// (three roundings in each product, counting the two rounded differences, one in the
+/// subtraction), and `5u` times the sum also covers the rounding of the bound itself; a sign
+/// is trusted only when the value is further from 0 than that.
 ///
 /// ```
 /// use geom_predicates::{compare_slopes, Point};

@@ -57,6 +57,14 @@
 //! let sweep = primal_sweep::sweep(&pts).unwrap();
 //! assert_eq!(fast.certificate.value, sweep.certificate.value);
 //! ```
+//!
+//! # Paths
+//!
+//! The modules are public for their docs (the geometry of cells, the classification's proof,
+//! the leaves, the search, the shards) and hold their items, each at its module path, with
+//! one deliberate exception: the search's [`Options`] and [`BoundStats`], which every caller of
+//! [`bound_with`] needs, are also re-exported at the root (`line_bound::Options` is
+//! `line_bound::search::Options`; use the first).
 
 pub mod cell;
 pub mod classify;

@@ -34,6 +34,15 @@
 //! assert!(off.trace.windows(2).all(|w| w[1].d < w[0].d));
 //! assert_eq!(off.trace.last().unwrap().d, off.discrepancy.certificate.value);
 //! ```
+//!
+//! # Paths
+//!
+//! The searches, their parameters and results, [`OnlineSearch`], [`OfflineSearch`] and
+//! [`NearLine`] live at the crate root only; [`rng`] holds the seeded stream. One deliberate
+//! double path: the module [`anneal`](mod@anneal) is public for its essay, and its items,
+//! [`anneal()`], [`anneal_observed`], [`AnnealParams`], [`AnnealResult`] and [`Budget`], are
+//! also re-exported at the root (`pattern_search::anneal::AnnealParams` is
+//! `pattern_search::AnnealParams`; use the root path).
 
 #![forbid(unsafe_code)]
 

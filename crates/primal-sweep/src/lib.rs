@@ -24,6 +24,11 @@
 //! let slow = primal_sweep::naive(&pts).unwrap();
 //! assert_eq!(fast.certificate.value, slow.certificate.value);
 //! ```
+//!
+//! # Paths
+//!
+//! Each item has one path: the engines and the pivot sweep at the crate root (their modules are
+//! private), the items of [`profile`] and [`rms`] in those modules only.
 
 mod bound;
 mod float;

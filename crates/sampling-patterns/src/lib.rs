@@ -47,11 +47,14 @@
 //!
 //! # Paths
 //!
-//! Deliberately, every item has one path to use: the crate root (`sampling_patterns::halton`). The
-//! modules are public for their documentation (what each computes, its invariant, its proofs), and
-//! re-exported items are also reachable through them (`sampling_patterns::lowdisc::halton`); do not
-//! use those paths. Items that only a module holds (`rng`) have that one path. `Point` is
-//! re-exported for convenience; it is `geom_predicates::Point`.
+//! Deliberately, every pattern is used at the crate root (`sampling_patterns::halton`), and the
+//! modules [`lowdisc`], [`lattice`] and [`random`] are public only for their docs (the exact
+//! definitions and how each is rounded). So every item of those three modules (the pattern
+//! functions, [`MAX_STRATA`], [`DEFAULT_RELATIVE_RADIUS`], [`torus_distance_squared`],
+//! [`min_torus_distance`], [`radical_inverse_2`], ...) also has a module path, not to be used.
+//! [`rng`] holds the seeded generator, at that path only. [`Point`] is re-exported so that
+//! callers need not depend on `geom-predicates` to name the output type; it is
+//! `geom_predicates::Point`.
 
 #![forbid(unsafe_code)]
 
