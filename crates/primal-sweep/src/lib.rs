@@ -24,6 +24,11 @@
 //! let slow = primal_sweep::naive(&pts).unwrap();
 //! assert_eq!(fast.certificate.value, slow.certificate.value);
 //! ```
+//!
+//! # Paths
+//!
+//! Each item has one path: the engines and the pivot sweep at the crate root (their modules are
+//! private), the items of [`profile`] and [`rms`] in those modules only.
 
 mod bound;
 mod float;
@@ -35,7 +40,7 @@ pub mod rms;
 mod sweep;
 
 pub use bound::lines_bound;
-pub use float::{FloatLine, float_sweep};
+pub use float::{FloatLine, float_sweep, float_sweep_with_progress};
 pub use multiset::Multiset;
 pub use naive::{naive, naive_with_progress};
 pub use parallel::{CHUNK_ITEMS, sweep_threads, sweep_threads_until};
