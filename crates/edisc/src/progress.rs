@@ -2,13 +2,19 @@
 //! a second, with the elapsed time and an ETA), cleared when the work ends, when the bar is
 //! dropped (an error path) and on Ctrl-C ([`clear_on_interrupt`]).
 //!
+//! The bound engine has no ETA (a branch and bound does not know how much is left): its display
+//! ([`Progress::interval`]) is the certified interval `D in [lower, upper]` and its gap as the
+//! search reports them ([`Progress::interval_callback`]), the elapsed time and, under a time
+//! limit, a bar over the time budget.
+//!
 //! A bar is drawn only when asked for and stderr is a terminal, or when the environment
 //! variable `EDISC_PROGRESS=always` forces it (then it is written to stderr as plain ANSI text,
 //! for tests and logs). Nothing on stdout ever depends on it.
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle, TermLike};
 use std::io::{IsTerminal, Write};
-use std::sync::Mutex;
+use std::fmt::Write as _;
+use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 /// The bar to clear if the process is interrupted.
@@ -115,6 +121,46 @@ impl Progress {
         Progress::register(bar)
     }
 
+    /// The certified interval of a search (`bound search: D in [lower, upper], gap G` with the
+    /// elapsed time), set through [`Progress::interval_callback`]; with a time `budget`, also a
+    /// bar over it ([`budget_bar`]). It starts at `D in [0, 1]`, true of every point set.
+    pub fn interval(label: &str, budget: Option<Duration>, show: bool) -> Progress {
+        let bar = ProgressBar::with_draw_target(None, target(show));
+        let style = match budget {
+            None => ProgressStyle::with_template(&format!("{label}: {{msg}} [{{elapsed_precise}}]")),
+            Some(budget) => ProgressStyle::with_template(&format!(
+                "{label}: {{msg}} [{{elapsed_precise}}] {{budget}}"
+            ))
+            .map(|s| {
+                s.with_key(
+                    "budget",
+                    move |state: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+                        let _ = w.write_str(&budget_bar(state.elapsed(), budget, 24));
+                    },
+                )
+            }),
+        };
+        bar.set_style(style.expect("a valid template"));
+        bar.set_message(interval_message(0.0, 1.0));
+        Progress::register(bar)
+    }
+
+    /// The bound engine's progress callback that shows its interval on this display, or `None`
+    /// when the display is hidden (then the search need not report).
+    pub fn interval_callback(&self) -> Option<line_bound::search::ProgressFn> {
+        if self.bar.is_hidden() {
+            return None;
+        }
+        Some(self.interval_callback_always())
+    }
+
+    fn interval_callback_always(&self) -> line_bound::search::ProgressFn {
+        let bar = self.bar.clone();
+        line_bound::search::ProgressFn(Arc::new(move |lower, upper| {
+            bar.set_message(interval_message(lower, upper));
+        }))
+    }
+
     fn register(bar: ProgressBar) -> Progress {
         // Redraw by time even when the work reports rarely, so the clock and ETA move.
         bar.enable_steady_tick(Duration::from_millis(250));
@@ -148,6 +194,62 @@ impl Drop for Progress {
     }
 }
 
+/// `D in [lower, upper], gap G` with four significant digits, rounded outward (the lower end
+/// down, the upper end and the gap up), so that the printed interval still contains the proven
+/// one. For `0 <= lower <= upper`.
+///
+/// ```
+/// use edisc::progress::interval_message;
+/// assert_eq!(interval_message(0.0034505, 0.0125), "D in [3.450e-3, 1.250e-2], gap 9.050e-3");
+/// ```
+pub fn interval_message(lower: f64, upper: f64) -> String {
+    format!(
+        "D in [{}, {}], gap {}",
+        outward(lower, false),
+        outward(upper, true),
+        outward(upper - lower, true)
+    )
+}
+
+/// `x >= 0` in scientific notation with four significant digits, rounded up or down.
+fn outward(x: f64, up: bool) -> String {
+    let s = format!("{x:.3e}");
+    let near: f64 = s.parse().expect("Rust reads its own float formatting");
+    if !x.is_finite() || x <= 0.0 || (up && near >= x) || (!up && near <= x) {
+        return s;
+    }
+    // Rounded the wrong way: one unit of the last digit further.
+    let (m, e) = s.split_once('e').expect("{:e} has an exponent");
+    let mut digits: i64 = m.replace('.', "").parse().expect("digits");
+    let mut e: i32 = e.parse().expect("an exponent");
+    digits += if up { 1 } else { -1 };
+    if digits == 10_000 {
+        (digits, e) = (1000, e + 1);
+    } else if digits == 999 {
+        (digits, e) = (9999, e - 1);
+    }
+    format!("{}.{:03}e{e}", digits / 1000, digits % 1000)
+}
+
+/// A bar of `width` cells filled in the proportion of `elapsed` to `budget`, then the budget:
+/// `[=========>              ] of 30 s`. A zero budget shows as full.
+pub fn budget_bar(elapsed: Duration, budget: Duration, width: usize) -> String {
+    let fraction = if budget.is_zero() {
+        1.0
+    } else {
+        (elapsed.as_secs_f64() / budget.as_secs_f64()).min(1.0)
+    };
+    let full = ((fraction * width as f64).floor() as usize).min(width);
+    let mut s = String::from("[");
+    s.push_str(&"=".repeat(full));
+    if full < width {
+        s.push('>');
+        s.push_str(&" ".repeat(width - full - 1));
+    }
+    let _ = write!(s, "] of {} s", budget.as_secs_f64());
+    s
+}
+
 /// Installs the Ctrl-C handler: clears the progress display, says so on stderr and exits
 /// with 130 (128 + SIGINT), as a shell expects. Call once, at start.
 pub fn clear_on_interrupt() {
@@ -159,4 +261,55 @@ pub fn clear_on_interrupt() {
         eprintln!("edisc: interrupted");
         std::process::exit(130);
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_interval_is_rounded_outward() {
+        assert_eq!(
+            interval_message(0.0, 1.0),
+            "D in [0.000e0, 1.000e0], gap 1.000e0"
+        );
+        // 1/3 rounds to 3.333e-1 (below): the upper end goes up, the lower end stays.
+        assert_eq!(
+            interval_message(1.0 / 3.0, 1.0 / 3.0),
+            "D in [3.333e-1, 3.334e-1], gap 0.000e0"
+        );
+        // 2/3 rounds to 6.667e-1 (above): the lower end goes down.
+        assert!(interval_message(2.0 / 3.0, 1.0).starts_with("D in [6.666e-1, 1.000e0]"));
+        // The carry past 9.999 moves the exponent, both ways.
+        assert_eq!(outward(0.099999, true), "1.000e-1");
+        assert_eq!(outward(0.10000001, false), "1.000e-1");
+        assert_eq!(outward(0.0999999, false), "9.999e-2");
+        assert_eq!(outward(1.0000001e-3, true), "1.001e-3");
+        assert_eq!(outward(1.0000001e-3, false), "1.000e-3");
+    }
+
+    #[test]
+    fn the_budget_bar_fills_with_the_time() {
+        let s = |e: f64, b: f64| budget_bar(Duration::from_secs_f64(e), Duration::from_secs_f64(b), 10);
+        assert_eq!(s(0.0, 10.0), "[>         ] of 10 s");
+        assert_eq!(s(5.0, 10.0), "[=====>    ] of 10 s");
+        assert_eq!(s(10.0, 10.0), "[==========] of 10 s");
+        assert_eq!(s(30.0, 10.0), "[==========] of 10 s");
+        assert_eq!(s(0.0, 0.0), "[==========] of 0 s");
+        assert_eq!(s(0.1, 0.5), "[==>       ] of 0.5 s");
+    }
+
+    #[test]
+    fn the_callback_shows_the_interval_it_is_given() {
+        let bar = Progress::interval("bound search", None, false);
+        // Hidden (not asked for): no callback, the search need not report.
+        assert!(bar.interval_callback().is_none());
+        assert_eq!(bar.bar.message(), interval_message(0.0, 1.0));
+        let f = bar.interval_callback_always();
+        (f.0)(0.00390625, 0.375);
+        assert_eq!(bar.bar.message(), "D in [3.906e-3, 3.750e-1], gap 3.711e-1");
+        // From another thread, as the search's workers call it.
+        std::thread::spawn(move || (f.0)(0.25, 0.5)).join().unwrap();
+        assert_eq!(bar.bar.message(), "D in [2.500e-1, 5.000e-1], gap 2.500e-1");
+    }
 }

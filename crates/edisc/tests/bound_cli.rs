@@ -223,3 +223,64 @@ fn a_lower_bound_prunes_and_a_wrong_one_is_caught_by_the_merge() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("the bound was above"));
 }
+
+/// stderr of a forced progress display with the cursor movements taken out: the lines drawn.
+fn drawn(stderr: &[u8]) -> String {
+    String::from_utf8_lossy(stderr).replace("\r\x1b[2K", "\n")
+}
+
+#[test]
+fn the_progress_shows_the_interval_and_the_time_budget_then_clears() {
+    // About 3 s of search on one thread: stopped by the limit, drawn a few times before.
+    let file = points_file(50_000);
+    let out = Command::new(env!("CARGO_BIN_EXE_edisc"))
+        .args(["edge", file.to_str().unwrap(), "--engine", "bound", "--json"])
+        .args(["--threads", "1", "--time-limit", "0.6"])
+        .env("EDISC_PROGRESS", "always")
+        .output()
+        .unwrap();
+    let r = json(&out);
+    let err = String::from_utf8_lossy(&out.stderr);
+    let lines = drawn(&out.stderr);
+    assert!(lines.contains("bound search: D in ["), "{err:?}");
+    assert!(lines.contains("], gap "), "{err:?}");
+    assert!(lines.contains("] of 0.6 s"), "the budget bar: {err:?}");
+    // The search reported an interval above the starting [0, 1] before it stopped.
+    assert!(
+        lines
+            .lines()
+            .any(|l| l.contains("D in [") && !l.contains("D in [0.000e0, 1.000e0]")),
+        "{err:?}"
+    );
+    assert!(err.ends_with("\r\x1b[2K"), "cleared at the end: {err:?}");
+    // stdout is the JSON alone.
+    assert_eq!(r["engine"], "bound");
+}
+
+#[test]
+fn ctrl_c_clears_the_bound_progress() {
+    let file = points_file(100_000);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_edisc"))
+        .args(["edge", file.to_str().unwrap(), "--engine", "bound"])
+        .args(["--threads", "1"])
+        .env("EDISC_PROGRESS", "always")
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{err:?}");
+    assert!(err.contains("bound search: D in ["), "drawn: {err:?}");
+    assert!(
+        err.ends_with("\r\x1b[2Kedisc: interrupted\n"),
+        "cleared before the message: {err:?}"
+    );
+    assert!(out.stdout.is_empty());
+}

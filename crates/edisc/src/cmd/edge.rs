@@ -98,10 +98,35 @@ pub fn run_bound(
     points: &[Point],
     opts: &EdgeOptions,
 ) -> Result<line_bound::BoundOutcome, EngineError> {
-    let o = bound_options(opts);
+    run_bound_with(points, opts, &bound_options(opts))
+}
+
+/// [`run_bound`] with the certified interval shrinking on stderr when progress is on (see
+/// [`Progress::interval`]): `D in [lower, upper]`, the gap, the elapsed time, and with
+/// `--time-limit` a bar over the budget.
+pub fn run_bound_shown(
+    points: &[Point],
+    opts: &EdgeOptions,
+) -> Result<line_bound::BoundOutcome, EngineError> {
+    let budget = opts.time_limit.map(std::time::Duration::from_secs_f64);
+    let bar = Progress::interval("bound search", budget, opts.progress);
+    let o = line_bound::Options {
+        progress: bar.interval_callback(),
+        ..bound_options(opts)
+    };
+    let r = run_bound_with(points, opts, &o);
+    bar.finish();
+    r
+}
+
+fn run_bound_with(
+    points: &[Point],
+    opts: &EdgeOptions,
+    o: &line_bound::Options,
+) -> Result<line_bound::BoundOutcome, EngineError> {
     match opts.shard {
-        None => line_bound::bound_with(points, &o),
-        Some((i, k)) => line_bound::bound_shard(points, i, k, &o).map_err(|e| match e {
+        None => line_bound::bound_with(points, o),
+        Some((i, k)) => line_bound::bound_shard(points, i, k, o).map_err(|e| match e {
             line_bound::ShardOrEngineError::Engine(e) => e,
             line_bound::ShardOrEngineError::Shard(e) => {
                 panic!("bug: shard checked when parsed: {e}")
@@ -134,16 +159,11 @@ fn check_flags(opts: &EdgeOptions) -> Result<(), Failure> {
 }
 
 /// Runs one exact engine, with progress on stderr when asked (see [`crate::progress`]).
-/// [`edge`] runs the float engine apart; it never reaches here.
+/// [`edge`] runs the float and bound engines apart; they never reach here.
 fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, EngineError> {
     let show = opts.progress;
     match opts.engine {
-        Engine::Bound => {
-            let bar = Progress::spinner("bound search", show);
-            let r = run_bound(points, opts).map(|o| o.result);
-            bar.finish();
-            r
-        }
+        Engine::Bound => unreachable!("bug: the bound engine is run by run_bound_shown"),
         Engine::Naive => {
             let bar = Progress::bar("naive", "candidate lines", 0, show);
             let r = primal_sweep::naive_with_progress(points, |done, total| {
@@ -191,7 +211,7 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
     check_flags(opts)?;
     let t = Instant::now();
     let (r, outcome) = if opts.engine == Engine::Bound {
-        let o = run_bound(points, opts)
+        let o = run_bound_shown(points, opts)
             .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
         (o.result.clone(), Some(o))
     } else {
