@@ -10,8 +10,9 @@
 //! `bound` engine stops early with proven bounds, so only it takes a `time_limit`: stopped
 //! early, `exact` is False, `value == lower` is the exact value of the best line found (its
 //! certificate verifies) and `upper` the search's proven bound over the lines not visited.
-//! The bound engine has no stop flag yet: on Ctrl-C the call returns and the search finishes
-//! on its thread (give it the stop flag of [`off_the_gil`] to end it between cells).
+//! On Ctrl-C the sweep and the bound engine are stopped through the stop flag of
+//! [`off_the_gil`] (the sweep between pivot chunks, the search within a few hundred cells);
+//! the other engines finish on their thread, their answer dropped.
 
 use crate::convert::points_from;
 use crate::run::off_the_gil;
@@ -262,7 +263,7 @@ fn run_engine(
     threads: usize,
     memory_limit: Option<u64>,
     time_limit: Option<Duration>,
-    stop: &AtomicBool,
+    stop: &Arc<AtomicBool>,
 ) -> Result<Option<Outcome>, EngineError> {
     let exact = match engine {
         Engine::Float => {
@@ -272,6 +273,9 @@ fn run_engine(
             let opts = line_bound::Options {
                 deadline: time_limit.map(|d| Instant::now() + d),
                 threads,
+                // Raised on Ctrl-C: the search stops within a few hundred cells (its answer,
+                // an interval, is dropped with the call).
+                stop: Some(Arc::clone(stop)),
                 ..line_bound::Options::default()
             };
             return line_bound::bound_with(points, &opts).map(|o| {
@@ -304,9 +308,9 @@ fn run_engine(
 /// not depend on it). `time_limit`: seconds, for the bound engine only: stopped early, the
 /// result has `exact=False` and a proven interval `lower <= D <= upper`.
 ///
-/// The GIL is released while the engine runs; Ctrl-C (KeyboardInterrupt) stops the sweep
-/// within a second (the other engines cannot stop early: the call returns at once, and the
-/// engine finishes on its own thread). Raises ValueError for bad input, naming the row.
+/// The GIL is released while the engine runs; Ctrl-C (KeyboardInterrupt) stops the sweep and
+/// the bound engine within a second (the other engines cannot stop early: the call returns at
+/// once, and the engine finishes on its own thread). Raises ValueError for bad input, naming the row.
 #[pyfunction]
 #[pyo3(signature = (points, engine = "auto", threads = None, time_limit = None, *, memory_limit_mib = None))]
 pub fn edge(
@@ -361,7 +365,7 @@ pub fn edge(
     let pts = points_from(points)?;
     let stop = Arc::new(AtomicBool::new(false));
     let flag = Arc::clone(&stop);
-    let cancellable = (engine == Engine::Sweep).then_some(stop);
+    let cancellable = matches!(engine, Engine::Sweep | Engine::Bound).then_some(stop);
     let (r, seconds) = off_the_gil(py, cancellable, move || {
         let t = Instant::now();
         let r = run_engine(&pts, engine, threads, memory_limit, time_limit, &flag);

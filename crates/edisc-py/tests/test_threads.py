@@ -99,6 +99,23 @@ def test_ctrl_c_stops_a_long_sweep_within_a_second():
 
 
 @pytest.mark.skipif(threading.current_thread() is not threading.main_thread(), reason="signals")
+def test_ctrl_c_stops_a_long_bound_search_within_a_second():
+    # Jittered points are among the bound engine's hardest: about 9 s of search on one core.
+    pts = edisc.generate("jittered", 100_000, seed=3)
+    timer = interrupt_after(0.5)
+    t = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        edisc.edge(pts, engine="bound", threads=2)
+    latency = time.perf_counter() - t - 0.5
+    timer.join()
+    assert latency < 1.0, latency
+    # The search's threads stopped too (through its stop flag): the process is idle afterwards.
+    cpu = time.process_time()
+    time.sleep(0.5)
+    assert time.process_time() - cpu < 0.2
+
+
+@pytest.mark.skipif(threading.current_thread() is not threading.main_thread(), reason="signals")
 def test_ctrl_c_returns_at_once_from_an_engine_that_cannot_stop():
     # The naive engine cannot stop early; the call returns and it finishes on its own thread.
     pts = edisc.generate("uniform", 500, seed=4)  # under a second of O(N^3)
