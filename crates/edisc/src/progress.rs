@@ -12,8 +12,8 @@
 //! for tests and logs). Nothing on stdout ever depends on it.
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle, TermLike};
-use std::io::{IsTerminal, Write};
 use std::fmt::Write as _;
+use std::io::{IsTerminal, Write};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
@@ -127,7 +127,9 @@ impl Progress {
     pub fn interval(label: &str, budget: Option<Duration>, show: bool) -> Progress {
         let bar = ProgressBar::with_draw_target(None, target(show));
         let style = match budget {
-            None => ProgressStyle::with_template(&format!("{label}: {{msg}} [{{elapsed_precise}}]")),
+            None => {
+                ProgressStyle::with_template(&format!("{label}: {{msg}} [{{elapsed_precise}}]"))
+            }
             Some(budget) => ProgressStyle::with_template(&format!(
                 "{label}: {{msg}} [{{elapsed_precise}}] {{budget}}"
             ))
@@ -290,7 +292,8 @@ mod tests {
 
     #[test]
     fn the_budget_bar_fills_with_the_time() {
-        let s = |e: f64, b: f64| budget_bar(Duration::from_secs_f64(e), Duration::from_secs_f64(b), 10);
+        let s =
+            |e: f64, b: f64| budget_bar(Duration::from_secs_f64(e), Duration::from_secs_f64(b), 10);
         assert_eq!(s(0.0, 10.0), "[>         ] of 10 s");
         assert_eq!(s(5.0, 10.0), "[=====>    ] of 10 s");
         assert_eq!(s(10.0, 10.0), "[==========] of 10 s");

@@ -234,7 +234,13 @@ fn the_progress_shows_the_interval_and_the_time_budget_then_clears() {
     // About 3 s of search on one thread: stopped by the limit, drawn a few times before.
     let file = points_file(50_000);
     let out = Command::new(env!("CARGO_BIN_EXE_edisc"))
-        .args(["edge", file.to_str().unwrap(), "--engine", "bound", "--json"])
+        .args([
+            "edge",
+            file.to_str().unwrap(),
+            "--engine",
+            "bound",
+            "--json",
+        ])
         .args(["--threads", "1", "--time-limit", "0.6"])
         .env("EDISC_PROGRESS", "always")
         .output()
@@ -283,4 +289,80 @@ fn ctrl_c_clears_the_bound_progress() {
         "cleared before the message: {err:?}"
     );
     assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn a_zero_time_limit_gives_an_interval_that_contains_the_exact_value() {
+    let dir = std::env::temp_dir().join(format!("edisc-bound-zero-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let generated = |args: &[&str]| {
+        let out = edisc(args);
+        assert!(out.status.success());
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let diagonal: String = (0..300)
+        .map(|i| format!("{0} {0}\n", f64::from(i) / 299.0))
+        .collect();
+    let rows: String = (0..400)
+        .map(|i| {
+            format!(
+                "{} {}\n",
+                f64::from(i % 100) / 99.0,
+                f64::from(i / 100) / 3.0
+            )
+        })
+        .collect();
+    let cases = [
+        (
+            "jittered",
+            generated(&["gen", "jittered", "-n", "5000", "--seed", "4"]),
+        ),
+        ("halton", generated(&["gen", "halton", "-n", "2000"])),
+        ("grid", generated(&["gen", "grid", "-n", "900"])),
+        // Points on one line (the search gives up for the sweep) and on four rows.
+        ("diagonal", diagonal),
+        ("rows", rows),
+        (
+            "duplicates",
+            "0.5 0.5\n0.5 0.5\n0.5 0.5\n0.25 0.75\n".to_string(),
+        ),
+    ];
+    for (name, text) in cases {
+        let path = dir.join(format!("{name}.txt"));
+        std::fs::write(&path, text).unwrap();
+        let f = path.to_str().unwrap();
+        let exact = rational(&json(&edisc(&["edge", f, "--engine", "sweep", "--json"]))["value"]);
+        let out = edisc(&[
+            "edge",
+            f,
+            "--engine",
+            "bound",
+            "--json",
+            "--time-limit",
+            "0",
+        ]);
+        let r = json(&out);
+        let lo = rational(&r["value"]);
+        let up = if r["exact"] == true {
+            assert!(r.get("upper").is_none(), "{name}: {r}");
+            lo.clone()
+        } else {
+            assert_eq!(rational(&r["lower"]), lo, "{name}");
+            rational(&r["upper"])
+        };
+        assert!(
+            lo <= exact && exact <= up,
+            "{name}: {exact} not in [{lo}, {up}]"
+        );
+        assert!(up <= BigRational::from_integer(1.into()), "{name}: {up}");
+        // The lower end is the value of a real line: its certificate verifies.
+        let cert = dir.join(format!("{name}.json"));
+        std::fs::write(&cert, &out.stdout).unwrap();
+        let v = edisc(&["verify", f, cert.to_str().unwrap()]);
+        assert!(
+            v.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&v.stderr)
+        );
+    }
 }
