@@ -308,8 +308,9 @@ enum BenchCommand {
         #[arg(long, short)]
         quiet: bool,
     },
-    /// Time and error of the float engine, random lines and pivot subsets beside the exact
-    /// engines, on jittered, Poisson and Zaremba patterns; prints a markdown table.
+    /// Time and error of the float engine, random lines, pivot subsets and the bound engine
+    /// stopped early (its certified gap beside its true error) against the exact engines, on
+    /// jittered, Poisson and Zaremba patterns; prints a markdown table.
     SpeedError {
         /// Point counts (comma-separated).
         #[arg(long, value_delimiter = ',', default_values_t = [256, 1600, 6400])]
