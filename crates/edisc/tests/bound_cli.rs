@@ -266,7 +266,7 @@ fn the_progress_shows_the_interval_and_the_time_budget_then_clears() {
 #[test]
 fn ctrl_c_clears_the_bound_progress() {
     let file = points_file(100_000);
-    let mut child = Command::new(env!("CARGO_BIN_EXE_edisc"))
+    let child = Command::new(env!("CARGO_BIN_EXE_edisc"))
         .args(["edge", file.to_str().unwrap(), "--engine", "bound"])
         .args(["--threads", "1"])
         .env("EDISC_PROGRESS", "always")
