@@ -1,13 +1,13 @@
 """The binding's overhead (conversion in, result out) against the engine's time.
 
     python crates/edisc-py/bench/overhead.py [--convert-only] [--engine E] [N ...]
-        (default: the sweep, N = 6400 100000)
+        (default: engine "auto", the bound engine; N = 6400 100000)
 
 For each N (uniform points, seed 1, float64 C array; also a float32 and a list input for the
 conversion alone): `convert` is a call that converts the whole input and is then refused at once
 (`edisc.verify(points, "{}")`: the points are read first, then the empty certificate is refused
 in O(1)); `total` is one
-`edisc.edge(points)` call (the sweep on all cores) timed from Python, `engine` the engine's own
+`edisc.edge(points, engine=E)` call (on all cores) timed from Python, `engine` the engine's own
 time inside it (`EdgeResult.seconds`), `overhead = total - engine` (conversion, the engine
 thread's start, the result object); `out` reading the value, the certificate and `to_dict()`.
 Prints a markdown table.

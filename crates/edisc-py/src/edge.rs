@@ -1,7 +1,7 @@
 //! `edisc.edge`: the exact edge discrepancy of a point set, and the result object.
 //!
 //! The engines are the CLI's (`edisc edge --engine`), run by the same library calls; `auto` is
-//! the CLI's default, the sweep on all cores. The result keeps the library's
+//! the CLI's default, the bound engine on all cores (the sweep is its cross-check). The result keeps the library's
 //! [`EdgeDiscrepancy`]; its `to_dict()`/`to_json()` are the `edisc edge --json` object, built
 //! by the same code (`edisc::certjson`).
 //!
@@ -35,7 +35,7 @@ pub const ENGINE_NAMES: [&str; 6] = ["auto", "sweep", "dual", "naive", "float", 
 
 fn parse_engine(name: &str) -> PyResult<Engine> {
     if name == "auto" {
-        return Ok(Engine::Sweep);
+        return Ok(Engine::Bound);
     }
     let known = ENGINE_NAMES.join(", ");
     if let Some(e) = Engine::value_variants()
@@ -125,7 +125,7 @@ impl EdgeResult {
         }
     }
 
-    /// The engine that computed it (`"sweep"` for `"auto"`).
+    /// The engine that computed it (`"bound"` for `"auto"`).
     #[getter]
     fn engine(&self) -> &'static str {
         self.engine.name()
@@ -298,15 +298,17 @@ fn run_engine(
 ///
 /// `points`: anything numpy reads as an array of shape (n, 2) (numpy arrays of any memory
 /// order or strides, float64 or float32, lists of (x, y) pairs), every coordinate finite and
-/// in [0, 1]; duplicates count with their multiplicity. `engine`: `"auto"` (the sweep, the
-/// CLI's default), `"sweep"` (O(N^2 log N) time, O(N) memory), `"dual"` (the O(N^2) dual
+/// in [0, 1]; duplicates count with their multiplicity. `engine`: `"auto"` (the bound
+/// engine, the CLI's default), `"bound"` (branch and bound over the space of lines: exact,
+/// output-sensitive, fast at 10^5 points and more, and never much slower than the sweep),
+/// `"sweep"` (O(N^2 log N) time, O(N) memory: the cross-check), `"dual"` (the O(N^2) dual
 /// arrangement, O(N^2) memory, refused above `memory_limit_mib`, default half the machine's
-/// memory), `"naive"` (O(N^3), the reference), `"float"` (plain f64, fast and NOT exact: no
-/// value or certificate, only `value_f64` and `line_found`) or `"bound"` (branch and bound over
-/// the space of lines: exact, output-sensitive, fast at 10^5 points and more).
+/// memory), `"naive"` (O(N^3), the reference) or `"float"` (plain f64, fast and NOT exact: no
+/// value or certificate, only `value_f64` and `line_found`).
 /// `threads`: the sweep's or the bound engine's threads (default all cores; the answer does
-/// not depend on it). `time_limit`: seconds, for the bound engine only: stopped early, the
-/// result has `exact=False` and a proven interval `lower <= D <= upper`.
+/// not depend on it). `time_limit`: seconds, for the bound engine only (`"auto"`
+/// included): stopped early, the result has `exact=False` and a proven interval
+/// `lower <= D <= upper`.
 ///
 /// The GIL is released while the engine runs; Ctrl-C (KeyboardInterrupt) stops the sweep and
 /// the bound engine within a second (the other engines cannot stop early: the call returns at
@@ -342,7 +344,8 @@ pub fn edge(
         Some(limit) if engine != Engine::Bound => {
             return Err(PyValueError::new_err(format!(
                 "time_limit={limit}: engine '{}' cannot stop early with proven bounds, it runs \
-                 to the exact value; only the 'bound' engine takes a time limit",
+                 to the exact value; only the 'bound' engine (and 'auto', which is it) takes a \
+                 time limit",
                 engine.name()
             )));
         }

@@ -32,13 +32,18 @@ CASES = {
 def test_value_and_certificate_match_the_cli(cli, tmp_path, case, engine):
     pts = CASES[case]()
     path = write_points(tmp_path / "p.txt", pts)
-    cli_engine = "sweep" if engine == "auto" else engine
-    out = json.loads(cli("edge", path, "--engine", cli_engine, "--json", "-q").stdout)
+    # "auto" is the CLI's default, whatever that is: no --engine.
+    chosen = [] if engine == "auto" else ["--engine", engine]
+    out = json.loads(cli("edge", path, *chosen, "--json", "-q").stdout)
     r = edisc.edge(pts, engine=engine)
     ours = r.to_dict()
-    out.pop("seconds")
-    ours.pop("seconds")
+    # The bound engine's work counters may depend on the threads' timing.
+    timing_dependent = ("seconds", "search", "stats") if r.engine == "bound" else ("seconds",)
+    for d in (out, ours):
+        for key in timing_dependent:
+            d.pop(key)
     assert ours == out
+    assert (r.engine == "bound") == (engine == "auto")
     # The Python-side fields say the same as the JSON.
     assert r.value_f64 == out["value_f64"]
     assert r.exact == out["exact"] == (engine != "float")
@@ -70,7 +75,7 @@ def test_the_bound_engine_matches_the_cli(cli, tmp_path, case):
         for timing_dependent in ("seconds", "search", "stats"):
             d.pop(timing_dependent)
     assert ours == out
-    assert r.exact and r.lower == r.upper == r.value == edisc.edge(pts).value
+    assert r.exact and r.lower == r.upper == r.value == edisc.edge(pts, engine="sweep").value
     assert edisc.verify(pts, r)["value"] == r.value
 
 
@@ -86,19 +91,22 @@ def test_the_bound_engine_stopped_early_gives_a_proven_interval():
         assert r.to_dict()["upper"] == f"{r.upper.numerator}/{r.upper.denominator}"
 
 
-@pytest.mark.parametrize("engine", ["dual", "naive", "bound"])
+@pytest.mark.parametrize("engine", ["dual", "naive", "bound", "auto"])
 def test_every_exact_engine_gives_the_sweeps_value(engine):
     pts = edisc.generate("uniform", 150, seed=11)
-    assert edisc.edge(pts, engine=engine).value == edisc.edge(pts).value
+    assert edisc.edge(pts, engine=engine).value == edisc.edge(pts, engine="sweep").value
 
 
 def test_threads_do_not_change_the_certificate():
     pts = edisc.generate("uniform", 300, seed=5)
-    one = edisc.edge(pts, threads=1).to_dict()
-    two = edisc.edge(pts, threads=2).to_dict()
-    one.pop("seconds")
-    two.pop("seconds")
-    assert one == two
+    for engine in ("auto", "sweep"):
+        one = edisc.edge(pts, engine=engine, threads=1).to_dict()
+        two = edisc.edge(pts, engine=engine, threads=2).to_dict()
+        # The work counters of the bound engine ("auto") depend on the threads' timing.
+        for d in (one, two):
+            for key in ("seconds", "search", "stats") if engine == "auto" else ("seconds",):
+                d.pop(key)
+        assert one == two
 
 
 def test_the_cli_verifies_what_python_computed(cli, tmp_path):

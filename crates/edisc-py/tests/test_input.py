@@ -131,9 +131,11 @@ def test_bad_options_are_value_errors():
         edisc.edge(PTS, engine="naive", threads=2)
     with pytest.raises(ValueError, match="engine 'fast' is not known"):
         edisc.edge(PTS, engine="fast")
-    for engine in ("auto", "sweep", "dual", "naive", "float"):
+    for engine in ("sweep", "dual", "naive", "float"):
         with pytest.raises(ValueError, match="time_limit=.*cannot stop early"):
             edisc.edge(PTS, engine=engine, time_limit=1.0)
+    # "auto" is the bound engine, which takes one.
+    assert edisc.edge(PTS, time_limit=1.0).engine == "bound"
     for bad in (-1.0, float("nan"), float("inf")):
         with pytest.raises(ValueError, match="time_limit="):
             edisc.edge(PTS, engine="bound", time_limit=bad)

@@ -16,7 +16,9 @@ def test_python_runs_while_an_engine_does():
     # If the engine held the GIL, this thread could not count while it runs.
     pts = edisc.generate("uniform", 2000, seed=2)
     done = threading.Event()
-    t = threading.Thread(target=lambda: (edisc.edge(pts, threads=1), done.set()))
+    t = threading.Thread(
+        target=lambda: (edisc.edge(pts, engine="sweep", threads=1), done.set())
+    )
     t.start()
     counted = 0
     while not done.is_set():
@@ -26,7 +28,8 @@ def test_python_runs_while_an_engine_does():
 
 
 def run_6400():
-    edisc.edge(PTS_6400, threads=1)
+    # The sweep: a few seconds, the same on every run (the bound engine takes milliseconds).
+    edisc.edge(PTS_6400, engine="sweep", threads=1)
 
 
 def serial_and_concurrent():
@@ -48,7 +51,7 @@ def cores_we_get():
     """Cores this process gets now: CPU seconds per second of one call on two Rust threads,
     whose parallelism does not depend on the GIL."""
     wall, cpu = time.perf_counter(), time.process_time()
-    edisc.edge(PTS_6400, threads=2)
+    edisc.edge(PTS_6400, engine="sweep", threads=2)
     return (time.process_time() - cpu) / (time.perf_counter() - wall)
 
 
@@ -88,7 +91,7 @@ def test_ctrl_c_stops_a_long_sweep_within_a_second():
     timer = interrupt_after(0.5)
     t = time.perf_counter()
     with pytest.raises(KeyboardInterrupt):
-        edisc.edge(pts, threads=2)
+        edisc.edge(pts, engine="sweep", threads=2)
     latency = time.perf_counter() - t - 0.5
     timer.join()
     assert latency < 1.0, latency

@@ -30,8 +30,9 @@ enum Command {
     Edge {
         /// The point file, or `-` for standard input; omit for the built-in default pattern.
         file: Option<PathBuf>,
-        /// The engine.
-        #[arg(long, value_enum, default_value_t = cmd::edge::Engine::Sweep)]
+        /// The engine: all but `float` compute the same exact value; `bound` (the default) is
+        /// the fastest from a few hundred points on, the sweep its cross-check.
+        #[arg(long, value_enum, default_value_t = cmd::edge::Engine::Bound)]
         engine: cmd::edge::Engine,
         /// Print one JSON object (value, certificate, statistics) instead of text.
         #[arg(long)]

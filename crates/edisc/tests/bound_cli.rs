@@ -62,6 +62,19 @@ fn bound_equals_the_sweep_and_reports_its_work() {
 }
 
 #[test]
+fn bound_is_the_default_engine_and_the_sweep_its_cross_check() {
+    let file = points_file(300);
+    let f = file.to_str().unwrap();
+    let default = json(&edisc(&["edge", f, "--json"]));
+    let sweep = json(&edisc(&["edge", f, "--json", "--engine", "sweep"]));
+    assert_eq!(default["engine"], "bound");
+    assert_eq!(default["exact"], true);
+    assert_eq!(default["value"], sweep["value"]);
+    let help = String::from_utf8_lossy(&edisc(&["edge", "--help"]).stdout).into_owned();
+    assert!(help.contains("[default: bound]"), "{help}");
+}
+
+#[test]
 fn an_interrupted_run_gives_an_interval_that_contains_the_exact_value() {
     let file = points_file(3000);
     let f = file.to_str().unwrap();

@@ -140,7 +140,7 @@ fn text_output_names_value_line_and_counts() {
     assert_eq!(out.status.code(), Some(0));
     let s = text(&out.stdout);
     assert!(
-        s.contains("edge discrepancy of 2 points (engine: sweep)"),
+        s.contains("edge discrepancy of 2 points (engine: bound)"),
         "{s}"
     );
     assert!(s.contains("  D = "), "{s}");

@@ -71,7 +71,7 @@ fn flags_that_do_not_apply_are_refused() {
     );
     refused(
         &edisc(&["edge", "-", "--memory-limit", "100"], PTS),
-        "--memory-limit applies only to the dual engine, not to --engine sweep",
+        "--memory-limit applies only to the dual engine, not to --engine bound",
     );
     refused(
         &edisc(
@@ -81,7 +81,10 @@ fn flags_that_do_not_apply_are_refused() {
         "--svg applies only to the sweep, naive, dual and bound engines",
     );
     refused(
-        &edisc(&["edge", "-", "--time-limit", "1"], PTS),
+        &edisc(
+            &["edge", "-", "--engine", "sweep", "--time-limit", "1"],
+            PTS,
+        ),
         "--time-limit applies only to the bound engine, not to --engine sweep",
     );
     refused(
@@ -256,7 +259,8 @@ fn a_long_run_is_announced_and_ctrl_c_clears_the_progress() {
     err.read_line(&mut first).unwrap();
     assert!(
         first.contains("note: the naive engine at N = 4000 will take about")
-            && first.contains("the sweep engine computes the same value"),
+            && first.contains("the bound engine (the default) computes the exact value")
+            && first.contains("and the sweep engine in about"),
         "{first}"
     );
     // Let the bar draw, then interrupt as Ctrl-C would.

@@ -69,7 +69,7 @@ class EdgeResult:
         """Number of points (with multiplicity)."""
     @property
     def engine(self) -> str:
-        """The engine that computed it ("sweep" for "auto")."""
+        """The engine that computed it ("bound" for "auto")."""
     @property
     def value(self) -> Optional[Fraction]:
         """The exact edge discrepancy, in lowest terms (None for the float engine)."""
@@ -112,7 +112,8 @@ def edge(
     *,
     memory_limit_mib: Optional[int] = None,
 ) -> EdgeResult:
-    """The exact edge (half-plane) discrepancy of a point set in the unit square."""
+    """The exact edge (half-plane) discrepancy of a point set in the unit square
+    (``engine="auto"``: the bound engine, the CLI's default)."""
 
 def verify(
     points: _Points, certificate: Union[EdgeResult, str, Mapping[str, Any]]

@@ -10,10 +10,13 @@ use num_rational::BigRational;
 use std::fmt::Write as _;
 use std::time::Instant;
 
-/// The engines `edisc edge --engine` can run.
+/// The engines `edisc edge --engine` can run. All but `float` give the same exact rational;
+/// `bound` is the default (faster than the sweep on every benchmark pattern from N = 1600 on,
+/// `docs/performance.md`, and from about 200 points; below 100 the sweep is up to twice as fast,
+/// by under a millisecond), the sweep its cross-check.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Engine {
-    /// The O(N^2 log N) radial sweep (the default).
+    /// The O(N^2 log N) radial sweep, O(N) memory: the cross-check of the default.
     Sweep,
     /// The O(N^3) brute force over every candidate line: the reference, slow beyond N ~ 1000.
     Naive,
@@ -21,8 +24,9 @@ pub enum Engine {
     Dual,
     /// The radial sweep in plain f64 with no filter: fast and NOT exact; for measuring error.
     Float,
-    /// Branch and bound over boxes of lines: exact and output-sensitive (fast on large N);
-    /// with --time-limit or --gap it may stop early with a certified interval.
+    /// Branch and bound over boxes of lines (the default): exact and output-sensitive (fast on
+    /// large N; where pruning fails it gives up for the sweep, at most about twice its time); with --time-limit or --gap
+    /// it may stop early with a certified interval.
     Bound,
 }
 

@@ -39,8 +39,9 @@ pub fn human(seconds: f64) -> String {
     }
 }
 
-/// The warning for a run estimated above a minute, or `None`. It names the faster exact
-/// engine when there is one.
+/// The warning for a run estimated above a minute, or `None`. It names the default exact
+/// engine, `bound`, which is usually far faster (its time does not follow from N), and the
+/// sweep's estimate, which bounds it up to a factor of about two.
 pub fn warning(engine: Engine, n: usize, threads: usize) -> Option<String> {
     let t = seconds(engine, n, threads);
     // The bound engine's estimate is only an upper bound: no warning from it.
@@ -53,13 +54,14 @@ pub fn warning(engine: Engine, n: usize, threads: usize) -> Option<String> {
         engine.name(),
         human(t)
     );
+    // (Engine::Bound never gets here.)
+    s.push_str("; the bound engine (the default) computes the exact value, usually far faster");
     if engine != Engine::Sweep && engine != Engine::Float {
-        // (Engine::Bound never gets here.)
         let cores = super::flags::cores();
         let _ = std::fmt::Write::write_fmt(
             &mut s,
             format_args!(
-                "; the sweep engine computes the same value in about {} on {}",
+                ", and the sweep engine in about {} on {}",
                 human(seconds(Engine::Sweep, n, cores)),
                 super::plural(cores, "thread")
             ),
@@ -78,11 +80,19 @@ mod tests {
         assert!(warning(Engine::Naive, 1600, 1).is_none());
         let naive = warning(Engine::Naive, 100_000, 1).unwrap();
         assert!(
-            naive.contains("days") && naive.contains("sweep engine"),
+            naive.contains("days")
+                && naive.contains("the bound engine (the default) computes the exact value")
+                && naive.contains("and the sweep engine in about"),
             "{naive}"
         );
         let sweep = warning(Engine::Sweep, 10_000_000, 2).unwrap();
-        assert!(sweep.contains("days"), "{sweep}");
+        assert!(
+            sweep.contains("days") && sweep.contains("bound engine"),
+            "{sweep}"
+        );
+        assert!(!sweep.contains("the sweep engine in about"), "{sweep}");
+        // The default engine's time does not follow from N: no warning.
+        assert!(warning(Engine::Bound, 10_000_000, 2).is_none());
     }
 
     #[test]
