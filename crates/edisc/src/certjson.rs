@@ -7,6 +7,8 @@
 //!                  "counts_on_line": false, "area": "1/2", "kind": "corner-pair"},
 //!  "stats": {"candidates": 17, "exact_evaluations": 1}, "seconds": 0.0001}
 //! ```
+//! The bound engine (the default) adds `"search"` (its work counters) and `"points_hash"`, and
+//! when stopped early has `"exact": false` with `"lower"` and `"upper"`.
 //! The float engine writes `"exact": false`, no `"value"` (its value is the f64 `value_f64`
 //! only) and, instead of a certificate, `"line_found"`: the line it picked, with its f64 area
 //! `"area_f64"`. Nothing in it is a claim that [`parse_certificate`] accepts.

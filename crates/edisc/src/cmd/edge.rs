@@ -316,7 +316,7 @@ fn edge_float(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
     let _ = writeln!(
         s,
         "  float engine: the value, count and area are its rounded f64 results, not exact, \
-         and the line is no certificate; use --engine sweep for the exact value"
+         and the line is no certificate; leave out --engine float for the exact value"
     );
     let _ = writeln!(s, "  {seconds:.3} s");
     Ok(s)
