@@ -265,7 +265,7 @@ pub fn speed_error(opts: &SpeedErrorOptions) -> Result<String, Failure> {
                     },
                     match m.gap {
                         None => "none".to_string(),
-                        Some(g) if g == 0.0 => "0".to_string(),
+                        Some(0.0) => "0".to_string(),
                         Some(g) => format!("{g:.2e}"),
                     }
                 );
