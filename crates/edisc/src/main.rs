@@ -30,8 +30,9 @@ enum Command {
     Edge {
         /// The point file, or `-` for standard input; omit for the built-in default pattern.
         file: Option<PathBuf>,
-        /// The engine.
-        #[arg(long, value_enum, default_value_t = cmd::edge::Engine::Sweep)]
+        /// The engine: all but `float` compute the same exact value; `bound` (the default) is
+        /// the fastest from a few hundred points on, the sweep its cross-check.
+        #[arg(long, value_enum, default_value_t = cmd::edge::Engine::Bound)]
         engine: cmd::edge::Engine,
         /// Print one JSON object (value, certificate, statistics) instead of text.
         #[arg(long)]
@@ -318,8 +319,9 @@ enum BenchCommand {
         #[arg(long, short)]
         quiet: bool,
     },
-    /// Time and error of the float engine, random lines and pivot subsets beside the exact
-    /// engines, on jittered, Poisson and Zaremba patterns; prints a markdown table.
+    /// Time and error of the float engine, random lines, pivot subsets and the bound engine
+    /// stopped early (its certified gap beside its true error) against the exact engines, on
+    /// jittered, Poisson and Zaremba patterns; prints a markdown table.
     SpeedError {
         /// Point counts (comma-separated).
         #[arg(long, value_delimiter = ',', default_values_t = [256, 1600, 6400])]

@@ -62,6 +62,19 @@ fn bound_equals_the_sweep_and_reports_its_work() {
 }
 
 #[test]
+fn bound_is_the_default_engine_and_the_sweep_its_cross_check() {
+    let file = points_file(300);
+    let f = file.to_str().unwrap();
+    let default = json(&edisc(&["edge", f, "--json"]));
+    let sweep = json(&edisc(&["edge", f, "--json", "--engine", "sweep"]));
+    assert_eq!(default["engine"], "bound");
+    assert_eq!(default["exact"], true);
+    assert_eq!(default["value"], sweep["value"]);
+    let help = String::from_utf8_lossy(&edisc(&["edge", "--help"]).stdout).into_owned();
+    assert!(help.contains("[default: bound]"), "{help}");
+}
+
+#[test]
 fn an_interrupted_run_gives_an_interval_that_contains_the_exact_value() {
     let file = points_file(3000);
     let f = file.to_str().unwrap();
@@ -222,4 +235,147 @@ fn a_lower_bound_prunes_and_a_wrong_one_is_caught_by_the_merge() {
     let out = edisc(&["merge", b[0].to_str().unwrap(), b[1].to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("the bound was above"));
+}
+
+/// stderr of a forced progress display with the cursor movements taken out: the lines drawn.
+fn drawn(stderr: &[u8]) -> String {
+    String::from_utf8_lossy(stderr).replace("\r\x1b[2K", "\n")
+}
+
+#[test]
+fn the_progress_shows_the_interval_and_the_time_budget_then_clears() {
+    // About 3 s of search on one thread: stopped by the limit, drawn a few times before.
+    let file = points_file(50_000);
+    let out = Command::new(env!("CARGO_BIN_EXE_edisc"))
+        .args([
+            "edge",
+            file.to_str().unwrap(),
+            "--engine",
+            "bound",
+            "--json",
+        ])
+        .args(["--threads", "1", "--time-limit", "0.6"])
+        .env("EDISC_PROGRESS", "always")
+        .output()
+        .unwrap();
+    let r = json(&out);
+    let err = String::from_utf8_lossy(&out.stderr);
+    let lines = drawn(&out.stderr);
+    assert!(lines.contains("bound search: D in ["), "{err:?}");
+    assert!(lines.contains("], gap "), "{err:?}");
+    assert!(lines.contains("] of 0.6 s"), "the budget bar: {err:?}");
+    // The search reported an interval above the starting [0, 1] before it stopped.
+    assert!(
+        lines
+            .lines()
+            .any(|l| l.contains("D in [") && !l.contains("D in [0.000e0, 1.000e0]")),
+        "{err:?}"
+    );
+    assert!(err.ends_with("\r\x1b[2K"), "cleared at the end: {err:?}");
+    // stdout is the JSON alone.
+    assert_eq!(r["engine"], "bound");
+}
+
+#[test]
+fn ctrl_c_clears_the_bound_progress() {
+    let file = points_file(100_000);
+    let child = Command::new(env!("CARGO_BIN_EXE_edisc"))
+        .args(["edge", file.to_str().unwrap(), "--engine", "bound"])
+        .args(["--threads", "1"])
+        .env("EDISC_PROGRESS", "always")
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{err:?}");
+    assert!(err.contains("bound search: D in ["), "drawn: {err:?}");
+    assert!(
+        err.ends_with("\r\x1b[2Kedisc: interrupted\n"),
+        "cleared before the message: {err:?}"
+    );
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn a_zero_time_limit_gives_an_interval_that_contains_the_exact_value() {
+    let dir = std::env::temp_dir().join(format!("edisc-bound-zero-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let generated = |args: &[&str]| {
+        let out = edisc(args);
+        assert!(out.status.success());
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let diagonal: String = (0..300)
+        .map(|i| format!("{0} {0}\n", f64::from(i) / 299.0))
+        .collect();
+    let rows: String = (0..400)
+        .map(|i| {
+            format!(
+                "{} {}\n",
+                f64::from(i % 100) / 99.0,
+                f64::from(i / 100) / 3.0
+            )
+        })
+        .collect();
+    let cases = [
+        (
+            "jittered",
+            generated(&["gen", "jittered", "-n", "5000", "--seed", "4"]),
+        ),
+        ("halton", generated(&["gen", "halton", "-n", "2000"])),
+        ("grid", generated(&["gen", "grid", "-n", "900"])),
+        // Points on one line (the search gives up for the sweep) and on four rows.
+        ("diagonal", diagonal),
+        ("rows", rows),
+        (
+            "duplicates",
+            "0.5 0.5\n0.5 0.5\n0.5 0.5\n0.25 0.75\n".to_string(),
+        ),
+    ];
+    for (name, text) in cases {
+        let path = dir.join(format!("{name}.txt"));
+        std::fs::write(&path, text).unwrap();
+        let f = path.to_str().unwrap();
+        let exact = rational(&json(&edisc(&["edge", f, "--engine", "sweep", "--json"]))["value"]);
+        let out = edisc(&[
+            "edge",
+            f,
+            "--engine",
+            "bound",
+            "--json",
+            "--time-limit",
+            "0",
+        ]);
+        let r = json(&out);
+        let lo = rational(&r["value"]);
+        let up = if r["exact"] == true {
+            assert!(r.get("upper").is_none(), "{name}: {r}");
+            lo.clone()
+        } else {
+            assert_eq!(rational(&r["lower"]), lo, "{name}");
+            rational(&r["upper"])
+        };
+        assert!(
+            lo <= exact && exact <= up,
+            "{name}: {exact} not in [{lo}, {up}]"
+        );
+        assert!(up <= BigRational::from_integer(1.into()), "{name}: {up}");
+        // The lower end is the value of a real line: its certificate verifies.
+        let cert = dir.join(format!("{name}.json"));
+        std::fs::write(&cert, &out.stdout).unwrap();
+        let v = edisc(&["verify", f, cert.to_str().unwrap()]);
+        assert!(
+            v.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&v.stderr)
+        );
+    }
 }

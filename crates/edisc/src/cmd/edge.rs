@@ -11,10 +11,13 @@ use num_rational::BigRational;
 use std::fmt::Write as _;
 use std::time::Instant;
 
-/// The engines `edisc edge --engine` can run.
+/// The engines `edisc edge --engine` can run. All but `float` give the same exact rational;
+/// `bound` is the default (faster than the sweep on every benchmark pattern from N = 1600 on,
+/// `docs/performance.md`, and from about 200 points; below 100 the sweep is up to twice as fast,
+/// by under a millisecond), the sweep its cross-check.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Engine {
-    /// The O(N^2 log N) radial sweep (the default).
+    /// The O(N^2 log N) radial sweep, O(N) memory: the cross-check of the default.
     Sweep,
     /// The O(N^3) brute force over every candidate line: the reference, slow beyond N ~ 1000.
     Naive,
@@ -22,8 +25,9 @@ pub enum Engine {
     Dual,
     /// The radial sweep in plain f64 with no filter: fast and NOT exact; for measuring error.
     Float,
-    /// Branch and bound over boxes of lines: exact and output-sensitive (fast on large N);
-    /// with --time-limit or --gap it may stop early with a certified interval.
+    /// Branch and bound over boxes of lines (the default): exact and output-sensitive (fast on
+    /// large N; where pruning fails it gives up for the sweep, at most about twice its time); with --time-limit or --gap
+    /// it may stop early with a certified interval.
     Bound,
 }
 
@@ -102,10 +106,35 @@ pub fn run_bound(
     points: &[Point],
     opts: &EdgeOptions,
 ) -> Result<line_bound::BoundOutcome, EngineError> {
-    let o = bound_options(opts);
+    run_bound_with(points, opts, &bound_options(opts))
+}
+
+/// [`run_bound`] with the certified interval shrinking on stderr when progress is on (see
+/// [`Progress::interval`]): `D in [lower, upper]`, the gap, the elapsed time, and with
+/// `--time-limit` a bar over the budget.
+pub fn run_bound_shown(
+    points: &[Point],
+    opts: &EdgeOptions,
+) -> Result<line_bound::BoundOutcome, EngineError> {
+    let budget = opts.time_limit.map(std::time::Duration::from_secs_f64);
+    let bar = Progress::interval("bound search", budget, opts.progress);
+    let o = line_bound::Options {
+        progress: bar.interval_callback(),
+        ..bound_options(opts)
+    };
+    let r = run_bound_with(points, opts, &o);
+    bar.finish();
+    r
+}
+
+fn run_bound_with(
+    points: &[Point],
+    opts: &EdgeOptions,
+    o: &line_bound::Options,
+) -> Result<line_bound::BoundOutcome, EngineError> {
     match opts.shard {
-        None => line_bound::bound_with(points, &o),
-        Some((i, k)) => line_bound::bound_shard(points, i, k, &o).map_err(|e| match e {
+        None => line_bound::bound_with(points, o),
+        Some((i, k)) => line_bound::bound_shard(points, i, k, o).map_err(|e| match e {
             line_bound::ShardOrEngineError::Engine(e) => e,
             line_bound::ShardOrEngineError::Shard(e) => {
                 panic!("bug: shard checked when parsed: {e}")
@@ -191,7 +220,7 @@ fn run_engine(points: &[Point], opts: &EdgeOptions) -> Result<EdgeDiscrepancy, E
             r
         }
         Engine::Float => unreachable!("bug: the float engine is run by edge_float"),
-        Engine::Bound => unreachable!("bug: the bound engine is run by edge, for its outcome"),
+        Engine::Bound => unreachable!("bug: the bound engine is run by run_bound_shown"),
         Engine::Sweep => {
             let bar = Progress::bar("sweep", "pivots", 0, show);
             let r = primal_sweep::sweep_threads(points, opts.threads, |done, total| {
@@ -218,11 +247,8 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
     check_flags(opts)?;
     let t = Instant::now();
     let (r, outcome) = if opts.engine == Engine::Bound {
-        // The search is output-sensitive: its length is not known as it runs, so a spinner.
-        let bar = Progress::spinner("bound search", opts.progress);
-        let o = run_bound(points, opts);
-        bar.finish();
-        let o = o.map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+        let o = run_bound_shown(points, opts)
+            .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
         (o.result.clone(), Some(o))
     } else {
         let r = run_engine(points, opts)
@@ -360,7 +386,7 @@ fn edge_float(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
     let _ = writeln!(
         s,
         "  float engine: the value, count and area are its rounded f64 results, not exact, \
-         and the line is no certificate; use --engine sweep for the exact value"
+         and the line is no certificate; leave out --engine float for the exact value"
     );
     let _ = writeln!(s, "  {seconds:.3} s");
     Ok(s)
