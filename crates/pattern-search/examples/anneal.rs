@@ -4,49 +4,16 @@
 //! cargo run --release -p pattern-search --example anneal -- N START ITERATIONS SEED [OUT] [key=value ...]
 //! ```
 //!
-//! `START` is `jittered:S` (the `sqrt(N) x sqrt(N)` jittered grid of seed `S`, or
-//! `jittered_n` when `N` is not a square), `halton`, `grid` (cell centres, square `N`), `uniform:S`, or `file:PATH` (a point file,
-//! `x y` per line). The optional `key=value` pairs override [`pattern_search::AnnealParams`]
+//! `START` is a start pattern (`examples/start_spec/mod.rs`: `jittered:S`, `halton`, `grid`,
+//! `uniform:S`, `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` or `file:PATH`). The optional `key=value` pairs override [`pattern_search::AnnealParams`]
 //! fields: `stages`, `slack`, `step0`, `step1`, `aimed`, `near`, `bits`, `reset` (0/1). Prints the
 //! start and final `D`, the budget and the counters; writes the best pattern (shortest
 //! round-trip decimals) to `OUT`.
 use pattern_search::{AnnealParams, anneal};
-use sampling_patterns::Point;
+#[path = "start_spec/mod.rs"]
+mod start_spec;
+use start_spec::start_pattern;
 use std::time::Instant;
-
-fn start_pattern(n: usize, spec: &str) -> Vec<Point> {
-    let (kind, arg) = spec.split_once(':').unwrap_or((spec, ""));
-    match kind {
-        "jittered" => {
-            let s: u64 = arg.parse().expect("jittered:SEED");
-            let k = (n as f64).sqrt().round() as usize;
-            if k * k == n {
-                sampling_patterns::jittered(k, s).unwrap()
-            } else {
-                sampling_patterns::jittered_n(n, s).unwrap()
-            }
-        }
-        "halton" => sampling_patterns::halton(n),
-        "grid" => sampling_patterns::grid((n as f64).sqrt().round() as usize),
-        "uniform" => sampling_patterns::uniform(n, arg.parse().expect("uniform:SEED")),
-        "file" => {
-            let text = std::fs::read_to_string(arg).expect("readable point file");
-            text.lines()
-                .map(|l| l.split('#').next().unwrap().trim())
-                .filter(|l| !l.is_empty())
-                .map(|l| {
-                    let v: Vec<f64> = l
-                        .split(|c: char| c == ',' || c.is_whitespace())
-                        .filter(|t| !t.is_empty())
-                        .map(|t| t.parse().expect("a number"))
-                        .collect();
-                    Point::new(v[0], v[1]).expect("a point in the unit square")
-                })
-                .collect()
-        }
-        _ => panic!("unknown start {spec}"),
-    }
-}
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -9,6 +9,10 @@
 //! - [`anneal()`]: threshold accepting (a form of simulated annealing) from any start, with
 //!   local moves and moves aimed at the lines nearest the maximum, on a `2^-k` grid; the
 //!   stronger optimiser behind the records table (see [`anneal`](mod@anneal)).
+//! - [`bound_anneal()`]: the same threshold accepting for large `N`, with the branch-and-bound
+//!   engine's "is `D >= t`?" test in the loop instead of the line table (see
+//!   [`bound_anneal`](mod@bound_anneal)).
+//! - [`starts`]: rotated and sheared (optionally jittered) lattices as start patterns.
 //!
 //! Both keep a table of every candidate line of the current pattern (pairs of points, point and
 //! corner, special slopes, verticals, corner pairs) with its exact counts and an area enclosure
@@ -38,17 +42,20 @@
 #![forbid(unsafe_code)]
 
 pub mod anneal;
+pub mod bound_anneal;
 mod exact;
 mod hot;
 mod offline;
 mod online;
 mod pivot;
 pub mod rng;
+pub mod starts;
 mod table;
 #[cfg(test)]
 mod tests;
 
 pub use anneal::{AnnealParams, AnnealResult, Budget, anneal, anneal_observed};
+pub use bound_anneal::{BoundAnnealParams, BoundAnnealResult, bound_anneal, bound_anneal_observed};
 pub use offline::{NearLine, OfflineSearch};
 pub use online::OnlineSearch;
 

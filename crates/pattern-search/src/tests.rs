@@ -298,3 +298,49 @@ fn anneal_is_reproducible_and_checks_its_parameters() {
         crate::SearchError::EmptyPattern
     );
 }
+
+#[test]
+fn bound_anneal_tracks_the_exact_value_of_every_accepted_state() {
+    use crate::bound_anneal::{BoundAnnealParams, bound_anneal_observed};
+    for (n_side, seed) in [(3usize, 1u64), (4, 2), (5, 3)] {
+        let start = sampling_patterns::jittered(n_side, seed).unwrap();
+        let params = BoundAnnealParams {
+            iterations: 400,
+            seed,
+            stages: 4,
+            slack_start: 0.5,
+            grid_bits: 6 + seed as u32,
+            ..BoundAnnealParams::default()
+        };
+        let mut seen = 0;
+        let r = bound_anneal_observed(start, &params, |_, pts, d| {
+            assert_eq!(d, &scratch(pts), "an accepted state's tracked D");
+            seen += 1;
+        })
+        .unwrap();
+        assert!(seen > 20, "only {seen} states were accepted");
+        assert_eq!(r.discrepancy.certificate.value, scratch(&r.points));
+        assert_eq!(r.trace.last().unwrap().d, r.discrepancy.certificate.value);
+        assert!(r.discrepancy.certificate.value < r.start);
+        assert!(r.stats.rejected_by_engine + r.stats.rejected_by_hot_line > 0);
+        // Every move on the grid of multiples of 2^-grid_bits (the start is on a finer one).
+        let again =
+            crate::bound_anneal(sampling_patterns::jittered(n_side, seed).unwrap(), &params)
+                .unwrap();
+        assert_eq!(again.points, r.points, "reproducible from the seed");
+    }
+}
+
+#[test]
+fn lattice_starts_have_n_points_in_the_square() {
+    for (n, angle, shear, aspect, jitter) in [
+        (16, 0.0, 0.0, 1.0, 0.0),
+        (64, 0.3, 0.5, 0.75f64.sqrt(), 0.5),
+        (100, 1.1, 0.25, 1.0, 1.0),
+    ] {
+        let pts = crate::starts::lattice(n, angle, shear, aspect, jitter, 5).unwrap();
+        assert_eq!(pts.len(), n);
+    }
+    assert!(crate::starts::lattice(0, 0.0, 0.0, 1.0, 0.0, 1).is_err());
+    assert!(crate::starts::lattice(9, 0.0, 0.0, 1.0, 1.5, 1).is_err());
+}

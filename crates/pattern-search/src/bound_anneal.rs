@@ -1,0 +1,478 @@
+//! Threshold accepting for large `N`, with the branch-and-bound engine ([`line_bound`]) as the
+//! exact test in the loop instead of an incremental line table.
+//!
+//! # Why
+//! [`anneal`](crate::anneal()) keeps every candidate line of the pattern in a table, so an
+//! accepted move costs O(N^2): about 8 M lines at `N = 4096`. Threshold accepting only needs the
+//! answer to "is `D(P') < t`?" for a threshold `t`, and [`line_bound::Options::target`] answers
+//! it: the search stops as soon as it proves a line of value `>= t` (a rejection, usually after a
+//! few cells, since the engine visits the cells of highest bound first), and otherwise finishes
+//! with the exact value, below `t`. Memory is O(N); no table.
+//!
+//! # The search
+//! The state is a pattern `P` and its exact `D(P)`. Each of `iterations` steps proposes moving one
+//! point to `q`; with the slack `s` of the current stage the move is made iff `D(P') < D(P) + s`
+//! exactly. The best pattern seen is kept and returned.
+//!
+//! **Moves** (the same two kinds as [`anneal`](crate::anneal())). With probability
+//! `aimed_fraction` the move is aimed at a *hot line*: the current worst line (the certificate of
+//! `D(P)`) with probability 1/2, else one of the last `pool` lines that proved a rejection (a line
+//! of `P'` with `d >= t`, so of `P` with `d >= t - 1/N`). If the line has too many points on its
+//! counted side, one of the three points nearest to it on that side (or on it) is moved across, to
+//! distance `u * step` beyond it (`u` uniform in `(0, 1)`); if too few, one of the three nearest on
+//! the other side is moved in. Otherwise the move is local: a uniform index and a triangular
+//! displacement on `(-step, step)` in each coordinate. New coordinates are rounded to multiples of
+//! `2^-grid_bits` and clamped to `[0, 1]`; a move that rounds to no change is skipped.
+//!
+//! **The test of one move.** First the hot lines are re-counted for `P'` (exact orientations,
+//! O(N) each) and their `d` enclosed ([`edge_core::discrepancy::d_enclosure`]): a proven
+//! `d >= D + s` rejects at once. Otherwise the engine runs with `target = t`, the least f64 `>=
+//! D + s`, one thread, and `lower_bound` the largest proven lower end of those enclosures (and of
+//! `D - 1/N`: one moved point changes every `d` by at most `1/N`), so cells that cannot beat a
+//! known line are dropped from the start. If it stops at the target, the line it found has a
+//! value proven `>= t >= D + s`: reject. If it finishes, its value is `D(P')` exactly and the move
+//! is accepted iff `D(P') < D + s` (an exact comparison of rationals).
+//!
+//! **Schedule.** As [`anneal`](crate::anneal()): `stages` equal stages; in stage `k` of `K` the
+//! slack is `slack_start (K-1-k)/(K-1) / N` (linear to 0, the last stage a strict descent) and the
+//! step `step_start (step_end/step_start)^(k/(K-1)) / sqrt(N)` (geometric); with `reset_to_best`
+//! each stage starts from the best pattern so far.
+//!
+//! **Exactness and reproducibility.** Every acceptance is an exact comparison; the tracked `D` is
+//! the engine's exact value of the accepted pattern; the returned pattern is re-evaluated from
+//! scratch ([`line_bound::bound`] on one thread) and asserted equal. Floats only propose moves and
+//! filter with proven bounds. The engine's answer does not depend on its thread count or on
+//! timing, so the run is a function of the start, the parameters and the seed.
+//!
+//! **Cost.** A rejection: the hot lines' O(N · pool) counts, or a target-stopped engine run (a
+//! few cells to a few thousand). An acceptance: one full engine run (about 10-50 ms at
+//! `N = 4096` on one core, `docs/performance.md`). Threshold accepting accepts many moves early
+//! on, so the first stages cost most.
+//!
+//! ```
+//! use pattern_search::bound_anneal::{BoundAnnealParams, bound_anneal};
+//! let start = sampling_patterns::jittered(4, 1).unwrap();
+//! let params = BoundAnnealParams { iterations: 300, seed: 3, ..BoundAnnealParams::default() };
+//! let r = bound_anneal(start, &params).unwrap();
+//! assert!(r.discrepancy.certificate.value <= r.start);
+//! assert_eq!(r.discrepancy.certificate.value, primal_sweep::sweep(&r.points).unwrap().certificate.value);
+//! ```
+
+use crate::anneal::Budget;
+use crate::rng::SearchRng;
+use crate::{SearchError, TraceStep};
+use edge_core::discrepancy::d_enclosure;
+use edge_core::{Certificate, EdgeDiscrepancy, Side, count_left};
+use geom_predicates::Point;
+use geom_predicates::exact::{rational, to_f64};
+use num_rational::BigRational;
+use std::collections::VecDeque;
+use std::time::Instant;
+
+/// Parameters of [`bound_anneal`]; see the module doc for their meaning.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoundAnnealParams {
+    /// Moves proposed.
+    pub iterations: u64,
+    /// Seed of the moves.
+    pub seed: u64,
+    /// Stages of the schedule (at least 1; with 1 the search is a strict descent).
+    pub stages: u32,
+    /// The first stage's slack, in units of `1/N` (non-negative).
+    pub slack_start: f64,
+    /// The first stage's step, in units of `1/sqrt(N)` (positive).
+    pub step_start: f64,
+    /// The last stage's step, in units of `1/sqrt(N)` (positive).
+    pub step_end: f64,
+    /// The fraction of moves aimed at hot lines, in `[0, 1]`.
+    pub aimed_fraction: f64,
+    /// How many recent rejecting lines are kept as hot lines (at least 1).
+    pub pool: usize,
+    /// New coordinates are multiples of `2^-grid_bits` (1 to 52).
+    pub grid_bits: u32,
+    /// Start every stage from the best pattern so far.
+    pub reset_to_best: bool,
+}
+
+impl Default for BoundAnnealParams {
+    /// 10^4 iterations, seed 1, 20 stages, slack from `0.05/N`, steps from `0.3/sqrt(N)` to
+    /// `0.01/sqrt(N)`, 80% of the moves aimed, 16 hot lines, a `2^-24` grid, stages from the best.
+    fn default() -> Self {
+        BoundAnnealParams {
+            iterations: 10_000,
+            seed: 1,
+            stages: 20,
+            slack_start: 0.05,
+            step_start: 0.3,
+            step_end: 0.01,
+            aimed_fraction: 0.8,
+            pool: 16,
+            grid_bits: 24,
+            reset_to_best: true,
+        }
+    }
+}
+
+/// Counters of [`bound_anneal`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BoundAnnealStats {
+    /// Moves that rounded to no change (or found no point to move).
+    pub skipped: u64,
+    /// Moves rejected by a hot line's proven enclosure, without the engine.
+    pub rejected_by_hot_line: u64,
+    /// Moves rejected by the engine stopping at the target.
+    pub rejected_by_engine: u64,
+    /// Moves the engine evaluated exactly and found at or above the threshold (rare: the
+    /// threshold is not an f64, or a tie).
+    pub rejected_exact: u64,
+    /// Moves made.
+    pub accepted: u64,
+    /// Engine runs (one per move the hot lines did not reject, the start's and the final
+    /// check's).
+    pub engine_runs: u64,
+    /// Cells the engine popped, summed over its runs.
+    pub engine_cells: u64,
+}
+
+/// The outcome of [`bound_anneal`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct BoundAnnealResult {
+    /// The best pattern seen.
+    pub points: Vec<Point>,
+    /// Its edge discrepancy from scratch ([`line_bound::bound`]), with the certificate.
+    pub discrepancy: EdgeDiscrepancy,
+    /// The start pattern's exact discrepancy.
+    pub start: BigRational,
+    /// Each improvement of the best: the iteration (0 for the start) and the exact `D`.
+    pub trace: Vec<TraceStep>,
+    /// Counters.
+    pub stats: BoundAnnealStats,
+    /// The budget used (`evaluations`: full engine runs, i.e. the start, the accepted moves and
+    /// the final check).
+    pub budget: Budget,
+}
+
+fn check(params: &BoundAnnealParams) -> Result<(), SearchError> {
+    let bad = |what| Err(SearchError::InvalidParameter(what));
+    if params.stages == 0 {
+        return bad("stages must be at least 1");
+    }
+    if !(params.slack_start >= 0.0 && params.slack_start.is_finite()) {
+        return bad("slack_start must be a finite number >= 0");
+    }
+    let positive = |v: f64| v > 0.0 && v.is_finite();
+    if !(positive(params.step_start) && positive(params.step_end)) {
+        return bad("step_start and step_end must be finite and > 0");
+    }
+    if !(0.0..=1.0).contains(&params.aimed_fraction) {
+        return bad("aimed_fraction must be in [0, 1]");
+    }
+    if params.pool == 0 {
+        return bad("pool must be at least 1");
+    }
+    if !(1..=52).contains(&params.grid_bits) {
+        return bad("grid_bits must be in 1..=52");
+    }
+    Ok(())
+}
+
+/// A line to aim at: two points on it, the unit normal pointing into the counted side, and
+/// whether that side has too many points (`true`) or too few.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct HotLine {
+    a: Point,
+    b: Point,
+    normal: (f64, f64),
+    excess: bool,
+}
+
+impl HotLine {
+    fn from_certificate(c: &Certificate) -> Option<HotLine> {
+        let [a, b] = c.through;
+        let (ex, ey) = (b.x() - a.x(), b.y() - a.y());
+        let len = (ex * ex + ey * ey).sqrt();
+        if len == 0.0 || !len.is_finite() {
+            return None;
+        }
+        let sign = match c.side {
+            Side::Left => 1.0,
+            Side::Right => -1.0,
+        };
+        let excess = c.count as f64 / c.n as f64 > to_f64(&c.area);
+        Some(HotLine {
+            a,
+            b,
+            normal: (-sign * ey / len, sign * ex / len),
+            excess,
+        })
+    }
+
+    /// The signed distance of `p`, positive on the counted side.
+    fn side_distance(&self, p: Point) -> f64 {
+        (p.x() - self.a.x()) * self.normal.0 + (p.y() - self.a.y()) * self.normal.1
+    }
+}
+
+/// The exact state: a pattern, its `D` and its worst line.
+struct State {
+    points: Vec<Point>,
+    d: BigRational,
+    worst: Option<HotLine>,
+}
+
+/// What the engine said about a trial.
+enum Test {
+    /// A line of value proven at least the threshold (the line, to aim at later).
+    Reject(Option<HotLine>),
+    /// The exact value (below the threshold, unless the threshold is not an f64).
+    Below(EdgeDiscrepancy),
+}
+
+struct Engine {
+    stats: BoundAnnealStats,
+}
+
+impl Engine {
+    fn exact(&mut self, points: &[Point], lower: Option<f64>) -> EdgeDiscrepancy {
+        let opts = line_bound::Options {
+            threads: 1,
+            lower_bound: lower,
+            ..line_bound::Options::default()
+        };
+        let out = line_bound::bound_with(points, &opts).expect("the pattern is not empty");
+        self.stats.engine_runs += 1;
+        self.stats.engine_cells += out.stats.cells;
+        assert!(out.upper.is_none(), "bug: an unbounded run stopped early");
+        out.result
+    }
+
+    /// "Is `D(points) >= threshold`?": a line proving it, or the exact value below it.
+    fn test(&mut self, points: &[Point], threshold: &BigRational, lower: f64) -> Test {
+        let mut target = to_f64(threshold);
+        if rational(target) < *threshold {
+            target = target.next_up();
+        }
+        let opts = line_bound::Options {
+            threads: 1,
+            target: Some(target),
+            lower_bound: Some(lower),
+            ..line_bound::Options::default()
+        };
+        let out = line_bound::bound_with(points, &opts).expect("the pattern is not empty");
+        self.stats.engine_runs += 1;
+        self.stats.engine_cells += out.stats.cells;
+        if out.upper.is_none() {
+            return Test::Below(out.result);
+        }
+        if out.result.certificate.value >= *threshold {
+            return Test::Reject(HotLine::from_certificate(&out.result.certificate));
+        }
+        // Stopped for no reason of ours (none is set): evaluate in full.
+        Test::Below(self.exact(points, Some(lower)))
+    }
+}
+
+/// Threshold accepting on the branch-and-bound engine (see the module doc).
+///
+/// # Errors
+/// [`SearchError::EmptyPattern`] for an empty start, [`SearchError::InvalidParameter`] for
+/// parameters outside their documented ranges.
+pub fn bound_anneal(
+    start: Vec<Point>,
+    params: &BoundAnnealParams,
+) -> Result<BoundAnnealResult, SearchError> {
+    bound_anneal_observed(start, params, |_, _, _| {})
+}
+
+/// [`bound_anneal`], calling `observe(iteration, points, d)` with the start (iteration 0) and with
+/// every accepted state (its points and the exact `D` the search tracks for them).
+///
+/// # Errors
+/// As [`bound_anneal`].
+pub fn bound_anneal_observed(
+    start: Vec<Point>,
+    params: &BoundAnnealParams,
+    mut observe: impl FnMut(u64, &[Point], &BigRational),
+) -> Result<BoundAnnealResult, SearchError> {
+    check(params)?;
+    if start.is_empty() {
+        return Err(SearchError::EmptyPattern);
+    }
+    if start.len() >= u32::MAX as usize {
+        return Err(SearchError::TooManyPoints);
+    }
+    let clock = Instant::now();
+    let n = start.len();
+    let nf = n as f64;
+    let mut engine = Engine {
+        stats: BoundAnnealStats::default(),
+    };
+    let first = engine.exact(&start, None);
+    let mut state = State {
+        d: first.certificate.value.clone(),
+        worst: HotLine::from_certificate(&first.certificate),
+        points: start,
+    };
+    let start_d = state.d.clone();
+    observe(0, &state.points, &state.d);
+    let mut best = (state.points.clone(), state.d.clone(), state.worst);
+    let mut trace = vec![TraceStep {
+        iteration: 0,
+        d: start_d.clone(),
+    }];
+    let mut pool: VecDeque<HotLine> = VecDeque::with_capacity(params.pool);
+    let mut rng = SearchRng::from_seed(params.seed);
+    let scale = (1u64 << params.grid_bits) as f64;
+    let snap = |v: f64| ((v * scale).round() / scale).clamp(0.0, 1.0);
+    let stages = u64::from(params.stages);
+    let (mut stage, mut step, mut slack) = (u64::MAX, 0.0, BigRational::from_integer(0.into()));
+    let mut trial = state.points.clone();
+    for it in 1..=params.iterations {
+        let s = ((it - 1) as u128 * stages as u128 / params.iterations as u128) as u64;
+        if s != stage {
+            stage = s;
+            let frac = if stages == 1 {
+                1.0
+            } else {
+                s as f64 / (stages - 1) as f64
+            };
+            if params.reset_to_best && s > 0 && state.d > best.1 {
+                state = State {
+                    points: best.0.clone(),
+                    d: best.1.clone(),
+                    worst: best.2,
+                };
+            }
+            slack = rational(params.slack_start * (1.0 - frac) / nf);
+            step = params.step_start * (params.step_end / params.step_start).powf(frac) / nf.sqrt();
+        }
+        let Some((i, q)) = propose(&state, &pool, params, step, &mut rng, &snap) else {
+            engine.stats.skipped += 1;
+            continue;
+        };
+        trial.copy_from_slice(&state.points);
+        trial[i] = q;
+        let threshold = &state.d + &slack;
+        // The hot lines, re-counted for the trial: a proven rejection is free, and otherwise
+        // a proven lower bound of D' (as is D - 1/N: one point moved).
+        let mut lower = (to_f64(&state.d) - 1.0 / nf).next_down().max(0.0);
+        let mut rejected = false;
+        for l in state.worst.iter().chain(pool.iter()) {
+            let e = d_enclosure(l.a, l.b, count_left(&trial, l.a, l.b), n);
+            if rational(e.lo) >= threshold {
+                rejected = true;
+                break;
+            }
+            lower = lower.max(e.lo);
+        }
+        if rejected {
+            engine.stats.rejected_by_hot_line += 1;
+            continue;
+        }
+        let r = match engine.test(&trial, &threshold, lower) {
+            Test::Reject(line) => {
+                engine.stats.rejected_by_engine += 1;
+                if let Some(l) = line {
+                    if pool.len() == params.pool {
+                        pool.pop_front();
+                    }
+                    pool.push_back(l);
+                }
+                continue;
+            }
+            Test::Below(r) => r,
+        };
+        if r.certificate.value >= threshold {
+            engine.stats.rejected_exact += 1;
+            continue;
+        }
+        engine.stats.accepted += 1;
+        state.points[i] = q;
+        state.d = r.certificate.value.clone();
+        state.worst = HotLine::from_certificate(&r.certificate);
+        observe(it, &state.points, &state.d);
+        if state.d < best.1 {
+            best = (state.points.clone(), state.d.clone(), state.worst);
+            trace.push(TraceStep {
+                iteration: it,
+                d: best.1.clone(),
+            });
+        }
+    }
+    let discrepancy = engine.exact(&best.0, None);
+    assert_eq!(
+        discrepancy.certificate.value, best.1,
+        "bug: the tracked discrepancy differs from the engine from scratch"
+    );
+    let stats = engine.stats;
+    Ok(BoundAnnealResult {
+        points: best.0,
+        discrepancy,
+        start: start_d,
+        trace,
+        budget: Budget {
+            iterations: params.iterations,
+            accepted: stats.accepted,
+            evaluations: stats.engine_runs,
+            seconds: clock.elapsed().as_secs_f64(),
+        },
+        stats,
+    })
+}
+
+/// One proposed move `(index, new point)`, or `None` if it rounds to no change.
+fn propose(
+    state: &State,
+    pool: &VecDeque<HotLine>,
+    params: &BoundAnnealParams,
+    step: f64,
+    rng: &mut SearchRng,
+    snap: &impl Fn(f64) -> f64,
+) -> Option<(usize, Point)> {
+    let pts = &state.points;
+    let (i, x, y) = if rng.unit() < params.aimed_fraction {
+        let line = match state.worst {
+            Some(w) if pool.is_empty() || rng.unit() < 0.5 => w,
+            _ if !pool.is_empty() => pool[rng.below(pool.len() as u64) as usize],
+            _ => return None,
+        };
+        aimed(pts, &line, step, rng)?
+    } else {
+        let i = rng.below(pts.len() as u64) as usize;
+        let p = pts[i];
+        let dx = step * (rng.unit() - rng.unit());
+        let dy = step * (rng.unit() - rng.unit());
+        (i, p.x() + dx, p.y() + dy)
+    };
+    let q = Point::new(snap(x), snap(y)).expect("snapped into [0, 1]");
+    (q != pts[i]).then_some((i, q))
+}
+
+/// A point near `l` on its crowded side (excess: counted side or on it; deficit: the other side
+/// or on it), one of the three nearest, moved across it to `u * step` beyond.
+fn aimed(pts: &[Point], l: &HotLine, step: f64, rng: &mut SearchRng) -> Option<(usize, f64, f64)> {
+    let mut near: Vec<(f64, usize)> = pts
+        .iter()
+        .enumerate()
+        .filter_map(|(k, &p)| {
+            let s = l.side_distance(p);
+            let s = if l.excess { s } else { -s };
+            (s >= 0.0).then_some((s, k))
+        })
+        .collect();
+    if near.is_empty() {
+        return None;
+    }
+    let m = near.len().min(3);
+    near.select_nth_unstable_by(m - 1, |a, b| a.0.total_cmp(&b.0));
+    let (dist, k) = near[rng.below(m as u64) as usize];
+    let by = dist + step * rng.unit().max(1e-3);
+    // Excess: towards the other side (against the normal); deficit: into the counted side.
+    let sign = if l.excess { -1.0 } else { 1.0 };
+    let p = pts[k];
+    Some((
+        k,
+        p.x() + sign * by * l.normal.0,
+        p.y() + sign * by * l.normal.1,
+    ))
+}
