@@ -10,11 +10,11 @@
 //! # Checks (`--verify`)
 //! For every entry: the point file parses and has `n` points; the certificate parses, claims the
 //! entry's value and is confirmed by the independent verifier (`edge_verify::verify`: count,
-//! area and value from scratch); an exact engine (`primal_sweep::sweep`) finds exactly that
-//! value, so the certificate's line is a worst line. Any failure names the entry; exit code 1.
+//! area and value from scratch); an exact engine (`primal_sweep::sweep`, or `line_bound` above
+//! [`SWEEP_MAX`] points) finds exactly that value, so the certificate's line is a worst line. Any failure names the entry; exit code 1.
 //!
 //! # Replacing an entry (`--submit FILE`)
-//! The submitted set is evaluated exactly (sweep), its certificate verified, and it becomes the
+//! The submitted set is evaluated exactly (the same engine), its certificate verified, and it becomes the
 //! entry for its N only if there is none or its value is strictly lower; the method, seed and
 //! budget given on the command line are stored with it.
 
@@ -151,9 +151,74 @@ pub fn read_index(dir: &Path, missing_ok: bool) -> Result<Vec<RecordEntry>, Fail
     Ok(entries)
 }
 
+/// Sets larger than this are evaluated by the branch and bound (`line_bound`), smaller ones by
+/// the sweep: both are exact, the bound is much faster at large N (about 0.1 s against 1.3 s on
+/// one thread at N = 4096, `docs/performance.md`).
+pub const SWEEP_MAX: usize = 2048;
+
+/// The exact engine used for `points`, by name (`"sweep"` or `"bound"`; [`SWEEP_MAX`]).
+fn engine_name(n: usize) -> &'static str {
+    if n > SWEEP_MAX { "bound" } else { "sweep" }
+}
+
 fn exact_value(points: &[Point], threads: usize) -> Result<edge_core::EdgeDiscrepancy, String> {
+    if points.len() > SWEEP_MAX {
+        let opts = line_bound::Options {
+            threads,
+            ..line_bound::Options::default()
+        };
+        return line_bound::bound_with(points, &opts)
+            .map(|o| o.result)
+            .map_err(|e| dual_arrangement::describe_error(&e));
+    }
     primal_sweep::sweep_threads(points, threads, |_, _| {})
         .map_err(|e| dual_arrangement::describe_error(&e))
+}
+
+/// The records' fitted slopes are taken over this range of N.
+pub const SLOPE_RANGE: (usize, usize) = (64, 4096);
+
+/// The least-squares slope of `log D` against `log N` over the `(N, D)` with N in
+/// [`SLOPE_RANGE`], with the number of points used (`None` with fewer than two).
+pub fn fitted_slope(points: &[(usize, f64)]) -> Option<(f64, usize)> {
+    let xy: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|(n, d)| (SLOPE_RANGE.0..=SLOPE_RANGE.1).contains(n) && *d > 0.0)
+        .map(|&(n, d)| ((n as f64).ln(), d.ln()))
+        .collect();
+    if xy.len() < 2 {
+        return None;
+    }
+    let k = xy.len() as f64;
+    let mx = xy.iter().map(|p| p.0).sum::<f64>() / k;
+    let my = xy.iter().map(|p| p.1).sum::<f64>() / k;
+    let sxy: f64 = xy.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = xy.iter().map(|p| (p.0 - mx) * (p.0 - mx)).sum();
+    Some((sxy / sxx, xy.len()))
+}
+
+/// One line naming the fitted slopes of the records and (when computed) the best library
+/// patterns.
+fn slope_line(entries: &[RecordEntry], baselines: &[Option<Baseline>]) -> String {
+    let rec: Vec<(usize, f64)> = entries.iter().map(|e| (e.n, e.value_f64)).collect();
+    let base: Vec<(usize, f64)> = entries
+        .iter()
+        .zip(baselines)
+        .filter_map(|(e, b)| b.as_ref().map(|b| (e.n, b.value_f64)))
+        .collect();
+    let show =
+        |v: Option<(f64, usize)>| v.map_or("-".to_string(), |(s, k)| format!("{s:.3} ({k} sizes)"));
+    let mut line = format!(
+        "fitted slope of log D against log N (least squares, N = {} to {}): records {}",
+        SLOPE_RANGE.0,
+        SLOPE_RANGE.1,
+        show(fitted_slope(&rec))
+    );
+    if !base.is_empty() {
+        let _ = write!(line, ", best library pattern {}", show(fitted_slope(&base)));
+    }
+    line.push_str("; the optimal order is -0.75\n");
+    line
 }
 
 /// Every problem of one entry (empty: it verifies).
@@ -362,6 +427,8 @@ fn table(
             dir.join(&e.file).display()
         );
     }
+    let _ = writeln!(s);
+    s.push_str(&slope_line(entries, baselines));
     s
 }
 
@@ -455,8 +522,16 @@ fn plot(entries: &[RecordEntry], baselines: &[Option<Baseline>]) -> String {
     let through = entries
         .first()
         .map_or((16.0, 1.0), |e| (e.n as f64, e.value_f64 * n34(e.n)));
+    let rec: Vec<(usize, f64)> = entries.iter().map(|e| (e.n, e.value_f64)).collect();
+    let title = match fitted_slope(&rec) {
+        Some((slope, _)) => format!(
+            "Record-low edge discrepancy, scaled by N^(3/4) (records fit N^{slope:.3} over N = {} to {})",
+            SLOPE_RANGE.0, SLOPE_RANGE.1
+        ),
+        None => "Record-low edge discrepancy, scaled by N^(3/4)".to_string(),
+    };
     loglog_svg(
-        "Record-low edge discrepancy, scaled by N^(3/4)",
+        &title,
         "N (points)",
         "D * N^(3/4)",
         &series,
@@ -517,7 +592,7 @@ fn submit(dir: &Path, sub: &Submission, threads: usize) -> Result<String, Failur
     );
     text.push_str(&format_points(&points));
     let mut cert =
-        serde_json::to_string_pretty(&EdgeJson::new("sweep", &r, None)).expect("plain data");
+        serde_json::to_string_pretty(&EdgeJson::new(engine_name(n), &r, None)).expect("plain data");
     cert.push('\n');
     let write = |name: &str, body: &str| {
         std::fs::write(dir.join(name), body)
@@ -552,4 +627,27 @@ fn submit(dir: &Path, sub: &Submission, threads: usize) -> Result<String, Failur
         old.map_or(String::new(), |o| format!(" (was {:.6e})", o.value_f64)),
         dir.join(file).display()
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fitted_slope_recovers_a_power_law_inside_its_range() {
+        let pts: Vec<(usize, f64)> = [16, 64, 256, 1024, 4096, 16384]
+            .iter()
+            .map(|&n| {
+                (
+                    n,
+                    0.8 * (n as f64).powf(-0.75) * if n == 16 { 5.0 } else { 1.0 },
+                )
+            })
+            .collect();
+        // N = 16 and 16384 are outside the range, so the outlier at 16 does not count.
+        let (s, k) = fitted_slope(&pts).unwrap();
+        assert_eq!(k, 4);
+        assert!((s + 0.75).abs() < 1e-12, "{s}");
+        assert_eq!(fitted_slope(&pts[..2]), None);
+    }
 }
