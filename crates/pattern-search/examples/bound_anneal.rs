@@ -93,15 +93,15 @@ fn main() {
                 t.elapsed().as_secs_f64()
             );
         }
-        if improved && last_write.elapsed().as_secs() >= 60 {
-            if let Some(path) = &out {
-                // The current state is the best one when it just improved it.
-                if v == best {
-                    write_points(&format!("{path}.partial"), pts);
-                    last_write = Instant::now();
-                    improved = false;
-                }
-            }
+        // The current state is the best one when it just improved it.
+        if improved
+            && v == best
+            && last_write.elapsed().as_secs() >= 60
+            && let Some(path) = &out
+        {
+            write_points(&format!("{path}.partial"), pts);
+            last_write = Instant::now();
+            improved = false;
         }
     })
     .expect("valid parameters");
