@@ -3,11 +3,11 @@
 //!
 //! # Why
 //! [`anneal`](crate::anneal()) keeps every candidate line of the pattern in a table, so an
-//! accepted move costs O(N^2): about 8 M lines at `N = 4096`. Threshold accepting only needs the
-//! answer to "is `D(P') < t`?" for a threshold `t`, and [`line_bound::Options::target`] answers
-//! it: the search stops as soon as it proves a line of value `>= t` (a rejection, usually after a
-//! few cells, since the engine visits the cells of highest bound first), and otherwise finishes
-//! with the exact value, below `t`. Memory is O(N); no table.
+//! accepted move costs O(N^2): about 8 M lines (0.5 GiB) at `N = 4096`. Threshold accepting only
+//! needs the answer to "is `D(P') < t`?" for a threshold `t`, and
+//! [`line_bound::Options::target`] answers it: the search stops as soon as it proves a line of
+//! value `>= t` (a rejection), and otherwise finishes with the exact value, below `t`. Memory is
+//! O(N); no table.
 //!
 //! # The search
 //! The state is a pattern `P` and its exact `D(P)`. Each of `iterations` steps proposes moving one
@@ -44,10 +44,14 @@
 //! filter with proven bounds. The engine's answer does not depend on its thread count or on
 //! timing, so the run is a function of the start, the parameters and the seed.
 //!
-//! **Cost.** A rejection: the hot lines' O(N · pool) counts, or a target-stopped engine run (a
-//! few cells to a few thousand). An acceptance: one full engine run (about 10-50 ms at
-//! `N = 4096` on one core, `docs/performance.md`). Threshold accepting accepts many moves early
-//! on, so the first stages cost most.
+//! **Cost.** A rejection by a hot line: O(N) per line. An engine run costs about the proof of
+//! its answer, whatever the lower bound: on the `N = 1024` record a full evaluation pops about
+//! 350 000 cells (0.3 s on one core), a rejection at `t = 0.999 D` about 6 000; on a jittered
+//! set at `N = 4096` a full evaluation about 390 000 and the same rejection half of that, and the
+//! full evaluations grow as the search equalises the lines near the maximum (about 1.5 M cells
+//! at `N = 4096`, `D = 0.0030`). Threshold accepting accepts most moves early on, and each
+//! acceptance is a full evaluation. (`docs/pattern-search.md` describes an engine change that
+//! would make the test of one move cost a few hundred cells.)
 //!
 //! ```
 //! use pattern_search::bound_anneal::{BoundAnnealParams, bound_anneal};
