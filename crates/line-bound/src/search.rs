@@ -694,7 +694,21 @@ pub fn search(
                 let q = cell.family.frame(p);
                 pts.push(q.x(), q.y(), w);
             }
-            first.push_root(cell, &pts, 0, n as u64, 0);
+            // A root smaller than the family's (a shard's cells, a search's region): its
+            // points proven above its highest line or below its lowest line are decided
+            // (no-ops for the whole roots, whose lines run below and above the square).
+            let k = pts.len();
+            pts.resize(3 * k);
+            let (a, sl) = cell.high_line();
+            let (k1, above) = keep_not_above(&mut pts, 0, k, k, a, sl);
+            let (a, sl) = cell.low_line();
+            let (k2, below) = keep_not_below(&mut pts, k, k1, 2 * k, a, sl);
+            first.tracker.stats.classifications += (k + k1) as u64;
+            let mut undecided = Soa::default();
+            for i in 2 * k..2 * k + k2 {
+                undecided.push(pts.xs[i], pts.ys[i], pts.ws[i]);
+            }
+            first.push_root(cell, &undecided, below, n as u64 - above - below, 0);
         }
         let done = first.run();
         let open = (!done).then(|| first.open_bound());

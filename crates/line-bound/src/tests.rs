@@ -229,3 +229,18 @@ fn every_reported_interval_holds_the_value() {
         assert!(lo <= d.next_up() && d.next_down() <= hi, "{lo} {d} {hi}");
     }
 }
+
+#[test]
+fn small_roots_start_with_their_points_decided() {
+    use crate::bound_cells;
+    use crate::shard::all_cells;
+    // The 128 shard cells as roots cover both families: the same value as the whole run,
+    // and each root's points above or below it are decided at once (no fallback).
+    for (n, seed) in [(200, 71), (2000, 72)] {
+        let pts = random(n, seed);
+        let want = bound(&pts).unwrap().certificate.value;
+        let o = bound_cells(&pts, &all_cells(), &Options::default()).unwrap();
+        assert_eq!(o.result.certificate.value, want, "n = {n}");
+        assert!(!o.stats.sweep_fallback);
+    }
+}
