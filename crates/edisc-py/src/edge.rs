@@ -13,12 +13,18 @@
 //! On Ctrl-C the sweep and the bound engine are stopped through the stop flag of
 //! [`off_the_gil`] (the sweep between pivot chunks, the search within a few hundred cells);
 //! the other engines finish on their thread, their answer dropped.
+//!
+//! With `proof=PATH` the bound engine records its search tree (`line_bound::Options::proof`)
+//! and the tree is written to `PATH` on the engine's thread, as `edisc edge --proof` does; the
+//! result's `proof` (and its JSON's `"proof"`) is the CLI's [`ProofJson`]. A proof needs the
+//! whole search, so it is refused with `time_limit` (the CLI's `--time-limit`; the Python
+//! function has no `--gap` or `--shard`).
 
 use crate::convert::points_from;
 use crate::run::off_the_gil;
 use clap::ValueEnum;
 use edge_core::{EdgeDiscrepancy, EngineError};
-use edisc::certjson::{EdgeJson, rational_string};
+use edisc::certjson::{EdgeJson, ProofJson, rational_string};
 use edisc::cmd::edge::Engine;
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
@@ -26,6 +32,7 @@ use num_rational::BigRational;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
@@ -56,11 +63,14 @@ fn parse_engine(name: &str) -> PyResult<Engine> {
 /// `lower` and `upper` are None, `value_f64` is its own float result and `line_found` the line
 /// it chose (its claims unchecked). `to_dict()` and `to_json()`
 /// give the object `edisc edge --json` prints; `edisc.verify(points, result)` re-checks it.
+/// `proof` describes the proof of maximality written with `edisc.edge(..., proof=PATH)`.
 #[pyclass(frozen, module = "edisc", name = "EdgeResult")]
 pub struct EdgeResult {
     engine: Engine,
     outcome: Outcome,
     seconds: f64,
+    /// The proof of maximality written with `proof=`, as in the CLI's JSON.
+    proof: Option<ProofJson>,
 }
 
 /// What an engine returned.
@@ -106,6 +116,7 @@ impl EdgeResult {
                 let mut json = EdgeJson::new(name, &o.result, seconds);
                 edisc::cmd::edge::add_bound_fields(&mut json, o);
                 json.points_hash = Some(hash.clone());
+                json.proof.clone_from(&self.proof);
                 json
             }
         }
@@ -223,10 +234,27 @@ impl EdgeResult {
         Ok(Some(d))
     }
 
-    /// Wall-clock seconds the engine took (not counting the conversion of the input).
+    /// Wall-clock seconds the engine took (not counting the conversion of the input, nor the
+    /// writing of a proof).
     #[getter]
     fn seconds(&self) -> f64 {
         self.seconds
+    }
+
+    /// The proof of maximality written with `proof=`, as the `proof` object of `edisc edge
+    /// --json`: `{"file": str, "bytes": int, "cells": int, "write_seconds": float}`; None
+    /// without `proof=`.
+    #[getter]
+    fn proof<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(p) = &self.proof else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        d.set_item("file", &p.file)?;
+        d.set_item("bytes", p.bytes)?;
+        d.set_item("cells", p.cells)?;
+        d.set_item("write_seconds", p.write_seconds)?;
+        Ok(Some(d))
     }
 
     /// The JSON text `edisc edge --json` prints for this result.
@@ -256,13 +284,15 @@ impl EdgeResult {
     }
 }
 
-/// Runs one engine; `Ok(None)` only when a sweep was asked to stop.
+/// Runs one engine; `Ok(None)` only when a sweep was asked to stop. `proof`: the bound engine
+/// records its search tree.
 fn run_engine(
     points: &[Point],
     engine: Engine,
     threads: usize,
     memory_limit: Option<u64>,
     time_limit: Option<Duration>,
+    proof: bool,
     stop: &Arc<AtomicBool>,
 ) -> Result<Option<Outcome>, EngineError> {
     let exact = match engine {
@@ -276,6 +306,7 @@ fn run_engine(
                 // Raised on Ctrl-C: the search stops within a few hundred cells (its answer,
                 // an interval, is dropped with the call).
                 stop: Some(Arc::clone(stop)),
+                proof,
                 ..line_bound::Options::default()
             };
             return line_bound::bound_with(points, &opts).map(|o| {
@@ -309,12 +340,18 @@ fn run_engine(
 /// not depend on it). `time_limit`: seconds, for the bound engine only (`"auto"`
 /// included): stopped early, the result has `exact=False` and a proven interval
 /// `lower <= D <= upper`.
+/// `proof`: a path (str or os.PathLike); the bound engine (`"auto"` included) records its
+/// search tree and writes it there, a proof that no line is worse than the certificate's
+/// (`edisc verify POINTS CERT --proof PATH` replays it); `result.proof` describes the file. It needs the whole search: refused with
+/// `time_limit` and with the other engines. The search then never gives up for the sweep, and
+/// the tree takes a few bits per cell of memory until it is written.
 ///
 /// The GIL is released while the engine runs; Ctrl-C (KeyboardInterrupt) stops the sweep and
 /// the bound engine within a second (the other engines cannot stop early: the call returns at
-/// once, and the engine finishes on its own thread). Raises ValueError for bad input, naming the row.
+/// once, and the engine finishes on its own thread). Raises ValueError for bad input, naming
+/// the row, and OSError when the proof cannot be written.
 #[pyfunction]
-#[pyo3(signature = (points, engine = "auto", threads = None, time_limit = None, *, memory_limit_mib = None))]
+#[pyo3(signature = (points, engine = "auto", threads = None, time_limit = None, *, memory_limit_mib = None, proof = None))]
 pub fn edge(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
@@ -322,8 +359,26 @@ pub fn edge(
     threads: Option<i64>,
     time_limit: Option<f64>,
     memory_limit_mib: Option<u64>,
+    proof: Option<PathBuf>,
 ) -> PyResult<EdgeResult> {
     let engine = parse_engine(engine)?;
+    if let Some(path) = &proof {
+        if engine != Engine::Bound {
+            return Err(PyValueError::new_err(format!(
+                "proof={:?}: only the 'bound' engine (and 'auto', which is it) writes a proof \
+                 of maximality, not '{}'",
+                path.display().to_string(),
+                engine.name()
+            )));
+        }
+        if let Some(limit) = time_limit {
+            return Err(PyValueError::new_err(format!(
+                "proof={:?}: a proof needs the whole search to finish: it cannot be combined \
+                 with time_limit={limit}",
+                path.display().to_string()
+            )));
+        }
+    }
     let threads = match threads {
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
         Some(t) if !matches!(engine, Engine::Sweep | Engine::Bound) => {
@@ -369,16 +424,31 @@ pub fn edge(
     let stop = Arc::new(AtomicBool::new(false));
     let flag = Arc::clone(&stop);
     let cancellable = matches!(engine, Engine::Sweep | Engine::Bound).then_some(stop);
-    let (r, seconds) = off_the_gil(py, cancellable, move || {
+    let (r, seconds, written) = off_the_gil(py, cancellable, move || {
         let t = Instant::now();
-        let r = run_engine(&pts, engine, threads, memory_limit, time_limit, &flag);
-        (r, t.elapsed().as_secs_f64())
+        let mut r = run_engine(
+            &pts,
+            engine,
+            threads,
+            memory_limit,
+            time_limit,
+            proof.is_some(),
+            &flag,
+        );
+        let seconds = t.elapsed().as_secs_f64();
+        // Written here, off the GIL; the tree is freed once written.
+        let written = match (&proof, &mut r) {
+            (Some(path), Ok(Some(Outcome::Bound(o, _)))) => Some(crate::proof::write(path, o)),
+            _ => None,
+        };
+        (r, seconds, written)
     })?;
     match r {
         Ok(Some(outcome)) => Ok(EdgeResult {
             engine,
             outcome,
             seconds,
+            proof: written.transpose()?,
         }),
         Ok(None) => Err(PyRuntimeError::new_err(
             "the sweep stopped without a signal: this is a bug in edisc, please report it",

@@ -12,7 +12,8 @@
 //! - [`run`]: runs an engine on its own thread with the GIL released while the calling thread
 //!   polls for signals, so other Python threads run meanwhile and Ctrl-C returns within a
 //!   fraction of a second.
-//! - [`edge`], [`verify`], [`star`], [`generate`]: the four Python functions.
+//! - [`edge`], [`verify`], [`star`], [`generate`]: the four Python functions; [`proof`] writes
+//!   the proofs of maximality of `edge`.
 //!
 //! The extension is built by maturin (`crates/edisc-py/pyproject.toml`), which sets
 //! `PYO3_BUILD_EXTENSION_MODULE` so that the module does not link libpython; a plain
@@ -21,6 +22,7 @@
 pub mod convert;
 pub mod edge;
 pub mod generate;
+pub mod proof;
 pub mod run;
 pub mod star;
 pub mod verify;

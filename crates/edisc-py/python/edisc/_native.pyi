@@ -1,5 +1,6 @@
 """Type stubs of the native module ``edisc._native`` (re-exported by ``edisc``)."""
 
+import os
 from collections.abc import Iterable, Mapping, Sequence
 from fractions import Fraction
 from typing import Any, Literal, Optional, TypedDict, Union, final
@@ -47,6 +48,15 @@ class _Certificate(TypedDict):
 class _Stats(TypedDict):
     candidates: int
     exact_evaluations: int
+
+class _ProofFile(TypedDict):
+    """The proof of maximality ``edge(..., proof=PATH)`` wrote (``edisc edge --json``'s
+    ``proof`` object)."""
+
+    file: str
+    bytes: int
+    cells: int
+    write_seconds: float
 
 class _Verified(TypedDict):
     """The values the verifier recomputed."""
@@ -99,6 +109,9 @@ class EdgeResult:
     @property
     def seconds(self) -> float:
         """Wall-clock seconds of the engine."""
+    @property
+    def proof(self) -> Optional[_ProofFile]:
+        """The proof of maximality written with ``proof=`` (None without it)."""
     def to_json(self) -> str:
         """The JSON text ``edisc edge --json`` prints for this result."""
     def to_dict(self) -> dict[str, Any]:
@@ -111,9 +124,11 @@ def edge(
     time_limit: Optional[float] = None,
     *,
     memory_limit_mib: Optional[int] = None,
+    proof: Union[str, os.PathLike[str], None] = None,
 ) -> EdgeResult:
     """The exact edge (half-plane) discrepancy of a point set in the unit square
-    (``engine="auto"``: the bound engine, the CLI's default)."""
+    (``engine="auto"``: the bound engine, the CLI's default); with ``proof`` the bound engine
+    writes its proof of maximality there."""
 
 def verify(
     points: _Points, certificate: Union[EdgeResult, str, Mapping[str, Any]]
