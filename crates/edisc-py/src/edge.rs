@@ -342,7 +342,8 @@ fn run_engine(
 /// `lower <= D <= upper`.
 /// `proof`: a path (str or os.PathLike); the bound engine (`"auto"` included) records its
 /// search tree and writes it there, a proof that no line is worse than the certificate's
-/// (`edisc verify POINTS CERT --proof PATH` replays it); `result.proof` describes the file. It needs the whole search: refused with
+/// (`edisc.verify(points, result, proof=path)` or `edisc verify POINTS CERT --proof PATH`
+/// replays it); `result.proof` describes the file. It needs the whole search: refused with
 /// `time_limit` and with the other engines. The search then never gives up for the sweep, and
 /// the tree takes a few bits per cell of memory until it is written.
 ///

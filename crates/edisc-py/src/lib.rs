@@ -12,8 +12,9 @@
 //! - [`run`]: runs an engine on its own thread with the GIL released while the calling thread
 //!   polls for signals, so other Python threads run meanwhile and Ctrl-C returns within a
 //!   fraction of a second.
-//! - [`edge`], [`verify`], [`star`], [`generate`]: the four Python functions; [`proof`] writes
-//!   the proofs of maximality of `edge`.
+//! - [`edge`], [`verify`], [`star`], [`generate`]: the four Python functions; [`proof`] moves
+//!   the proofs of maximality that `edge` writes and `verify` replays between files, `bytes`
+//!   and memory.
 //!
 //! The extension is built by maturin (`crates/edisc-py/pyproject.toml`), which sets
 //! `PYO3_BUILD_EXTENSION_MODULE` so that the module does not link libpython; a plain
@@ -39,6 +40,7 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "VerificationError",
         py.get_type::<verify::VerificationError>(),
     )?;
+    m.add("ProofError", py.get_type::<verify::ProofError>())?;
     m.add_function(wrap_pyfunction!(edge::edge, m)?)?;
     m.add_function(wrap_pyfunction!(verify::verify, m)?)?;
     m.add_function(wrap_pyfunction!(star::star, m)?)?;

@@ -4,9 +4,15 @@
 //! a dict (`EdgeResult.to_dict()`, `json.load` of the CLI's output; rationals may be `"p/q"`
 //! strings, ints or Fractions, points lists or tuples). Text and dicts are read by the CLI's
 //! reader (`edisc::certjson`), with its field-by-field checks and messages.
+//!
+//! A certificate proves `D >= value`. With `proof=` the bound engine's search tree (written by
+//! `edisc.edge(..., proof=PATH)` or `edisc edge --proof`) is replayed after the certificate
+//! check by `edge_verify::proof::verify_proof`, as `edisc verify --proof` does, proving
+//! `D <= value`; a proof that does not hold raises [`ProofError`], a [`VerificationError`].
 
 use crate::convert::points_from;
 use crate::edge::EdgeResult;
+use crate::run::off_the_gil;
 use edge_core::Certificate;
 use edisc::certjson::{CertError, EdgeJson, parse_certificate, rational_string};
 use pyo3::exceptions::PyValueError;
@@ -19,6 +25,14 @@ pyo3::create_exception!(
     VerificationError,
     PyValueError,
     "A certificate that does not hold for the points; `mismatches` lists what differs."
+);
+
+pyo3::create_exception!(
+    edisc,
+    ProofError,
+    VerificationError,
+    "A proof of maximality that does not hold for the points and the certificate's value (a \
+     VerificationError; `mismatches` holds the one reason)."
 );
 
 fn cert_error(e: CertError) -> PyErr {
@@ -106,22 +120,35 @@ fn certificate_from(certificate: &Bound<'_, PyAny>) -> PyResult<Certificate> {
     )))
 }
 
-/// Re-checks a certificate against the points with the independent exact verifier.
+/// Re-checks a certificate against the points with the independent exact verifier, and
+/// replays a proof of maximality if one is given.
 ///
 /// `certificate`: an `EdgeResult`, the JSON text `edisc edge --json` prints, or that object
 /// as a dict (`EdgeResult.to_dict()`). The count, the area and the value are recomputed from
-/// scratch with exact arithmetic that shares no code with the engines. Returns
-/// `{"count": int, "area": Fraction, "value": Fraction}`, the recomputed values, when all
-/// match; raises `VerificationError` (a ValueError) naming each mismatch otherwise, and
-/// ValueError for points or a certificate that cannot be read.
+/// scratch with exact arithmetic that shares no code with the engines; that proves
+/// `D >= value`. `proof`: the file `edisc.edge(..., proof=PATH)` or `edisc edge --engine bound
+/// --proof PATH` wrote, as a path (str or os.PathLike) or its contents (bytes); after the
+/// certificate holds, the search tree is replayed with the verifier's own exact arithmetic
+/// (off the GIL; Ctrl-C returns at once), proving that no line is worse, so `D == value`.
+///
+/// Returns `{"count": int, "area": Fraction, "value": Fraction, "maximal": bool, "proof":
+/// dict or None}`: the recomputed values; `maximal` True when a proof was replayed, and
+/// `proof` its work (`cells`, `dropped`, `leaves`, `leaf_lines`, `classifications`,
+/// `exact_fallbacks`, `seconds`). Raises `VerificationError` (a ValueError) naming each
+/// mismatch of the certificate, `ProofError` (a VerificationError) naming what in the proof
+/// fails (another point set, another value, a truncated or damaged file), ValueError for
+/// points or a certificate that cannot be read, OSError for a proof file that cannot be.
 #[pyfunction]
+#[pyo3(signature = (points, certificate, *, proof = None))]
 pub fn verify<'py>(
     py: Python<'py>,
     points: &Bound<'py, PyAny>,
     certificate: &Bound<'py, PyAny>,
+    proof: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = points_from(points)?;
     let cert = certificate_from(certificate)?;
+    let proof = proof.map(crate::proof::read).transpose()?;
     let checked = py.detach(|| edge_verify::verify(&pts, &cert));
     match checked {
         Ok(re) => {
@@ -129,6 +156,12 @@ pub fn verify<'py>(
             d.set_item("count", re.count)?;
             d.set_item("area", re.area)?;
             d.set_item("value", re.value)?;
+            let replayed = match proof {
+                Some((name, bytes)) => Some(replay(py, pts, cert.value, &name, bytes)?),
+                None => None,
+            };
+            d.set_item("maximal", replayed.is_some())?;
+            d.set_item("proof", replayed)?;
             Ok(d)
         }
         Err(wrong) => {
@@ -139,6 +172,42 @@ pub fn verify<'py>(
                 list.join("\n  ")
             ));
             err.value(py).setattr("mismatches", list)?;
+            Err(err)
+        }
+    }
+}
+
+/// Replays the proof `bytes` (called `name` in messages) for the points and the certificate's
+/// value on a thread of its own, the GIL released; its work as a dict.
+fn replay<'py>(
+    py: Python<'py>,
+    points: Vec<geom_predicates::Point>,
+    value: num_rational::BigRational,
+    name: &str,
+    bytes: Vec<u8>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (replayed, seconds) = off_the_gil(py, None, move || {
+        let t = std::time::Instant::now();
+        let r = edge_verify::proof::verify_proof(&points, &value, &bytes);
+        (r, t.elapsed().as_secs_f64())
+    })?;
+    match replayed {
+        Ok(stats) => {
+            let d = PyDict::new(py);
+            d.set_item("cells", stats.cells)?;
+            d.set_item("dropped", stats.dropped)?;
+            d.set_item("leaves", stats.leaves)?;
+            d.set_item("leaf_lines", stats.leaf_lines)?;
+            d.set_item("classifications", stats.classifications)?;
+            d.set_item("exact_fallbacks", stats.exact_fallbacks)?;
+            d.set_item("seconds", seconds)?;
+            Ok(d)
+        }
+        Err(e) => {
+            let reason = e.to_string();
+            let err =
+                ProofError::new_err(format!("proof {name}: the proof does not hold: {reason}"));
+            err.value(py).setattr("mismatches", vec![reason])?;
             Err(err)
         }
     }

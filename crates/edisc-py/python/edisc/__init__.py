@@ -4,7 +4,9 @@ The edge discrepancy of N points is the largest error, over all lines, of estima
 of the unit square on one side of the line by the fraction of the points on that side (Dobkin
 and Mitchell, 1993). ``edisc`` computes it exactly, as a ``fractions.Fraction``, with a
 certificate (the worst line, its side, count and exact area) that ``verify`` re-checks with
-independent exact arithmetic.
+independent exact arithmetic. The bound engine also writes, on request, a proof of maximality
+(its search tree, ``edge(points, proof=PATH)``) that ``verify(points, result, proof=PATH)``
+replays: then no line is worse, and the value is the discrepancy.
 
 Functions: ``edge`` (the edge discrepancy), ``verify`` (re-check a certificate), ``star``
 (L2-star and exact L-infinity star discrepancies), ``generate`` (the sampling patterns of
@@ -24,6 +26,7 @@ from ._native import (
     PATTERNS,
     STAR_MEASURES,
     EdgeResult,
+    ProofError,
     VerificationError,
     __version__,
     edge,
@@ -37,6 +40,7 @@ __all__ = [
     "PATTERNS",
     "STAR_MEASURES",
     "EdgeResult",
+    "ProofError",
     "VerificationError",
     "__version__",
     "edge",

@@ -13,6 +13,7 @@ __all__ = [
     "PATTERNS",
     "STAR_MEASURES",
     "EdgeResult",
+    "ProofError",
     "VerificationError",
     "__version__",
     "edge",
@@ -58,17 +59,33 @@ class _ProofFile(TypedDict):
     cells: int
     write_seconds: float
 
+class _Replayed(TypedDict):
+    """The work of a proof's replay."""
+
+    cells: int
+    dropped: int
+    leaves: int
+    leaf_lines: int
+    classifications: int
+    exact_fallbacks: int
+    seconds: float
+
 class _Verified(TypedDict):
-    """The values the verifier recomputed."""
+    """The values the verifier recomputed; ``maximal`` when a proof was replayed too."""
 
     count: int
     area: Fraction
     value: Fraction
+    maximal: bool
+    proof: Optional[_Replayed]
 
 class VerificationError(ValueError):
     """A certificate that does not hold for the points."""
 
     mismatches: list[str]
+
+class ProofError(VerificationError):
+    """A proof of maximality that does not hold for the points and the certificate's value."""
 
 @final
 class EdgeResult:
@@ -131,9 +148,13 @@ def edge(
     writes its proof of maximality there."""
 
 def verify(
-    points: _Points, certificate: Union[EdgeResult, str, Mapping[str, Any]]
+    points: _Points,
+    certificate: Union[EdgeResult, str, Mapping[str, Any]],
+    *,
+    proof: Union[str, os.PathLike[str], bytes, bytearray, None] = None,
 ) -> _Verified:
-    """Re-checks a certificate with the independent exact verifier."""
+    """Re-checks a certificate with the independent exact verifier, and replays a proof of
+    maximality (a path, or the file's bytes) if one is given."""
 
 def star(
     points: _Points, measures: Union[str, Iterable[str], None] = None
