@@ -1,5 +1,6 @@
 """Type stubs of the native module ``edisc._native`` (re-exported by ``edisc``)."""
 
+import os
 from collections.abc import Iterable, Mapping, Sequence
 from fractions import Fraction
 from typing import Any, Literal, Optional, TypedDict, Union, final
@@ -12,6 +13,7 @@ __all__ = [
     "PATTERNS",
     "STAR_MEASURES",
     "EdgeResult",
+    "ProofError",
     "VerificationError",
     "__version__",
     "edge",
@@ -48,17 +50,42 @@ class _Stats(TypedDict):
     candidates: int
     exact_evaluations: int
 
+class _ProofFile(TypedDict):
+    """The proof of maximality ``edge(..., proof=PATH)`` wrote (``edisc edge --json``'s
+    ``proof`` object)."""
+
+    file: str
+    bytes: int
+    cells: int
+    write_seconds: float
+
+class _Replayed(TypedDict):
+    """The work of a proof's replay."""
+
+    cells: int
+    dropped: int
+    leaves: int
+    leaf_lines: int
+    classifications: int
+    exact_fallbacks: int
+    seconds: float
+
 class _Verified(TypedDict):
-    """The values the verifier recomputed."""
+    """The values the verifier recomputed; ``maximal`` when a proof was replayed too."""
 
     count: int
     area: Fraction
     value: Fraction
+    maximal: bool
+    proof: Optional[_Replayed]
 
 class VerificationError(ValueError):
     """A certificate that does not hold for the points."""
 
     mismatches: list[str]
+
+class ProofError(VerificationError):
+    """A proof of maximality that does not hold for the points and the certificate's value."""
 
 @final
 class EdgeResult:
@@ -99,6 +126,9 @@ class EdgeResult:
     @property
     def seconds(self) -> float:
         """Wall-clock seconds of the engine."""
+    @property
+    def proof(self) -> Optional[_ProofFile]:
+        """The proof of maximality written with ``proof=`` (None without it)."""
     def to_json(self) -> str:
         """The JSON text ``edisc edge --json`` prints for this result."""
     def to_dict(self) -> dict[str, Any]:
@@ -111,14 +141,20 @@ def edge(
     time_limit: Optional[float] = None,
     *,
     memory_limit_mib: Optional[int] = None,
+    proof: Union[str, os.PathLike[str], None] = None,
 ) -> EdgeResult:
     """The exact edge (half-plane) discrepancy of a point set in the unit square
-    (``engine="auto"``: the bound engine, the CLI's default)."""
+    (``engine="auto"``: the bound engine, the CLI's default); with ``proof`` the bound engine
+    writes its proof of maximality there."""
 
 def verify(
-    points: _Points, certificate: Union[EdgeResult, str, Mapping[str, Any]]
+    points: _Points,
+    certificate: Union[EdgeResult, str, Mapping[str, Any]],
+    *,
+    proof: Union[str, os.PathLike[str], bytes, bytearray, None] = None,
 ) -> _Verified:
-    """Re-checks a certificate with the independent exact verifier."""
+    """Re-checks a certificate with the independent exact verifier, and replays a proof of
+    maximality (a path, or the file's bytes) if one is given."""
 
 def star(
     points: _Points, measures: Union[str, Iterable[str], None] = None
