@@ -1,4 +1,7 @@
-"""The GIL is released while an engine runs; Ctrl-C stops a long run within a second."""
+"""The GIL is released while an engine runs; Ctrl-C stops a long run within a second.
+
+How much two Python threads gain from it is a measurement, not a test:
+`python crates/edisc-py/bench/threads.py`."""
 
 import os
 import signal
@@ -8,9 +11,6 @@ import time
 import pytest
 
 import edisc
-
-PTS_6400 = edisc.generate("uniform", 6400, seed=1)
-
 
 def test_python_runs_while_an_engine_does():
     # If the engine held the GIL, this thread could not count while it runs.
@@ -25,58 +25,6 @@ def test_python_runs_while_an_engine_does():
         counted += 1
     t.join()
     assert counted > 10_000, counted
-
-
-def run_6400():
-    # The sweep: a few seconds, the same on every run (the bound engine takes milliseconds).
-    edisc.edge(PTS_6400, engine="sweep", threads=1)
-
-
-def serial_and_concurrent():
-    """Seconds for two runs one after the other, and for two runs on two Python threads."""
-    t = time.perf_counter()
-    run_6400()
-    run_6400()
-    serial = time.perf_counter() - t
-    threads = [threading.Thread(target=run_6400) for _ in range(2)]
-    t = time.perf_counter()
-    for th in threads:
-        th.start()
-    for th in threads:
-        th.join()
-    return serial, time.perf_counter() - t
-
-
-def cores_we_get():
-    """Cores this process gets now: CPU seconds per second of one call on two Rust threads,
-    whose parallelism does not depend on the GIL."""
-    wall, cpu = time.perf_counter(), time.process_time()
-    edisc.edge(PTS_6400, engine="sweep", threads=2)
-    return (time.process_time() - cpu) / (time.perf_counter() - wall)
-
-
-def test_two_python_threads_take_well_under_twice_one():
-    # Two runs on two threads against twice one run (two runs in a row, measured next to them
-    # so that a change in the machine's load hits both). With the GIL held the ratio would be
-    # 1; released, about 1/2 on two idle cores. A generous margin: under 0.8, i.e. two
-    # threads take under 1.6 times one run. One retry, for a load spike.
-    ratios = []
-    for _ in range(2):
-        serial, concurrent = serial_and_concurrent()
-        ratios.append(concurrent / serial)
-        print(
-            f"one run {serial / 2:.2f} s, two threads {concurrent:.2f} s "
-            f"({2 * concurrent / serial:.2f}x one run)"
-        )
-        if ratios[-1] < 0.8:
-            return
-    cores = cores_we_get()
-    if cores < 1.6:
-        # A shared machine (CPU divided between sessions): two threads cannot run faster
-        # than one here whatever the GIL does; test_python_runs_while_an_engine_does still
-        # shows the GIL is released.
-        pytest.skip(f"this process gets {cores:.2f} cores now; the timing says nothing")
-    assert min(ratios) < 0.8, (ratios, cores)
 
 
 def interrupt_after(seconds):
