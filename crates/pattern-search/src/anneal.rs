@@ -129,26 +129,54 @@ pub struct AnnealResult {
     pub budget: Budget,
 }
 
+/// The parameters of a threshold-accepting schedule that [`anneal`] and
+/// [`bound_anneal`](crate::bound_anneal::bound_anneal) share, checked in one place.
+pub(crate) struct Schedule {
+    pub stages: u32,
+    pub slack_start: f64,
+    pub step_start: f64,
+    pub step_end: f64,
+    pub aimed_fraction: f64,
+    pub grid_bits: u32,
+}
+
+impl Schedule {
+    pub(crate) fn check(&self) -> Result<(), SearchError> {
+        let bad = |what| Err(SearchError::InvalidParameter(what));
+        if self.stages == 0 {
+            return bad("stages must be at least 1");
+        }
+        if !(self.slack_start >= 0.0 && self.slack_start.is_finite()) {
+            return bad("slack_start must be a finite number >= 0");
+        }
+        let positive = |v: f64| v > 0.0 && v.is_finite();
+        if !(positive(self.step_start) && positive(self.step_end)) {
+            return bad("step_start and step_end must be finite and > 0");
+        }
+        if !(0.0..=1.0).contains(&self.aimed_fraction) {
+            return bad("aimed_fraction must be in [0, 1]");
+        }
+        if !(1..=52).contains(&self.grid_bits) {
+            return bad("grid_bits must be in 1..=52");
+        }
+        Ok(())
+    }
+}
+
 fn check(params: &AnnealParams) -> Result<(), SearchError> {
-    let bad = |what| Err(SearchError::InvalidParameter(what));
-    if params.stages == 0 {
-        return bad("stages must be at least 1");
+    Schedule {
+        stages: params.stages,
+        slack_start: params.slack_start,
+        step_start: params.step_start,
+        step_end: params.step_end,
+        aimed_fraction: params.aimed_fraction,
+        grid_bits: params.grid_bits,
     }
-    if !(params.slack_start >= 0.0 && params.slack_start.is_finite()) {
-        return bad("slack_start must be a finite number >= 0");
-    }
-    let positive = |v: f64| v > 0.0 && v.is_finite();
-    if !(positive(params.step_start) && positive(params.step_end)) {
-        return bad("step_start and step_end must be finite and > 0");
-    }
-    if !(0.0..=1.0).contains(&params.aimed_fraction) {
-        return bad("aimed_fraction must be in [0, 1]");
-    }
+    .check()?;
     if params.near_lines == 0 {
-        return bad("near_lines must be at least 1");
-    }
-    if !(1..=52).contains(&params.grid_bits) {
-        return bad("grid_bits must be in 1..=52");
+        return Err(SearchError::InvalidParameter(
+            "near_lines must be at least 1",
+        ));
     }
     Ok(())
 }

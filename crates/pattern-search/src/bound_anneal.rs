@@ -157,25 +157,17 @@ pub struct BoundAnnealResult {
 }
 
 fn check(params: &BoundAnnealParams) -> Result<(), SearchError> {
-    let bad = |what| Err(SearchError::InvalidParameter(what));
-    if params.stages == 0 {
-        return bad("stages must be at least 1");
+    crate::anneal::Schedule {
+        stages: params.stages,
+        slack_start: params.slack_start,
+        step_start: params.step_start,
+        step_end: params.step_end,
+        aimed_fraction: params.aimed_fraction,
+        grid_bits: params.grid_bits,
     }
-    if !(params.slack_start >= 0.0 && params.slack_start.is_finite()) {
-        return bad("slack_start must be a finite number >= 0");
-    }
-    let positive = |v: f64| v > 0.0 && v.is_finite();
-    if !(positive(params.step_start) && positive(params.step_end)) {
-        return bad("step_start and step_end must be finite and > 0");
-    }
-    if !(0.0..=1.0).contains(&params.aimed_fraction) {
-        return bad("aimed_fraction must be in [0, 1]");
-    }
+    .check()?;
     if params.pool == 0 {
-        return bad("pool must be at least 1");
-    }
-    if !(1..=52).contains(&params.grid_bits) {
-        return bad("grid_bits must be in 1..=52");
+        return Err(SearchError::InvalidParameter("pool must be at least 1"));
     }
     Ok(())
 }
