@@ -183,3 +183,27 @@ fn threads_change_the_tree_but_every_proof_replays() {
         assert_eq!(replay(&pts, &proof), Ok(()), "{threads} threads");
     }
 }
+
+#[test]
+fn a_proof_catches_a_wrong_lower_bound() {
+    // A lower bound above D drops cells that hold the worst line: the search then reports a
+    // smaller value, and its own proof does not replay.
+    let pts = small_set();
+    let (cert, _) = prove(&pts);
+    let too_high = geom_predicates::exact::to_f64(&cert.value) * 1.5;
+    let o = bound_with(
+        &pts,
+        &Options {
+            proof: true,
+            lower_bound: Some(too_high),
+            ..Options::default()
+        },
+    )
+    .unwrap();
+    assert!(o.result.certificate.value < cert.value);
+    let proof = o.proof.unwrap();
+    assert!(matches!(
+        replay(&pts, &proof),
+        Err(ProofError::DroppedAboveValue { .. } | ProofError::LineAboveValue { .. })
+    ));
+}
