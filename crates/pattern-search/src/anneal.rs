@@ -129,8 +129,9 @@ pub struct AnnealResult {
     pub budget: Budget,
 }
 
-/// The parameters of a threshold-accepting schedule that [`anneal`] and
-/// [`bound_anneal`](crate::bound_anneal::bound_anneal) share, checked in one place.
+/// The threshold-accepting schedule that [`anneal`] and
+/// [`bound_anneal`](crate::bound_anneal::bound_anneal) share (module doc): its parameters,
+/// checked in one place, and the stage, slack and step of each iteration.
 pub(crate) struct Schedule {
     pub stages: u32,
     pub slack_start: f64,
@@ -161,18 +162,49 @@ impl Schedule {
         }
         Ok(())
     }
+
+    /// The stage (from 0) of iteration `it` (from 1) of `iterations`: equal stages.
+    pub(crate) fn stage(&self, it: u64, iterations: u64) -> u64 {
+        ((it - 1) as u128 * u128::from(self.stages) / u128::from(iterations)) as u64
+    }
+
+    /// The slack and the step of stage `s` for `n` points: the slack falls linearly from
+    /// `slack_start / n` to 0 (the last stage a strict descent), the step geometrically from
+    /// `step_start / sqrt(n)` to `step_end / sqrt(n)`.
+    pub(crate) fn slack_and_step(&self, s: u64, n: usize) -> (f64, f64) {
+        let frac = if self.stages == 1 {
+            1.0
+        } else {
+            s as f64 / f64::from(self.stages - 1)
+        };
+        let n = n as f64;
+        let slack = self.slack_start * (1.0 - frac) / n;
+        let step = self.step_start * (self.step_end / self.step_start).powf(frac) / n.sqrt();
+        (slack, step)
+    }
+
+    /// The snapping of a coordinate to the grid of multiples of `2^-grid_bits` in `[0, 1]`.
+    pub(crate) fn snap(&self) -> impl Fn(f64) -> f64 + use<> {
+        let scale = (1u64 << self.grid_bits) as f64;
+        move |v: f64| ((v * scale).round() / scale).clamp(0.0, 1.0)
+    }
+}
+
+impl From<&AnnealParams> for Schedule {
+    fn from(p: &AnnealParams) -> Schedule {
+        Schedule {
+            stages: p.stages,
+            slack_start: p.slack_start,
+            step_start: p.step_start,
+            step_end: p.step_end,
+            aimed_fraction: p.aimed_fraction,
+            grid_bits: p.grid_bits,
+        }
+    }
 }
 
 fn check(params: &AnnealParams) -> Result<(), SearchError> {
-    Schedule {
-        stages: params.stages,
-        slack_start: params.slack_start,
-        step_start: params.step_start,
-        step_end: params.step_end,
-        aimed_fraction: params.aimed_fraction,
-        grid_bits: params.grid_bits,
-    }
-    .check()?;
+    Schedule::from(params).check()?;
     if params.near_lines == 0 {
         return Err(SearchError::InvalidParameter(
             "near_lines must be at least 1",
@@ -225,28 +257,21 @@ pub fn anneal_observed(
         d: start_d.clone(),
     }];
     let mut stats = SearchStats::default();
-    let scale = (1u64 << params.grid_bits) as f64;
-    let snap = |v: f64| ((v * scale).round() / scale).clamp(0.0, 1.0);
-    let stages = params.stages as u64;
+    let schedule = Schedule::from(params);
+    let snap = schedule.snap();
     let mut stage = u64::MAX;
     let mut step = 0.0;
     for it in 1..=params.iterations {
-        let s = ((it - 1) as u128 * stages as u128 / params.iterations as u128) as u64;
+        let s = schedule.stage(it, params.iterations);
         if s != stage {
             stage = s;
-            let frac = if stages == 1 {
-                1.0
-            } else {
-                s as f64 / (stages - 1) as f64
-            };
+            let slack;
+            (slack, step) = schedule.slack_and_step(s, n);
             if params.reset_to_best && s > 0 && *search.discrepancy() > best_d {
                 add_stats(&mut stats, search.stats());
                 search = OfflineSearch::new(best.clone())?;
             }
-            let slack = params.slack_start * (1.0 - frac) / n as f64;
             search.set_slack(rational(slack));
-            step = params.step_start * (params.step_end / params.step_start).powf(frac)
-                / (n as f64).sqrt();
         }
         let Some((i, q)) = propose(&search, params, step, &mut rng, &snap) else {
             continue;

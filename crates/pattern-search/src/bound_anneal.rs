@@ -62,7 +62,7 @@
 //! assert_eq!(r.discrepancy.certificate.value, primal_sweep::sweep(&r.points).unwrap().certificate.value);
 //! ```
 
-use crate::anneal::Budget;
+use crate::anneal::{Budget, Schedule};
 use crate::rng::SearchRng;
 use crate::{SearchError, TraceStep};
 use edge_core::discrepancy::d_enclosure;
@@ -156,16 +156,21 @@ pub struct BoundAnnealResult {
     pub budget: Budget,
 }
 
-fn check(params: &BoundAnnealParams) -> Result<(), SearchError> {
-    crate::anneal::Schedule {
-        stages: params.stages,
-        slack_start: params.slack_start,
-        step_start: params.step_start,
-        step_end: params.step_end,
-        aimed_fraction: params.aimed_fraction,
-        grid_bits: params.grid_bits,
+impl From<&BoundAnnealParams> for Schedule {
+    fn from(p: &BoundAnnealParams) -> Schedule {
+        Schedule {
+            stages: p.stages,
+            slack_start: p.slack_start,
+            step_start: p.step_start,
+            step_end: p.step_end,
+            aimed_fraction: p.aimed_fraction,
+            grid_bits: p.grid_bits,
+        }
     }
-    .check()?;
+}
+
+fn check(params: &BoundAnnealParams) -> Result<(), SearchError> {
+    Schedule::from(params).check()?;
     if params.pool == 0 {
         return Err(SearchError::InvalidParameter("pool must be at least 1"));
     }
@@ -318,20 +323,16 @@ pub fn bound_anneal_observed(
     }];
     let mut pool: VecDeque<HotLine> = VecDeque::with_capacity(params.pool);
     let mut rng = SearchRng::from_seed(params.seed);
-    let scale = (1u64 << params.grid_bits) as f64;
-    let snap = |v: f64| ((v * scale).round() / scale).clamp(0.0, 1.0);
-    let stages = u64::from(params.stages);
+    let schedule = Schedule::from(params);
+    let snap = schedule.snap();
     let (mut stage, mut step, mut slack) = (u64::MAX, 0.0, BigRational::from_integer(0.into()));
     let mut trial = state.points.clone();
     for it in 1..=params.iterations {
-        let s = ((it - 1) as u128 * stages as u128 / params.iterations as u128) as u64;
+        let s = schedule.stage(it, params.iterations);
         if s != stage {
             stage = s;
-            let frac = if stages == 1 {
-                1.0
-            } else {
-                s as f64 / (stages - 1) as f64
-            };
+            let slack_f;
+            (slack_f, step) = schedule.slack_and_step(s, state.points.len());
             if params.reset_to_best && s > 0 && state.d > best.1 {
                 state = State {
                     points: best.0.clone(),
@@ -339,8 +340,7 @@ pub fn bound_anneal_observed(
                     worst: best.2,
                 };
             }
-            slack = rational(params.slack_start * (1.0 - frac) / nf);
-            step = params.step_start * (params.step_end / params.step_start).powf(frac) / nf.sqrt();
+            slack = rational(slack_f);
         }
         let Some((i, q)) = propose(&state, &pool, params, step, &mut rng, &snap) else {
             engine.stats.skipped += 1;
