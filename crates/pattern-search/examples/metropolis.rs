@@ -1,0 +1,178 @@
+//! Plain Metropolis simulated annealing over single-point Gaussian moves, with the exact edge
+//! discrepancy of every proposed set computed from scratch by [`primal_sweep::sweep`].
+//!
+//! ```text
+//! cargo run --release -p pattern-search --example metropolis -- N START ITERATIONS SEED [OUT] [key=value ...]
+//! ```
+//!
+//! `START` is a start pattern (`examples/start_spec/mod.rs`: `jittered:S`, `halton`, `grid`,
+//! `uniform:S`, `lattice:...` or `file:PATH`). Keys: `t0` (first temperature, default `0.01`),
+//! `t1` (last, default `1e-6`), `sigma` (first step, default `0.05`), `target` (acceptance rate
+//! the step is adapted to, default `0.4`), `bits` (coordinates are multiples of `2^-bits`,
+//! default 30).
+//!
+//! **Move.** One point, chosen uniformly, gets a Gaussian step of standard deviation `sigma` in
+//! each coordinate (Box-Muller on the seeded [`SearchRng`]); the new point is clamped to
+//! `[0, 1]` and rounded to the `2^-bits` grid, so every coordinate stays an exact short dyadic.
+//!
+//! **Acceptance.** With `D` and `D'` the exact values before and after, the move is taken with
+//! probability `min(1, exp(-(D' - D)/T))`, using the f64 values of the exact rationals: the
+//! acceptance is a heuristic. Only the exact value decides the best set, which is kept and
+//! re-evaluated from scratch at the end (asserted equal).
+//!
+//! **Schedule.** Geometric cooling: `T_i = t0 (t1/t0)^(i/M)` over the `M = ITERATIONS` moves.
+//! Every 500 moves the step is multiplied by 1.1 if the acceptance rate of those moves was above
+//! `target`, divided by 1.1 otherwise (kept in `[1e-7, 0.5]`), so it shrinks as `T` falls.
+//!
+//! Prints the start and best `D` (exact and f64), the budget (moves, evaluations, accepted,
+//! seconds, evaluations per second), and writes the best set (shortest round-trip decimals) to
+//! `OUT`, also every time the best improves (so a run cut short leaves its best set).
+use geom_predicates::Point;
+use geom_predicates::exact::to_f64;
+use num_rational::BigRational;
+use pattern_search::rng::SearchRng;
+#[path = "start_spec/mod.rs"]
+mod start_spec;
+use start_spec::start_pattern;
+use std::time::Instant;
+
+/// The exact edge discrepancy of `p`.
+fn exact_d(p: &[Point]) -> BigRational {
+    primal_sweep::sweep(p)
+        .expect("a valid point set")
+        .certificate
+        .value
+}
+
+/// A standard normal draw (Box-Muller; `1 - unit()` is in `(0, 1]`, so the log is finite).
+fn normal(rng: &mut SearchRng) -> f64 {
+    let u = 1.0 - rng.unit();
+    let v = rng.unit();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+}
+
+/// `c + sigma z`, clamped to `[0, 1]` and rounded to a multiple of `2^-bits`.
+fn step(c: f64, sigma: f64, z: f64, scale: f64) -> f64 {
+    (((c + sigma * z).clamp(0.0, 1.0)) * scale).round() / scale
+}
+
+fn write_points(path: &str, p: &[Point]) {
+    let mut s = String::new();
+    for q in p {
+        s.push_str(&format!("{:?} {:?}\n", q.x(), q.y()));
+    }
+    std::fs::write(path, s).expect("writable output");
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.len() < 4 {
+        eprintln!("usage: metropolis N START ITERATIONS SEED [OUT] [key=value ...]");
+        std::process::exit(2);
+    }
+    let n: usize = args[0].parse().expect("N");
+    let iterations: u64 = args[2].parse().expect("ITERATIONS");
+    let seed: u64 = args[3].parse().expect("SEED");
+    let (mut t0, mut t1, mut sigma, mut target, mut bits): (f64, f64, f64, f64, u32) =
+        (0.01, 1e-6, 0.05, 0.4, 30);
+    let mut out = None;
+    for a in &args[4..] {
+        match a.split_once('=') {
+            Some(("t0", v)) => t0 = v.parse().unwrap(),
+            Some(("t1", v)) => t1 = v.parse().unwrap(),
+            Some(("sigma", v)) => sigma = v.parse().unwrap(),
+            Some(("target", v)) => target = v.parse().unwrap(),
+            Some(("bits", v)) => bits = v.parse().unwrap(),
+            Some((k, _)) => panic!("unknown parameter {k}"),
+            None => out = Some(a.clone()),
+        }
+    }
+    assert!(t0 > 0.0 && t1 > 0.0 && sigma > 0.0 && (1..=52).contains(&bits));
+    let scale = (bits as f64).exp2();
+    let mut rng = SearchRng::from_seed(seed);
+    let mut cur: Vec<Point> = start_pattern(n, &args[1])
+        .into_iter()
+        .map(|p| {
+            let r = |c: f64| (c * scale).round() / scale;
+            Point::new(r(p.x()), r(p.y())).expect("in the unit square")
+        })
+        .collect();
+    assert_eq!(cur.len(), n, "the start has {} points", cur.len());
+
+    let clock = Instant::now();
+    let mut d_cur = exact_d(&cur);
+    let d_start = d_cur.clone();
+    let mut f_cur = to_f64(&d_cur);
+    let mut best = cur.clone();
+    let mut d_best = d_cur.clone();
+    let (mut evaluations, mut accepted, mut window_acc, mut improvements) = (1u64, 0u64, 0u64, 0);
+    let ratio = t1 / t0;
+    for i in 0..iterations {
+        let t = t0 * ratio.powf(i as f64 / iterations as f64);
+        let k = rng.below(n as u64) as usize;
+        let old = cur[k];
+        let (zx, zy) = (normal(&mut rng), normal(&mut rng));
+        let q = Point::new(
+            step(old.x(), sigma, zx, scale),
+            step(old.y(), sigma, zy, scale),
+        )
+        .expect("clamped to the unit square");
+        let u = rng.unit();
+        if q != old {
+            cur[k] = q;
+            let d_new = exact_d(&cur);
+            evaluations += 1;
+            let f_new = to_f64(&d_new);
+            if f_new <= f_cur || u < (-(f_new - f_cur) / t).exp() {
+                accepted += 1;
+                window_acc += 1;
+                f_cur = f_new;
+                if d_new < d_best {
+                    d_best = d_new.clone();
+                    best = cur.clone();
+                    improvements += 1;
+                    if let Some(path) = &out {
+                        write_points(path, &best);
+                    }
+                }
+                d_cur = d_new;
+            } else {
+                cur[k] = old;
+            }
+        }
+        if (i + 1) % 500 == 0 {
+            sigma = if window_acc as f64 / 500.0 > target {
+                sigma * 1.1
+            } else {
+                sigma / 1.1
+            }
+            .clamp(1e-7, 0.5);
+            window_acc = 0;
+        }
+    }
+    let seconds = clock.elapsed().as_secs_f64();
+    assert_eq!(
+        exact_d(&best),
+        d_best,
+        "the best set re-evaluates to its value"
+    );
+    assert_eq!(
+        exact_d(&cur),
+        d_cur,
+        "the current set re-evaluates to its value"
+    );
+    println!(
+        "metropolis n={n} start={} seed={seed} D_start={:.6} D={:.8} ({d_best}) \
+         below_0.125={:.2}% iterations={iterations} evaluations={evaluations} accepted={accepted} \
+         improvements={improvements} seconds={seconds:.2} evals_per_s={:.0} t0={t0} t1={t1} \
+         final_sigma={sigma:.3e} bits={bits}",
+        args[1],
+        to_f64(&d_start),
+        to_f64(&d_best),
+        100.0 * (1.0 - to_f64(&d_best) / 0.125),
+        evaluations as f64 / seconds,
+    );
+    if let Some(path) = out {
+        write_points(&path, &best);
+    }
+}
