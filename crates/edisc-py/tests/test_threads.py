@@ -34,33 +34,24 @@ def interrupt_after(seconds):
 
 
 @pytest.mark.skipif(threading.current_thread() is not threading.main_thread(), reason="signals")
-def test_ctrl_c_stops_a_long_sweep_within_a_second():
-    pts = edisc.generate("uniform", 30_000, seed=3)  # about 70 s of sweeping on one core
+@pytest.mark.parametrize(
+    "engine, pattern, n",
+    [
+        ("sweep", "uniform", 30_000),  # about 70 s of sweeping on one core
+        # Jittered points are among the bound engine's hardest: about 9 s on one core.
+        ("bound", "jittered", 100_000),
+    ],
+)
+def test_ctrl_c_stops_a_long_run_within_a_second(engine, pattern, n):
+    pts = edisc.generate(pattern, n, seed=3)
     timer = interrupt_after(0.5)
     t = time.perf_counter()
     with pytest.raises(KeyboardInterrupt):
-        edisc.edge(pts, engine="sweep", threads=2)
+        edisc.edge(pts, engine=engine, threads=2)
     latency = time.perf_counter() - t - 0.5
     timer.join()
     assert latency < 1.0, latency
-    # The sweep's threads stopped too: the process is idle afterwards.
-    cpu = time.process_time()
-    time.sleep(0.5)
-    assert time.process_time() - cpu < 0.2
-
-
-@pytest.mark.skipif(threading.current_thread() is not threading.main_thread(), reason="signals")
-def test_ctrl_c_stops_a_long_bound_search_within_a_second():
-    # Jittered points are among the bound engine's hardest: about 9 s of search on one core.
-    pts = edisc.generate("jittered", 100_000, seed=3)
-    timer = interrupt_after(0.5)
-    t = time.perf_counter()
-    with pytest.raises(KeyboardInterrupt):
-        edisc.edge(pts, engine="bound", threads=2)
-    latency = time.perf_counter() - t - 0.5
-    timer.join()
-    assert latency < 1.0, latency
-    # The search's threads stopped too (through its stop flag): the process is idle afterwards.
+    # The engine's threads stopped too (through its stop flag): the process is idle afterwards.
     cpu = time.process_time()
     time.sleep(0.5)
     assert time.process_time() - cpu < 0.2
