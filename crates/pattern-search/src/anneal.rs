@@ -112,20 +112,23 @@ pub struct Budget {
     pub seconds: f64,
 }
 
-/// The outcome of [`anneal`].
+/// The outcome of [`anneal`] (and, with its own counters `S`, of
+/// [`bound_anneal`](crate::bound_anneal::bound_anneal)).
 #[derive(Clone, Debug, PartialEq)]
-pub struct AnnealResult {
+pub struct AnnealResult<S = SearchStats> {
     /// The best pattern seen.
     pub points: Vec<Point>,
-    /// Its edge discrepancy from scratch ([`primal_sweep::sweep`]), with the certificate.
+    /// Its edge discrepancy from scratch (by the search's exact engine), with the certificate.
     pub discrepancy: EdgeDiscrepancy,
     /// The start pattern's exact discrepancy.
     pub start: BigRational,
     /// Each improvement of the best: the iteration (0 for the start) and the exact `D`.
     pub trace: Vec<TraceStep>,
-    /// The counters of the underlying off-line searches, summed.
-    pub stats: SearchStats,
-    /// The budget used.
+    /// The search's counters: for [`anneal`], those of the underlying off-line searches,
+    /// summed.
+    pub stats: S,
+    /// The budget used (for `bound_anneal`, `evaluations` counts full engine runs: the start,
+    /// the accepted moves and the final check).
     pub budget: Budget,
 }
 

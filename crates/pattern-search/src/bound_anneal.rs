@@ -138,23 +138,8 @@ pub struct BoundAnnealStats {
     pub engine_cells: u64,
 }
 
-/// The outcome of [`bound_anneal`].
-#[derive(Clone, Debug, PartialEq)]
-pub struct BoundAnnealResult {
-    /// The best pattern seen.
-    pub points: Vec<Point>,
-    /// Its edge discrepancy from scratch ([`line_bound::bound`]), with the certificate.
-    pub discrepancy: EdgeDiscrepancy,
-    /// The start pattern's exact discrepancy.
-    pub start: BigRational,
-    /// Each improvement of the best: the iteration (0 for the start) and the exact `D`.
-    pub trace: Vec<TraceStep>,
-    /// Counters.
-    pub stats: BoundAnnealStats,
-    /// The budget used (`evaluations`: full engine runs, i.e. the start, the accepted moves and
-    /// the final check).
-    pub budget: Budget,
-}
+/// The outcome of [`bound_anneal`]: the discrepancy from scratch by [`line_bound::bound`].
+pub type BoundAnnealResult = crate::anneal::AnnealResult<BoundAnnealStats>;
 
 impl From<&BoundAnnealParams> for Schedule {
     fn from(p: &BoundAnnealParams) -> Schedule {
