@@ -11,6 +11,7 @@
 //! round-trip decimals) to `OUT`.
 use pattern_search::{AnnealParams, anneal};
 #[path = "start_spec/mod.rs"]
+#[macro_use]
 mod start_spec;
 use start_spec::start_pattern;
 use std::time::Instant;
@@ -32,14 +33,8 @@ fn main() {
     let mut out = None;
     for a in &args[4..] {
         match a.split_once('=') {
-            Some(("stages", v)) => params.stages = v.parse().unwrap(),
-            Some(("slack", v)) => params.slack_start = v.parse().unwrap(),
-            Some(("step0", v)) => params.step_start = v.parse().unwrap(),
-            Some(("step1", v)) => params.step_end = v.parse().unwrap(),
-            Some(("aimed", v)) => params.aimed_fraction = v.parse().unwrap(),
             Some(("near", v)) => params.near_lines = v.parse().unwrap(),
-            Some(("bits", v)) => params.grid_bits = v.parse().unwrap(),
-            Some(("reset", v)) => params.reset_to_best = v == "1",
+            Some((k, v)) if set_schedule!(params, k, v) => {}
             Some((k, _)) => panic!("unknown parameter {k}"),
             None => out = Some(a.clone()),
         }

@@ -14,6 +14,7 @@
 //! decimals) to `OUT`, and while it runs, the best so far at most once a minute.
 use pattern_search::{BoundAnnealParams, bound_anneal_observed};
 #[path = "start_spec/mod.rs"]
+#[macro_use]
 mod start_spec;
 use sampling_patterns::Point;
 use start_spec::start_pattern;
@@ -64,14 +65,8 @@ fn main() {
     let mut out = None;
     for a in &args[4..] {
         match a.split_once('=') {
-            Some(("stages", v)) => params.stages = v.parse().unwrap(),
-            Some(("slack", v)) => params.slack_start = v.parse().unwrap(),
-            Some(("step0", v)) => params.step_start = v.parse().unwrap(),
-            Some(("step1", v)) => params.step_end = v.parse().unwrap(),
-            Some(("aimed", v)) => params.aimed_fraction = v.parse().unwrap(),
             Some(("pool", v)) => params.pool = v.parse().unwrap(),
-            Some(("bits", v)) => params.grid_bits = v.parse().unwrap(),
-            Some(("reset", v)) => params.reset_to_best = v == "1",
+            Some((k, v)) if set_schedule!(params, k, v) => {}
             Some((k, _)) => panic!("unknown parameter {k}"),
             None => out = Some(a.clone()),
         }

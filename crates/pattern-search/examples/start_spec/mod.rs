@@ -54,3 +54,34 @@ pub fn start_pattern(n: usize, spec: &str) -> Vec<Point> {
         _ => panic!("unknown start {spec}"),
     }
 }
+
+/// Sets one of the schedule parameters that `AnnealParams` and `BoundAnnealParams` share from
+/// a command-line `key=value` (`stages`, `slack`, `step0`, `step1`, `aimed`, `bits`, `reset`);
+/// `false` when `key` is none of them. Panics with the key on a bad value.
+#[allow(unused_macros)] // each example uses what it needs
+macro_rules! set_schedule {
+    ($params:expr, $key:expr, $value:expr) => {{
+        let (key, value): (&str, &str) = ($key, $value);
+        macro_rules! parse {
+            () => {
+                value
+                    .parse()
+                    .unwrap_or_else(|_| panic!("bad value {value} for {key}"))
+            };
+        }
+        match key {
+            "stages" => $params.stages = parse!(),
+            "slack" => $params.slack_start = parse!(),
+            "step0" => $params.step_start = parse!(),
+            "step1" => $params.step_end = parse!(),
+            "aimed" => $params.aimed_fraction = parse!(),
+            "bits" => $params.grid_bits = parse!(),
+            "reset" => $params.reset_to_best = value == "1",
+            _ => {}
+        }
+        matches!(
+            key,
+            "stages" | "slack" | "step0" | "step1" | "aimed" | "bits" | "reset"
+        )
+    }};
+}
