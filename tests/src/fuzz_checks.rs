@@ -295,6 +295,55 @@ pub fn check_engines(points: &[Point]) -> Result<(), CheckFailure> {
     if !points.is_empty() {
         check_proof(points)?;
     }
+    if points.len() >= 3 {
+        check_region_move(points)?;
+    }
+    Ok(())
+}
+
+/// The bound engine's region of a move (`line_bound::Options::separating`) on the move of the
+/// first point of `points[..n-1]` to the last point: it never exceeds `D(P')`, finds it when
+/// the move raised the maximum, and `D(P') = max(D(P), region)` when both positions are
+/// strictly on one side of `P`'s certificate line (what `pattern_search::bound_anneal` uses).
+pub fn check_region_move(points: &[Point]) -> Result<(), CheckFailure> {
+    let input = PointSet(points.to_vec());
+    let (before, to) = (&points[..points.len() - 1], points[points.len() - 1]);
+    let from = before[0];
+    let mut after = before.to_vec();
+    after[0] = to;
+    let fail = |m: String| CheckFailure(format!("{m}\npoints: {input:?}"));
+    let old = primal_sweep::sweep(before).map_err(|e| fail(format!("sweep: {e:?}")))?;
+    let new = primal_sweep::sweep(&after).map_err(|e| fail(format!("sweep: {e:?}")))?;
+    let opts = line_bound::Options {
+        separating: Some([from, to]),
+        ..line_bound::Options::default()
+    };
+    let region = line_bound::bound_with(&after, &opts)
+        .map_err(|e| fail(format!("the region run failed with {e:?}")))?
+        .result
+        .certificate
+        .value;
+    let (d0, d1) = (old.certificate.value, new.certificate.value);
+    if region > d1 {
+        return Err(fail(format!(
+            "the region gives {region}, above D(P') = {d1}"
+        )));
+    }
+    if d1 > d0 && region != d1 {
+        return Err(fail(format!(
+            "the move raised D from {d0} to {d1} but the region gives {region}"
+        )));
+    }
+    let [a, b] = old.certificate.through;
+    let (sa, sb) = (
+        geom_predicates::orient(a, b, from).signum(),
+        geom_predicates::orient(a, b, to).signum(),
+    );
+    if sa != 0 && sa == sb && region.clone().max(d0.clone()) != d1 {
+        return Err(fail(format!(
+            "the worst line kept its side, but max(D(P) = {d0}, region {region}) is not D(P') = {d1}"
+        )));
+    }
     Ok(())
 }
 

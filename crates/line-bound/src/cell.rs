@@ -23,6 +23,7 @@
 //! with `d <= MAX_DEPTH = 44` it is an exact f64 and so is every difference of two corners
 //! (a multiple of `2^-44` below 4 in size needs 46 bits).
 
+use crate::classify::MARGIN;
 use geom_predicates::Point;
 use geom_predicates::exact::to_common_scale;
 use num_traits::Signed;
@@ -137,6 +138,23 @@ impl Cell {
     #[inline]
     pub fn high_line(&self) -> (f64, f64) {
         (self.u[1], self.v[1] - self.u[1])
+    }
+
+    /// Proven: every line of the cell has both points (of the square, given unreflected)
+    /// strictly on the same side, both above its highest line or both below its lowest
+    /// ([`classify`](crate::classify)'s float test with its proven margin, so `false` may
+    /// also mean "not proven"). Then moving a point from `a` to `b` changes no line's count.
+    pub fn separates_neither(&self, a: Point, b: Point) -> bool {
+        let (a, b) = (self.family.frame(a), self.family.frame(b));
+        let above = |p: Point| {
+            let (h, s) = self.high_line();
+            p.y() - (h + s * p.x()) > MARGIN
+        };
+        let below = |p: Point| {
+            let (h, s) = self.low_line();
+            (h + s * p.x()) - p.y() > MARGIN
+        };
+        (above(a) && above(b)) || (below(a) && below(b))
     }
 
     /// Exactly: does the line through the frame points `l`, `r` (with `l.x < r.x`) lie in the

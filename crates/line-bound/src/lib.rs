@@ -43,6 +43,20 @@
 //! every cell and re-checks every drop and every leaf, so that a user can check `D <= value`
 //! as well as the certificate's `D >= value`.
 //!
+//! # Regions
+//! [`Options::separating`] `= Some([a, b])` restricts the search to the lines that may separate
+//! `a` and `b`: a cell is dropped, like a clipped one, when both points are proven strictly
+//! above its highest line or both strictly below its lowest ([`cell::Cell::separates_neither`],
+//! the classification's float test with its margin). A line of a dropped cell has both points
+//! strictly on one side, so moving a point from `a` to `b` leaves its count, and its `d`,
+//! unchanged. Every candidate line through or between `a` and `b` lies in a kept cell, and
+//! the leaves evaluate them as usual, so the result is the exact maximum of `d` over a set of
+//! real lines that holds all of them (a lower bound of `D`). With `P'` the points after the
+//! move: if `D(P') > D(P)` the maximal line of `P'` changed its value, so it is in the region
+//! and the result is `D(P')`. The lines through a short segment are a thin strip of the line
+//! space, so such a run costs a small part of a full one (`pattern_search::bound_anneal`
+//! tests moves this way: about 5 000 cells against 1.3 M for a full run at `N = 4096`).
+//!
 //! # When pruning does not pay
 //! On points on very few lines (all on one line, a handful of rows) the undecided sets stop
 //! shrinking and the leaves hold most of the points: leaf work `sum k^2` over leaves of `k`

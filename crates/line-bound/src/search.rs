@@ -104,6 +104,14 @@ pub struct Options {
     /// never gives up for the sweep (the proof is the tree), so it can be slower on points on
     /// few lines; the proof is kept only when the search finishes over both whole roots.
     pub proof: bool,
+    /// Search only the lines that may separate these two points: a cell whose every line is
+    /// proven to have both strictly on one side ([`Cell::separates_neither`]) is dropped.
+    /// Moving one point from the first to the second changes the value of no dropped line,
+    /// so a search that moves points needs only these ([`crate`] doc, "Regions"). The
+    /// result is then the exact maximum over the candidate lines of the cells kept (a set
+    /// that holds every candidate line through or between the two points) and the six
+    /// corner lines: a lower bound of `D`. No proof is recorded.
+    pub separating: Option<[Point; 2]>,
 }
 
 impl Default for Options {
@@ -120,6 +128,7 @@ impl Default for Options {
             target: None,
             progress: None,
             proof: false,
+            separating: None,
         }
     }
 }
@@ -609,7 +618,13 @@ impl<'a, 's> Search<'a, 's> {
         let src_lo = o + k;
         let src_hi = o + k + k_lo;
         let best_lo = self.tracker.shared.best_lo();
-        let keep = |c: &Frame| !(c.cell.is_clipped() || (opts.prune && c.ub < best_lo));
+        let keep = |c: &Frame| {
+            !(c.cell.is_clipped()
+                || (opts.prune && c.ub < best_lo)
+                || opts
+                    .separating
+                    .is_some_and(|[a, b]| c.cell.separates_neither(a, b)))
+        };
         let mut kids: [Option<(Frame, usize)>; 2] = [None, None];
         for (slot, (c, src)) in kids.iter_mut().zip([(c_lo, src_lo), (c_hi, src_hi)]) {
             if keep(&c) {
@@ -686,7 +701,11 @@ pub fn search(
                 .offer_always([a, b], count_left(all, a, b), CandidateKind::CornerPair);
         }
         for &cell in roots.iter().rev() {
-            if cell.is_clipped() {
+            if cell.is_clipped()
+                || opts
+                    .separating
+                    .is_some_and(|[a, b]| cell.separates_neither(a, b))
+            {
                 continue;
             }
             let mut pts = Soa::default();
@@ -808,7 +827,9 @@ pub fn search(
         });
     }
     let (certificate, stats) = merged.finish()?;
-    let whole = shard.is_none() && roots == Family::BOTH.map(Cell::root).as_slice();
+    let whole = shard.is_none()
+        && opts.separating.is_none()
+        && roots == Family::BOTH.map(Cell::root).as_slice();
     let proof = terminals.filter(|_| whole && !stopped).map(|cells| Proof {
         n: n as u64,
         points_sha256: points_sha256(all),

@@ -244,3 +244,110 @@ fn small_roots_start_with_their_points_decided() {
         assert!(!o.stats.sweep_fallback);
     }
 }
+
+/// Whether both points are strictly on the same side of the line through `l`.
+fn same_strict_side(l: [Point; 2], a: Point, b: Point) -> bool {
+    let (sa, sb) = (
+        geom_predicates::orient(l[0], l[1], a).signum(),
+        geom_predicates::orient(l[0], l[1], b).signum(),
+    );
+    sa != 0 && sa == sb
+}
+
+/// Moves `pts[i]` to `to` and checks the region search of the move against the sweep: it
+/// never exceeds `D(P')`, finds it whenever the move raised the maximum, and with the old
+/// worst line kept (both positions strictly on one side of it) `D(P') = max(D(P), region)`,
+/// also when given `D(P)` as its lower bound, as `pattern_search::bound_anneal` runs it.
+/// Returns which of the two checks applied: (raised, kept).
+fn check_region_of_move(pts: &[Point], i: usize, to: Point, what: &str) -> (bool, bool) {
+    let from = pts[i];
+    let mut moved = pts.to_vec();
+    moved[i] = to;
+    let before = primal_sweep::sweep(pts).unwrap().certificate;
+    let after = primal_sweep::sweep(&moved).unwrap().certificate.value;
+    let lower = geom_predicates::exact::to_f64(&before.value).next_down();
+    for lower_bound in [None, Some(lower)] {
+        let opts = Options {
+            separating: Some([from, to]),
+            lower_bound,
+            threads: 1,
+            ..Options::default()
+        };
+        let o = bound_with(&moved, &opts).unwrap();
+        assert!(o.upper.is_none() && o.proof.is_none(), "{what}");
+        let region = o.result.certificate.value;
+        assert!(region <= after, "{what}: the region exceeds D(P')");
+        if after > before.value {
+            assert_eq!(region, after, "{what}: a raised maximum is in the region");
+        }
+        if same_strict_side(before.through, from, to) {
+            assert_eq!(region.max(before.value.clone()), after, "{what}");
+        }
+    }
+    (
+        after > before.value,
+        same_strict_side(before.through, from, to),
+    )
+}
+
+#[test]
+fn a_separating_region_holds_every_line_a_move_changes() {
+    let mut seed = 77u64;
+    let (mut raised, mut kept) = (0, 0);
+    for (n, moves) in [(3, 30), (12, 40), (40, 40), (150, 20)] {
+        let pts = random(n, seed);
+        for m in 0..moves {
+            let i = (lcg(&mut seed) * n as f64) as usize;
+            // Long moves, short ones, and moves on the 2^-20 grid that bound_anneal makes.
+            let step = [0.5, 0.05, 1e-3, 1e-6][m % 4];
+            let snap = |v: f64| ((v * 1048576.0).round() / 1048576.0).clamp(0.0, 1.0);
+            let to = Point::new(
+                snap(pts[i].x() + step * (lcg(&mut seed) - 0.5)),
+                snap(pts[i].y() + step * (lcg(&mut seed) - 0.5)),
+            )
+            .unwrap();
+            let (r, k) = check_region_of_move(&pts, i, to, &format!("n = {n}, move {m}"));
+            raised += usize::from(r);
+            kept += usize::from(k);
+        }
+    }
+    // Both checks ran, many times.
+    assert!(raised >= 10 && kept >= 40, "raised {raised}, kept {kept}");
+}
+
+#[test]
+fn a_separating_region_holds_on_degenerate_moves() {
+    // A 6 x 6 grid of the closed square: rows and columns of collinear points.
+    let mut grid = vec![];
+    for i in 0..6 {
+        for j in 0..6 {
+            grid.push(Point::new(f64::from(i) / 5.0, f64::from(j) / 5.0).unwrap());
+        }
+    }
+    let p = |x: f64, y: f64| Point::new(x, y).unwrap();
+    let cases = [
+        (
+            7,
+            p(0.2, 0.6),
+            "along its column onto another point (a duplicate)",
+        ),
+        (7, p(0.3, 0.2), "within its row, between two points"),
+        (0, p(1.0, 1.0), "from one corner onto the opposite corner"),
+        (14, p(0.0, 0.0), "onto a corner"),
+        (14, p(0.4, 0.4f64.next_up()), "by one ulp"),
+        (20, p(0.5, 0.5), "to the centre, on both diagonals"),
+        (21, p(1.0, 0.3), "onto the right edge"),
+    ];
+    for (i, to, what) in cases {
+        let _ = check_region_of_move(&grid, i, to, what);
+    }
+    let mut dup = random(10, 5);
+    dup.extend_from_slice(&dup.clone());
+    let _ = check_region_of_move(&dup, 3, dup[4], "one of two copies onto another point");
+    let _ = check_region_of_move(
+        &dup,
+        3,
+        Point::new(0.5, 1.0).unwrap(),
+        "one of two copies away",
+    );
+}

@@ -33,6 +33,18 @@
 //! value proven `>= t >= D + s`: reject. If it finishes, its value is `D(P')` exactly and the move
 //! is accepted iff `D(P') < D + s` (an exact comparison of rationals).
 //!
+//! **Moves that keep the worst line** (with `region_tests`, the default): when the old and the
+//! new position of the moved point are strictly on the same side of the current worst line
+//! `L` (two exact orientations), every line that has both strictly on one side keeps its
+//! value, `L` among them, so `D(P') >= D` and `D(P') = max(D, R)` where `R` is the maximum
+//! over the lines that may separate the two positions: a run of the engine restricted to them
+//! ([`line_bound::Options::separating`]), with `D` as its lower bound, costs a small part of a
+//! full run (the lines through a short segment are a thin strip of the line space). If the
+//! global maximum `L'` of `P'` exceeds `D`, its value changed, so `L'` separates or touches the
+//! two positions and the region run finds it; otherwise `D(P') = D`, which `L` attains. In the
+//! last stage (no slack) such a move cannot be accepted and is rejected without the engine.
+//! Only moves across the worst line need a full run.
+//!
 //! **Schedule.** As [`anneal`](crate::anneal()): `stages` equal stages; in stage `k` of `K` the
 //! slack is `slack_start (K-1-k)/(K-1) / N` (linear to 0, the last stage a strict descent) and the
 //! step `step_start (step_end/step_start)^(k/(K-1)) / sqrt(N)` (geometric); with `reset_to_best`
@@ -67,8 +79,8 @@ use crate::rng::SearchRng;
 use crate::{SearchError, TraceStep};
 use edge_core::discrepancy::d_enclosure;
 use edge_core::{Certificate, EdgeDiscrepancy, Side, count_left};
-use geom_predicates::Point;
 use geom_predicates::exact::{rational, to_f64};
+use geom_predicates::{Point, orient};
 use num_rational::BigRational;
 use std::collections::VecDeque;
 use std::time::Instant;
@@ -96,11 +108,17 @@ pub struct BoundAnnealParams {
     pub grid_bits: u32,
     /// Start every stage from the best pattern so far.
     pub reset_to_best: bool,
+    /// Test a move that keeps the worst line (both positions of the moved point strictly on
+    /// one side of it) over the lines between its two positions only (module doc).
+    pub region_tests: bool,
+    /// The share of aimed moves aimed at the worst line (the others at the pool), in `[0, 1]`.
+    pub worst_share: f64,
 }
 
 impl Default for BoundAnnealParams {
     /// 10^4 iterations, seed 1, 20 stages, slack from `0.05/N`, steps from `0.3/sqrt(N)` to
-    /// `0.01/sqrt(N)`, 80% of the moves aimed, 16 hot lines, a `2^-24` grid, stages from the best.
+    /// `0.01/sqrt(N)`, 80% of the moves aimed (half of them at the worst line), 16 hot lines, a
+    /// `2^-24` grid, stages from the best, region tests.
     fn default() -> Self {
         BoundAnnealParams {
             iterations: 10_000,
@@ -113,6 +131,8 @@ impl Default for BoundAnnealParams {
             pool: 16,
             grid_bits: 24,
             reset_to_best: true,
+            region_tests: true,
+            worst_share: 0.5,
         }
     }
 }
@@ -129,13 +149,20 @@ pub struct BoundAnnealStats {
     /// Moves the engine evaluated exactly and found at or above the threshold (rare: the
     /// threshold is not an f64, or a tie).
     pub rejected_exact: u64,
+    /// Moves that kept the worst line in the last stage (no slack): `D(P') >= D`, rejected
+    /// without the engine.
+    pub rejected_kept_worst: u64,
     /// Moves made.
     pub accepted: u64,
-    /// Engine runs (one per move the hot lines did not reject, the start's and the final
-    /// check's).
+    /// Full engine runs (one per move the hot lines did not reject and that did not keep the
+    /// worst line, the start's and the final check's).
     pub engine_runs: u64,
-    /// Cells the engine popped, summed over its runs.
+    /// Cells the full runs popped, summed.
     pub engine_cells: u64,
+    /// Engine runs over a move's region (moves that kept the worst line).
+    pub region_runs: u64,
+    /// Cells the region runs popped, summed.
+    pub region_cells: u64,
 }
 
 /// The outcome of [`bound_anneal`]: the discrepancy from scratch by [`line_bound::bound`].
@@ -158,6 +185,11 @@ fn check(params: &BoundAnnealParams) -> Result<(), SearchError> {
     Schedule::from(params).check()?;
     if params.pool == 0 {
         return Err(SearchError::InvalidParameter("pool must be at least 1"));
+    }
+    if !(0.0..=1.0).contains(&params.worst_share) {
+        return Err(SearchError::InvalidParameter(
+            "worst_share must be in [0, 1]",
+        ));
     }
     Ok(())
 }
@@ -191,6 +223,12 @@ impl HotLine {
             normal: (-sign * ey / len, sign * ex / len),
             excess,
         })
+    }
+
+    /// Exactly: are both points strictly on the same side of the line?
+    fn keeps_side(&self, p: Point, q: Point) -> bool {
+        let sp = orient(self.a, self.b, p).signum();
+        sp != 0 && sp == orient(self.a, self.b, q).signum()
     }
 
     /// The signed distance of `p`, positive on the counted side.
@@ -232,8 +270,16 @@ impl Engine {
         out.result
     }
 
-    /// "Is `D(points) >= threshold`?": a line proving it, or the exact value below it.
-    fn test(&mut self, points: &[Point], threshold: &BigRational, lower: f64) -> Test {
+    /// "Is `D(points) >= threshold`?": a line proving it, or the exact value below it; with
+    /// `separating`, over the lines that may separate the two points only
+    /// ([`line_bound::Options::separating`]).
+    fn test(
+        &mut self,
+        points: &[Point],
+        threshold: &BigRational,
+        lower: f64,
+        separating: Option<[Point; 2]>,
+    ) -> Test {
         let mut target = to_f64(threshold);
         if rational(target) < *threshold {
             target = target.next_up();
@@ -242,11 +288,17 @@ impl Engine {
             threads: 1,
             target: Some(target),
             lower_bound: Some(lower),
+            separating,
             ..line_bound::Options::default()
         };
         let out = line_bound::bound_with(points, &opts).expect("the pattern is not empty");
-        self.stats.engine_runs += 1;
-        self.stats.engine_cells += out.stats.cells;
+        if separating.is_some() {
+            self.stats.region_runs += 1;
+            self.stats.region_cells += out.stats.cells;
+        } else {
+            self.stats.engine_runs += 1;
+            self.stats.engine_cells += out.stats.cells;
+        }
         if out.upper.is_none() {
             return Test::Below(out.result);
         }
@@ -254,6 +306,10 @@ impl Engine {
             return Test::Reject(HotLine::from_certificate(&out.result.certificate));
         }
         // Stopped for no reason of ours (none is set): evaluate in full.
+        assert!(
+            separating.is_none(),
+            "bug: a region run stopped for no reason"
+        );
         Test::Below(self.exact(points, Some(lower)))
     }
 }
@@ -350,7 +406,18 @@ pub fn bound_anneal_observed(
             engine.stats.rejected_by_hot_line += 1;
             continue;
         }
-        let r = match engine.test(&trial, &threshold, lower) {
+        // A move that keeps the worst line: D' = max(D, the region's maximum) (module doc).
+        let from = state.points[i];
+        let kept = params.region_tests && state.worst.is_some_and(|w| w.keeps_side(from, q));
+        if kept && slack == BigRational::from_integer(0.into()) {
+            engine.stats.rejected_kept_worst += 1;
+            continue;
+        }
+        if kept {
+            lower = lower.max(to_f64(&state.d).next_down());
+        }
+        let region = kept.then_some([from, q]);
+        let (value, worst) = match engine.test(&trial, &threshold, lower, region) {
             Test::Reject(line) => {
                 engine.stats.rejected_by_engine += 1;
                 if let Some(l) = line {
@@ -361,16 +428,22 @@ pub fn bound_anneal_observed(
                 }
                 continue;
             }
-            Test::Below(r) => r,
+            Test::Below(r) if kept && r.certificate.value <= state.d => {
+                (state.d.clone(), state.worst)
+            }
+            Test::Below(r) => (
+                r.certificate.value.clone(),
+                HotLine::from_certificate(&r.certificate),
+            ),
         };
-        if r.certificate.value >= threshold {
+        if value >= threshold {
             engine.stats.rejected_exact += 1;
             continue;
         }
         engine.stats.accepted += 1;
         state.points[i] = q;
-        state.d = r.certificate.value.clone();
-        state.worst = HotLine::from_certificate(&r.certificate);
+        state.d = value;
+        state.worst = worst;
         observe(it, &state.points, &state.d);
         if state.d < best.1 {
             best = (state.points.clone(), state.d.clone(), state.worst);
@@ -394,7 +467,7 @@ pub fn bound_anneal_observed(
         budget: Budget {
             iterations: params.iterations,
             accepted: stats.accepted,
-            evaluations: stats.engine_runs,
+            evaluations: stats.engine_runs + stats.region_runs,
             seconds: clock.elapsed().as_secs_f64(),
         },
         stats,
@@ -413,7 +486,7 @@ fn propose(
     let pts = &state.points;
     let (i, x, y) = if rng.unit() < params.aimed_fraction {
         let line = match state.worst {
-            Some(w) if pool.is_empty() || rng.unit() < 0.5 => w,
+            Some(w) if pool.is_empty() || rng.unit() < params.worst_share => w,
             _ if !pool.is_empty() => pool[rng.below(pool.len() as u64) as usize],
             _ => return None,
         };

@@ -302,7 +302,13 @@ fn anneal_is_reproducible_and_checks_its_parameters() {
 #[test]
 fn bound_anneal_tracks_the_exact_value_of_every_accepted_state() {
     use crate::bound_anneal::{BoundAnnealParams, bound_anneal_observed};
-    for (n_side, seed) in [(3usize, 1u64), (4, 2), (5, 3)] {
+    for (n_side, seed, region_tests) in [
+        (3usize, 1u64, true),
+        (4, 2, true),
+        (5, 3, true),
+        (4, 2, false),
+        (7, 4, true),
+    ] {
         let start = sampling_patterns::jittered(n_side, seed).unwrap();
         let params = BoundAnnealParams {
             iterations: 400,
@@ -310,6 +316,7 @@ fn bound_anneal_tracks_the_exact_value_of_every_accepted_state() {
             stages: 4,
             slack_start: 0.5,
             grid_bits: 6 + seed as u32,
+            region_tests,
             ..BoundAnnealParams::default()
         };
         let mut seen = 0;
@@ -323,6 +330,8 @@ fn bound_anneal_tracks_the_exact_value_of_every_accepted_state() {
         assert_eq!(r.trace.last().unwrap().d, r.discrepancy.certificate.value);
         assert!(r.discrepancy.certificate.value < r.start);
         assert!(r.stats.rejected_by_engine + r.stats.rejected_by_hot_line > 0);
+        // The region runs ran (and, tested above, kept the tracked D exact), or were off.
+        assert_eq!(r.stats.region_runs > 10, region_tests, "{:?}", r.stats);
         // Every move on the grid of multiples of 2^-grid_bits (the start is on a finer one).
         let again =
             crate::bound_anneal(sampling_patterns::jittered(n_side, seed).unwrap(), &params)
