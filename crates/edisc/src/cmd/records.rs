@@ -199,7 +199,11 @@ pub fn fitted_slope(points: &[(usize, f64)]) -> Option<(f64, usize)> {
 
 /// One line naming the fitted slopes of the records and (when computed) the best library
 /// patterns.
-fn slope_line(entries: &[RecordEntry], baselines: &[Option<Baseline>]) -> String {
+fn slope_line(
+    entries: &[RecordEntry],
+    baselines: &[Option<Baseline>],
+    by_pattern: &[PatternBests],
+) -> String {
     let rec: Vec<(usize, f64)> = entries.iter().map(|e| (e.n, e.value_f64)).collect();
     let base: Vec<(usize, f64)> = entries
         .iter()
@@ -218,7 +222,44 @@ fn slope_line(entries: &[RecordEntry], baselines: &[Option<Baseline>]) -> String
         let _ = write!(line, ", best library pattern {}", show(fitted_slope(&base)));
     }
     line.push_str("; the optimal order is -0.75\n");
+    let mut own = pattern_slopes(entries, by_pattern);
+    if !own.is_empty() {
+        own.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let list: Vec<String> = own
+            .iter()
+            .map(|(name, s, k)| format!("{name} {s:.3} ({k})"))
+            .collect();
+        let _ = writeln!(
+            line,
+            "each pattern's own slope (its best seed at each N, sizes in brackets), steepest first: {}",
+            list.join(", ")
+        );
+    }
     line
+}
+
+/// Each library pattern's fitted slope over the sizes of the table where it is defined (at
+/// least three in [`SLOPE_RANGE`]), from its best value at each `N`.
+fn pattern_slopes(
+    entries: &[RecordEntry],
+    by_pattern: &[PatternBests],
+) -> Vec<(String, f64, usize)> {
+    let mut names: Vec<&String> = by_pattern.iter().flatten().map(|(p, _)| p).collect();
+    names.sort();
+    names.dedup();
+    names
+        .into_iter()
+        .filter_map(|name| {
+            let pts: Vec<(usize, f64)> = entries
+                .iter()
+                .zip(by_pattern)
+                .filter_map(|(e, ps)| ps.iter().find(|(p, _)| p == name).map(|(_, v)| (e.n, *v)))
+                .collect();
+            fitted_slope(&pts)
+                .filter(|&(_, k)| k >= 3)
+                .map(|(s, k)| (name.clone(), s, k))
+        })
+        .collect()
 }
 
 /// Every problem of one entry (empty: it verifies).
@@ -320,14 +361,16 @@ pub fn records(opts: &RecordsOptions) -> Result<String, Failure> {
         }
         verified = vec![true; entries.len()];
     }
-    let baselines: Vec<Option<Baseline>> = if opts.baseline_seeds > 0 {
+    let library: Vec<LibraryBest> = if opts.baseline_seeds > 0 {
         entries
             .iter()
             .map(|e| best_library_pattern(e.n, opts.baseline_seeds, opts.threads))
             .collect::<Result<_, _>>()?
     } else {
-        vec![None; entries.len()]
+        entries.iter().map(|_| LibraryBest::default()).collect()
     };
+    let (baselines, by_pattern): (Vec<Option<Baseline>>, Vec<PatternBests>) =
+        library.into_iter().map(|l| (l.best, l.by_pattern)).unzip();
     if let Some(path) = &opts.plot {
         let svg = plot(&entries, &baselines);
         std::fs::write(path, svg)
@@ -358,13 +401,20 @@ pub fn records(opts: &RecordsOptions) -> Result<String, Failure> {
         s.push('\n');
         return Ok(s);
     }
-    Ok(table(&opts.dir, &entries, &baselines, opts.verify))
+    Ok(table(
+        &opts.dir,
+        &entries,
+        &baselines,
+        &by_pattern,
+        opts.verify,
+    ))
 }
 
 fn table(
     dir: &Path,
     entries: &[RecordEntry],
     baselines: &[Option<Baseline>],
+    by_pattern: &[PatternBests],
     verified: bool,
 ) -> String {
     let mut s = String::new();
@@ -428,17 +478,25 @@ fn table(
         );
     }
     let _ = writeln!(s);
-    s.push_str(&slope_line(entries, baselines));
+    s.push_str(&slope_line(entries, baselines, by_pattern));
     s
+}
+
+/// Each library pattern at one `N` (its `edisc gen` name) with its lowest `D` over the seeds.
+pub type PatternBests = Vec<(String, f64)>;
+
+/// The library patterns at one `N`: the best of all, and each pattern's best.
+#[derive(Clone, Debug, Default)]
+pub struct LibraryBest {
+    /// The lowest exact `D` over every pattern and seed.
+    pub best: Option<Baseline>,
+    /// Each pattern defined at `N`.
+    pub by_pattern: PatternBests,
 }
 
 /// The best library pattern at `n`: every deterministic pattern defined at `n`, and every
 /// seeded one over seeds `1..=seeds` (the Monte Carlo searches are not library patterns).
-pub fn best_library_pattern(
-    n: usize,
-    seeds: u64,
-    threads: usize,
-) -> Result<Option<Baseline>, Failure> {
+pub fn best_library_pattern(n: usize, seeds: u64, threads: usize) -> Result<LibraryBest, Failure> {
     use super::generate::{Pattern, PatternOptions, generate};
     use clap::ValueEnum;
     let opts = PatternOptions {
@@ -449,6 +507,7 @@ pub fn best_library_pattern(
         iterations: 0,
     };
     let mut best: Option<(BigRational, Baseline)> = None;
+    let mut by_pattern = Vec::new();
     for &pattern in Pattern::value_variants() {
         if matches!(
             pattern,
@@ -461,6 +520,10 @@ pub fn best_library_pattern(
         } else {
             vec![None]
         };
+        let name = pattern
+            .to_possible_value()
+            .map_or("?".to_string(), |p| p.get_name().to_string());
+        let mut own: Option<BigRational> = None;
         for seed in seed_list {
             let Ok(points) = generate(pattern, n, seed.unwrap_or(1), &opts) else {
                 continue; // not defined at this N (grid, Fibonacci)
@@ -470,14 +533,14 @@ pub fn best_library_pattern(
             }
             let r = exact_value(&points, threads).map_err(bad)?;
             let v = r.certificate.value;
+            if own.as_ref().is_none_or(|o| v < *o) {
+                own = Some(v.clone());
+            }
             if best.as_ref().is_none_or(|(b, _)| v < *b) {
-                let name = pattern
-                    .to_possible_value()
-                    .map_or("?".to_string(), |p| p.get_name().to_string());
                 best = Some((
                     v.clone(),
                     Baseline {
-                        pattern: name,
+                        pattern: name.clone(),
                         seed,
                         value: rational_string(&v),
                         value_f64: to_f64(&v),
@@ -485,8 +548,14 @@ pub fn best_library_pattern(
                 ));
             }
         }
+        if let Some(v) = own {
+            by_pattern.push((name, to_f64(&v)));
+        }
     }
-    Ok(best.map(|(_, b)| b))
+    Ok(LibraryBest {
+        best: best.map(|(_, b)| b),
+        by_pattern,
+    })
 }
 
 fn plot(entries: &[RecordEntry], baselines: &[Option<Baseline>]) -> String {
@@ -649,5 +718,41 @@ mod tests {
         assert_eq!(k, 4);
         assert!((s + 0.75).abs() < 1e-12, "{s}");
         assert_eq!(fitted_slope(&pts[..2]), None);
+    }
+
+    #[test]
+    fn each_pattern_gets_its_own_slope_over_the_sizes_where_it_is_defined() {
+        let entry = |n: usize| RecordEntry {
+            n,
+            value: "1/2".into(),
+            value_f64: 0.5,
+            file: String::new(),
+            certificate: String::new(),
+            method: String::new(),
+            seed: 1,
+            seconds: None,
+            iterations: None,
+            evaluations: None,
+        };
+        let sizes = [64usize, 128, 256, 512, 1024, 4096];
+        let entries: Vec<RecordEntry> = sizes.iter().map(|&n| entry(n)).collect();
+        // "a" falls as N^-0.7 everywhere; "b" as N^-0.5 but is defined at two sizes only.
+        let by_pattern: Vec<Vec<(String, f64)>> = sizes
+            .iter()
+            .map(|&n| {
+                let mut v = vec![("a".to_string(), (n as f64).powf(-0.7))];
+                if n == 64 || n == 1024 {
+                    v.push(("b".to_string(), (n as f64).powf(-0.5)));
+                }
+                v
+            })
+            .collect();
+        let own = pattern_slopes(&entries, &by_pattern);
+        assert_eq!(own.len(), 1, "{own:?}");
+        assert_eq!((own[0].0.as_str(), own[0].2), ("a", 6));
+        assert!((own[0].1 + 0.7).abs() < 1e-12);
+        let line = slope_line(&entries, &vec![None; sizes.len()], &by_pattern);
+        assert!(line.contains("each pattern's own slope"), "{line}");
+        assert!(line.contains("a -0.700 (6)"), "{line}");
     }
 }
