@@ -43,7 +43,11 @@
 //! global maximum `L'` of `P'` exceeds `D`, its value changed, so `L'` separates or touches the
 //! two positions and the region run finds it; otherwise `D(P') = D`, which `L` attains. In the
 //! last stage (no slack) such a move cannot be accepted and is rejected without the engine.
-//! Only moves across the worst line need a full run.
+//! A move across the worst line is tested over the same region first (with slack `s > 0`):
+//! the lines outside it keep values at most `D < D + s`, so `D(P') >= D + s` iff the region
+//! holds a line of value `>= D + s`, and a rejection costs a region run. Only an accepted move
+//! across the worst line takes a full run, for the exact value of `D(P')` (with the region's
+//! maximum as its lower bound); in the last stage these moves take the full test.
 //!
 //! **Schedule.** As [`anneal`](crate::anneal()): `stages` equal stages; in stage `k` of `K` the
 //! slack is `slack_start (K-1-k)/(K-1) / N` (linear to 0, the last stage a strict descent) and the
@@ -406,17 +410,19 @@ pub fn bound_anneal_observed(
             engine.stats.rejected_by_hot_line += 1;
             continue;
         }
-        // A move that keeps the worst line: D' = max(D, the region's maximum) (module doc).
+        // With region tests (and slack), the lines between the two positions decide first:
+        // every other line keeps its value, at most D < D + s (module doc).
         let from = state.points[i];
+        let no_slack = slack == BigRational::from_integer(0.into());
         let kept = params.region_tests && state.worst.is_some_and(|w| w.keeps_side(from, q));
-        if kept && slack == BigRational::from_integer(0.into()) {
+        if kept && no_slack {
             engine.stats.rejected_kept_worst += 1;
             continue;
         }
         if kept {
             lower = lower.max(to_f64(&state.d).next_down());
         }
-        let region = kept.then_some([from, q]);
+        let region = (params.region_tests && !no_slack).then_some([from, q]);
         let (value, worst) = match engine.test(&trial, &threshold, lower, region) {
             Test::Reject(line) => {
                 engine.stats.rejected_by_engine += 1;
@@ -428,13 +434,26 @@ pub fn bound_anneal_observed(
                 }
                 continue;
             }
+            // The worst line kept: D' = max(D, R).
             Test::Below(r) if kept && r.certificate.value <= state.d => {
                 (state.d.clone(), state.worst)
             }
-            Test::Below(r) => (
+            Test::Below(r) if kept || region.is_none() => (
                 r.certificate.value.clone(),
                 HotLine::from_certificate(&r.certificate),
             ),
+            // Across the worst line, the region below the threshold: D' < D + s is proven,
+            // and its exact value (at least R) takes a full run.
+            Test::Below(r) => {
+                let lo = lower.max(to_f64(&r.certificate.value).next_down());
+                let full = engine.exact(&trial, Some(lo));
+                assert!(
+                    full.certificate.value < threshold,
+                    "bug: a move whose region is below the threshold is not"
+                );
+                let worst = HotLine::from_certificate(&full.certificate);
+                (full.certificate.value, worst)
+            }
         };
         if value >= threshold {
             engine.stats.rejected_exact += 1;
