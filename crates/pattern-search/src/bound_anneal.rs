@@ -65,9 +65,9 @@
 //! 350 000 cells (0.3 s on one core), a rejection at `t = 0.999 D` about 6 000; on a jittered
 //! set at `N = 4096` a full evaluation about 390 000 and the same rejection half of that, and the
 //! full evaluations grow as the search equalises the lines near the maximum (about 1.5 M cells
-//! at `N = 4096`, `D = 0.0030`). Threshold accepting accepts most moves early on, and each
-//! acceptance is a full evaluation. (`docs/pattern-search.md` describes an engine change that
-//! would make the test of one move cost a few hundred cells.)
+//! at `N = 4096`, `D = 0.0030`). A region run costs a small part of that (about 5 000 cells at
+//! `N = 4096`), so with region tests the cost is one full run per accepted move across the
+//! worst line (`docs/pattern-search.md` has the measurements).
 //!
 //! ```
 //! use pattern_search::bound_anneal::{BoundAnnealParams, bound_anneal};
