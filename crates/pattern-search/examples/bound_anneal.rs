@@ -9,7 +9,8 @@
 //! `uniform:S`, `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` or `file:PATH`); with `ITERATIONS = 0`
 //! it only prints the start's exact `D`. The optional `key=value` pairs override
 //! [`pattern_search::BoundAnnealParams`] fields: `stages`, `slack`, `step0`, `step1`, `aimed`,
-//! `pool`, `bits`, `reset` (0/1), `region` (0/1: `region_tests`), `worst` (`worst_share`). Prints progress to stderr (every 1000 iterations), the start
+//! `pool`, `bits`, `reset` (0/1), `region` (0/1: `region_tests`), `worst` (`worst_share`),
+//! `threads`. Prints progress to stderr (every 1000 iterations), the start
 //! and final `D`, the budget and the counters; writes the best pattern (shortest round-trip
 //! decimals) to `OUT`, and while it runs, the best so far at most once a minute.
 use pattern_search::{BoundAnnealParams, bound_anneal_observed};
@@ -68,6 +69,7 @@ fn main() {
             Some(("pool", v)) => params.pool = v.parse().unwrap(),
             Some(("region", v)) => params.region_tests = v == "1",
             Some(("worst", v)) => params.worst_share = v.parse().unwrap(),
+            Some(("threads", v)) => params.threads = v.parse().unwrap(),
             Some((k, v)) if set_schedule!(params, k, v) => {}
             Some((k, _)) => panic!("unknown parameter {k}"),
             None => out = Some(a.clone()),

@@ -56,7 +56,7 @@
 //!
 //! **Exactness and reproducibility.** Every acceptance is an exact comparison; the tracked `D` is
 //! the engine's exact value of the accepted pattern; the returned pattern is re-evaluated from
-//! scratch ([`line_bound::bound`] on one thread) and asserted equal. Floats only propose moves and
+//! scratch (by [`line_bound::bound_with`]) and asserted equal. Floats only propose moves and
 //! filter with proven bounds. The engine's answer does not depend on its thread count or on
 //! timing, so the run is a function of the start, the parameters and the seed.
 //!
@@ -117,12 +117,17 @@ pub struct BoundAnnealParams {
     pub region_tests: bool,
     /// The share of aimed moves aimed at the worst line (the others at the pool), in `[0, 1]`.
     pub worst_share: f64,
+    /// Threads of the full runs that have no target (the start, accepted moves across the
+    /// worst line, the final check; `0`: all cores). Their value and certificate do not depend
+    /// on it, so neither does the search. Runs with a target use one thread: the line a stopped
+    /// run returns depends on timing on more.
+    pub threads: usize,
 }
 
 impl Default for BoundAnnealParams {
     /// 10^4 iterations, seed 1, 20 stages, slack from `0.05/N`, steps from `0.3/sqrt(N)` to
     /// `0.01/sqrt(N)`, 80% of the moves aimed (half of them at the worst line), 16 hot lines, a
-    /// `2^-24` grid, stages from the best, region tests.
+    /// `2^-24` grid, stages from the best, region tests, one thread.
     fn default() -> Self {
         BoundAnnealParams {
             iterations: 10_000,
@@ -137,6 +142,7 @@ impl Default for BoundAnnealParams {
             reset_to_best: true,
             region_tests: true,
             worst_share: 0.5,
+            threads: 1,
         }
     }
 }
@@ -258,12 +264,13 @@ enum Test {
 
 struct Engine {
     stats: BoundAnnealStats,
+    threads: usize,
 }
 
 impl Engine {
     fn exact(&mut self, points: &[Point], lower: Option<f64>) -> EdgeDiscrepancy {
         let opts = line_bound::Options {
-            threads: 1,
+            threads: self.threads,
             lower_bound: lower,
             ..line_bound::Options::default()
         };
@@ -352,6 +359,7 @@ pub fn bound_anneal_observed(
     let nf = n as f64;
     let mut engine = Engine {
         stats: BoundAnnealStats::default(),
+        threads: params.threads,
     };
     let first = engine.exact(&start, None);
     let mut state = State {

@@ -337,6 +337,16 @@ fn bound_anneal_tracks_the_exact_value_of_every_accepted_state() {
             crate::bound_anneal(sampling_patterns::jittered(n_side, seed).unwrap(), &params)
                 .unwrap();
         assert_eq!(again.points, r.points, "reproducible from the seed");
+        let threaded = BoundAnnealParams {
+            threads: 3,
+            ..params
+        };
+        let again = crate::bound_anneal(
+            sampling_patterns::jittered(n_side, seed).unwrap(),
+            &threaded,
+        )
+        .unwrap();
+        assert_eq!(again.points, r.points, "the same run on three threads");
     }
 }
 
