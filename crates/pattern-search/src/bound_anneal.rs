@@ -450,6 +450,12 @@ pub fn bound_anneal_observed(
                 r.certificate.value.clone(),
                 HotLine::from_certificate(&r.certificate),
             ),
+            // Across the worst line, a region line at or above the threshold (not proven by
+            // its enclosure, so the run finished): D' >= D + s.
+            Test::Below(r) if r.certificate.value >= threshold => {
+                engine.stats.rejected_exact += 1;
+                continue;
+            }
             // Across the worst line, the region below the threshold: D' < D + s is proven,
             // and its exact value (at least R) takes a full run.
             Test::Below(r) => {

@@ -363,3 +363,36 @@ fn lattice_starts_have_n_points_in_the_square() {
     assert!(crate::starts::lattice(0, 0.0, 0.0, 1.0, 0.0, 1).is_err());
     assert!(crate::starts::lattice(9, 0.0, 0.0, 1.0, 1.5, 1).is_err());
 }
+
+#[test]
+fn bound_anneal_decides_region_lines_at_the_threshold_exactly() {
+    // On a coarse grid (2^-12) many lines of a trial land at or just above D + s without an
+    // enclosure that proves it: the region run then finishes, and the move must still be
+    // rejected exactly (a full run is not asked to confirm a value below the threshold).
+    use crate::bound_anneal::{BoundAnnealParams, bound_anneal_observed};
+    let params = BoundAnnealParams {
+        iterations: 1500,
+        seed: 2,
+        stages: 4,
+        slack_start: 0.01,
+        aimed_fraction: 0.9,
+        grid_bits: 12,
+        ..BoundAnnealParams::default()
+    };
+    let mut seen = 0;
+    let r = bound_anneal_observed(
+        sampling_patterns::jittered(8, 2).unwrap(),
+        &params,
+        |_, pts, d| {
+            assert_eq!(d, &scratch(pts), "an accepted state's tracked D");
+            seen += 1;
+        },
+    )
+    .unwrap();
+    assert!(seen > 50, "only {seen} states were accepted");
+    assert!(
+        r.stats.rejected_exact > 0 && r.stats.region_runs > 0,
+        "{:?}",
+        r.stats
+    );
+}
