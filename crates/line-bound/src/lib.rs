@@ -116,6 +116,9 @@ pub struct BoundOutcome {
     /// The search tree as a proof of maximality, when asked for ([`Options::proof`]) and the
     /// search finished over both whole roots ([`proof`]).
     pub proof: Option<Box<proof::Proof>>,
+    /// The candidate lines collected with [`Options::collect_above`], each once, in the order
+    /// of [`search::canonical_key`] (empty without it).
+    pub collected: Vec<(edge_core::Candidate, geom_predicates::Enclosure)>,
 }
 
 /// The exact edge discrepancy by branch and bound, on all cores. The same rational as
@@ -197,6 +200,7 @@ fn run(
     });
     let stats = out.stats;
     let proof = out.proof.map(Box::new);
+    let collected = out.collected;
     Ok(BoundOutcome {
         result: EdgeDiscrepancy {
             certificate: out.certificate,
@@ -208,6 +212,7 @@ fn run(
         upper,
         stats,
         proof,
+        collected,
     })
 }
 

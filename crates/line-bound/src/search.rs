@@ -112,6 +112,12 @@ pub struct Options {
     /// that holds every candidate line through or between the two points) and the six
     /// corner lines: a lower bound of `D`. No proof is recorded.
     pub separating: Option<[Point; 2]>,
+    /// Also collect every offered candidate line whose `d` may be at least this
+    /// ([`BoundOutcome::collected`](crate::BoundOutcome::collected)): cells and lines are then
+    /// dropped only below `min(best, collect_above)`, so the collection holds every candidate
+    /// line of the cells searched with `d >= collect_above` (some more than once, and some
+    /// below it whose enclosure reaches it). No fallback to the sweep.
+    pub collect_above: Option<f64>,
 }
 
 impl Default for Options {
@@ -129,6 +135,7 @@ impl Default for Options {
             progress: None,
             proof: false,
             separating: None,
+            collect_above: None,
         }
     }
 }
@@ -222,6 +229,8 @@ pub struct Shared {
     leaf_budget: u64,
     /// Set when the budget is exceeded: every search stops.
     give_up: AtomicBool,
+    /// [`Options::collect_above`].
+    collect_above: Option<f64>,
 }
 
 impl Shared {
@@ -239,7 +248,16 @@ impl Shared {
             leaf_work: AtomicU64::new(0),
             leaf_budget: u64::MAX,
             give_up: AtomicBool::new(false),
+            collect_above: opts.collect_above,
         }
+    }
+
+    /// The level below which cells and lines are dropped: the best value found, or the
+    /// collection's level when that is lower.
+    #[inline]
+    fn drop_below(&self) -> f64 {
+        let b = self.best_lo();
+        self.collect_above.map_or(b, |c| b.min(c))
     }
 
     /// The proven lower bound of the best value found by any thread.
@@ -301,6 +319,8 @@ pub struct Tracker<'s> {
     n: usize,
     max: FilteredMax<CanonicalLine>,
     shared: &'s Shared,
+    /// The lines collected ([`Options::collect_above`]).
+    collected: Vec<(Candidate, Enclosure)>,
     /// Counters.
     pub stats: BoundStats,
 }
@@ -311,6 +331,7 @@ impl<'s> Tracker<'s> {
             n,
             max: FilteredMax::new(n),
             shared,
+            collected: Vec::new(),
             stats: BoundStats::default(),
         }
     }
@@ -344,7 +365,7 @@ impl<'s> Tracker<'s> {
         e: Enclosure,
     ) {
         self.stats.offered += 1;
-        if e.hi < self.shared.best_lo() {
+        if e.hi < self.shared.drop_below() {
             return;
         }
         let cand = Candidate {
@@ -352,6 +373,14 @@ impl<'s> Tracker<'s> {
             counts,
             kind,
         };
+        if let Some(c) = self.shared.collect_above
+            && e.hi >= c
+        {
+            self.collected.push((cand, e));
+        }
+        if e.hi < self.shared.best_lo() {
+            return;
+        }
         if self.max.offer(CanonicalLine(cand), e) {
             self.shared.raise(e.lo);
         }
@@ -374,6 +403,7 @@ impl<'s> Tracker<'s> {
 
     fn merge(&mut self, other: Tracker<'_>) {
         self.stats.add(&other.stats);
+        self.collected.extend(other.collected);
         self.max.merge(other.max);
     }
 
@@ -546,7 +576,7 @@ impl<'a, 's> Search<'a, 's> {
 
     fn step(&mut self, f: Frame) {
         let opts = self.opts;
-        if opts.prune && f.ub < self.tracker.shared.best_lo() {
+        if opts.prune && f.ub < self.tracker.shared.drop_below() {
             self.record(&f.cell, Node::Dropped);
             return;
         }
@@ -617,7 +647,7 @@ impl<'a, 's> Search<'a, 's> {
         let c_hi = child(hi, k_hi, f.below + below_w, f.und - below_w);
         let src_lo = o + k;
         let src_hi = o + k + k_lo;
-        let best_lo = self.tracker.shared.best_lo();
+        let best_lo = self.tracker.shared.drop_below();
         let keep = |c: &Frame| {
             !(c.cell.is_clipped()
                 || (opts.prune && c.ub < best_lo)
@@ -661,6 +691,8 @@ pub struct Outcome {
     pub open: Option<f64>,
     /// The search tree, when asked for ([`Options::proof`]) and the search finished.
     pub proof: Option<Proof>,
+    /// The lines collected ([`Options::collect_above`]), by [`canonical_key`], each once.
+    pub collected: Vec<(Candidate, Enclosure)>,
 }
 
 /// The search over `roots` for the distinct points `distinct` (multiplicities summing to
@@ -682,7 +714,7 @@ pub fn search(
         return Err(EngineError::EmptyInput);
     }
     let mut shared = Shared::new(opts);
-    if opts.prune && !opts.proof {
+    if opts.prune && !opts.proof && opts.collect_above.is_none() {
         // A sweep visits about m^2 lines for m distinct points; a leaf of k points costs about
         // k^2 lines. When the leaves add up to m^2, or one leaf alone to m^2 / 4 (it holds half
         // the points), the sweep is used.
@@ -690,7 +722,7 @@ pub fn search(
         shared.leaf_budget = (m * m).max(4096);
     }
     // Phase 1: one thread, down to TASK_DEPTH.
-    let (mut tracker_stats, max, tasks, stopped_open, mut terminals) = {
+    let (mut tracker_stats, max, first_collected, tasks, stopped_open, mut terminals) = {
         let mut first = Search::new(n, opts, &shared);
         first.emit_depth = Some(TASK_DEPTH);
         let c = Point::CORNERS;
@@ -734,6 +766,7 @@ pub fn search(
         (
             first.tracker.stats,
             first.tracker.max,
+            first.tracker.collected,
             first.tasks,
             open,
             first.terminals,
@@ -774,6 +807,7 @@ pub fn search(
     };
     let mut merged = Tracker::new(n, shared);
     merged.max = max;
+    merged.collected = first_collected;
     let mut open = stopped_open.unwrap_or(0.0);
     let mut stopped = stopped_open.is_some();
     for (t, o, cells) in results {
@@ -813,6 +847,7 @@ pub fn search(
                 stats,
                 open: None,
                 proof: None,
+                collected: Vec::new(),
             });
         }
         // Stopped: the interval of the branch and bound when it gave up (its unfinished cells
@@ -824,8 +859,12 @@ pub fn search(
             stats,
             open: Some(open),
             proof: None,
+            collected: Vec::new(),
         });
     }
+    let mut collected = std::mem::take(&mut merged.collected);
+    collected.sort_by_key(|(c, _)| canonical_key(c));
+    collected.dedup_by_key(|(c, _)| canonical_key(c));
     let (certificate, stats) = merged.finish()?;
     let whole = shard.is_none()
         && opts.separating.is_none()
@@ -841,6 +880,7 @@ pub fn search(
         stats,
         open: stopped.then_some(open),
         proof,
+        collected,
     })
 }
 

@@ -351,3 +351,74 @@ fn a_separating_region_holds_on_degenerate_moves() {
         "one of two copies away",
     );
 }
+
+#[test]
+fn a_collection_holds_every_line_at_or_above_its_level() {
+    use edge_core::{Candidate, CandidateKind, count_left};
+    use geom_predicates::filtered_max::Contender;
+    use geom_predicates::orient;
+    let mut grid = vec![];
+    for i in 0..5 {
+        for j in 0..5 {
+            grid.push(Point::new(f64::from(i) / 4.0, f64::from(j) / 4.0).unwrap());
+        }
+    }
+    for (pts, what) in [(random(30, 8), "random"), (grid, "grid")] {
+        let n = pts.len();
+        let d = bound(&pts).unwrap().certificate.value;
+        let level = geom_predicates::exact::to_f64(&d) * 0.8;
+        for separating in [None, Some([pts[3], pts[7]])] {
+            let o = bound_with(
+                &pts,
+                &Options {
+                    collect_above: Some(level),
+                    separating,
+                    ..Options::default()
+                },
+            )
+            .unwrap();
+            let exact = |c: &Candidate| c.evaluate(&n).value().clone();
+            // Every line through two points, or a point and a corner, at or above the level
+            // (and, with a region, with the two region points not strictly on one side).
+            let mut wanted = 0;
+            let ends: Vec<Point> = pts.iter().copied().chain(Point::CORNERS).collect();
+            for (i, &a) in pts.iter().enumerate() {
+                for &b in &ends[i + 1..] {
+                    if a == b {
+                        continue;
+                    }
+                    if let Some([p, q]) = separating {
+                        let (sp, sq) = (orient(a, b, p).signum(), orient(a, b, q).signum());
+                        if sp != 0 && sp == sq {
+                            continue;
+                        }
+                    }
+                    let line = Candidate {
+                        through: [a, b],
+                        counts: count_left(&pts, a, b),
+                        kind: CandidateKind::PointPair,
+                    };
+                    let v = exact(&line);
+                    if geom_predicates::exact::to_f64(&v) < level {
+                        continue;
+                    }
+                    wanted += 1;
+                    let found = o.collected.iter().any(|(c, _)| {
+                        let [x, y] = c.through;
+                        orient(x, y, a).signum() == 0
+                            && orient(x, y, b).signum() == 0
+                            && exact(c) == v
+                    });
+                    assert!(
+                        found,
+                        "{what}: the line through {a:?}, {b:?} (d = {v}) is missing"
+                    );
+                }
+            }
+            assert!(wanted >= 3, "{what}: only {wanted} lines reach the level");
+            // Everything collected is a real line at or above the level (within enclosure).
+            assert!(o.collected.iter().all(|(_, e)| e.hi >= level));
+            assert!(o.collected.iter().all(|(c, _)| exact(c) <= d));
+        }
+    }
+}

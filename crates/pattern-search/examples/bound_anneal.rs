@@ -10,7 +10,7 @@
 //! it only prints the start's exact `D`. The optional `key=value` pairs override
 //! [`pattern_search::BoundAnnealParams`] fields: `stages`, `slack`, `step0`, `step1`, `aimed`,
 //! `pool`, `bits`, `reset` (0/1), `region` (0/1: `region_tests`), `worst` (`worst_share`),
-//! `threads`. Prints progress to stderr (every 1000 iterations), the start
+//! `threads`, `band`. Prints progress to stderr (every 1000 iterations), the start
 //! and final `D`, the budget and the counters; writes the best pattern (shortest round-trip
 //! decimals) to `OUT`, and while it runs, the best so far at most once a minute.
 use pattern_search::{BoundAnnealParams, bound_anneal_observed};
@@ -70,6 +70,7 @@ fn main() {
             Some(("region", v)) => params.region_tests = v == "1",
             Some(("worst", v)) => params.worst_share = v.parse().unwrap(),
             Some(("threads", v)) => params.threads = v.parse().unwrap(),
+            Some(("band", v)) => params.band = v.parse().unwrap(),
             Some((k, v)) if set_schedule!(params, k, v) => {}
             Some((k, _)) => panic!("unknown parameter {k}"),
             None => out = Some(a.clone()),

@@ -79,12 +79,14 @@
 //! ```
 
 use crate::anneal::{Budget, Schedule};
+use crate::band::Band;
 use crate::rng::SearchRng;
 use crate::{SearchError, TraceStep};
+use edge_core::best::ExactLine;
 use edge_core::discrepancy::d_enclosure;
-use edge_core::{Certificate, EdgeDiscrepancy, Side, count_left};
+use edge_core::{Candidate, Certificate, EdgeDiscrepancy, Side, count_left};
 use geom_predicates::exact::{rational, to_f64};
-use geom_predicates::{Point, orient};
+use geom_predicates::{Enclosure, Point, orient};
 use num_rational::BigRational;
 use std::collections::VecDeque;
 use std::time::Instant;
@@ -122,6 +124,9 @@ pub struct BoundAnnealParams {
     /// on it, so neither does the search. Runs with a target use one thread: the line a stopped
     /// run returns depends on timing on more.
     pub threads: usize,
+    /// With region tests: keep every line within this fraction of `D` below it (the band,
+    /// module doc), so that every move takes only a region run (`0`: no band; at most 0.5).
+    pub band: f64,
 }
 
 impl Default for BoundAnnealParams {
@@ -143,6 +148,7 @@ impl Default for BoundAnnealParams {
             region_tests: true,
             worst_share: 0.5,
             threads: 1,
+            band: 0.0,
         }
     }
 }
@@ -173,6 +179,11 @@ pub struct BoundAnnealStats {
     pub region_runs: u64,
     /// Cells the region runs popped, summed.
     pub region_cells: u64,
+    /// Bands built from scratch (two full runs each: the start, each stage's reset, and when
+    /// the value fell near the band's floor).
+    pub band_refreshes: u64,
+    /// Lines in the last band built from scratch.
+    pub band_lines: u64,
 }
 
 /// The outcome of [`bound_anneal`]: the discrepancy from scratch by [`line_bound::bound`].
@@ -195,6 +206,9 @@ fn check(params: &BoundAnnealParams) -> Result<(), SearchError> {
     Schedule::from(params).check()?;
     if params.pool == 0 {
         return Err(SearchError::InvalidParameter("pool must be at least 1"));
+    }
+    if !(0.0..=0.5).contains(&params.band) {
+        return Err(SearchError::InvalidParameter("band must be in [0, 0.5]"));
     }
     if !(0.0..=1.0).contains(&params.worst_share) {
         return Err(SearchError::InvalidParameter(
@@ -235,6 +249,25 @@ impl HotLine {
         })
     }
 
+    /// The line of a candidate with its exact evaluation (counted on its left).
+    fn from_line(c: &Candidate, e: &ExactLine, n: usize) -> Option<HotLine> {
+        let count = if e.closed_wins() {
+            c.counts.closed
+        } else {
+            c.counts.open
+        };
+        HotLine::from_certificate(&Certificate {
+            n,
+            through: c.through,
+            side: Side::Left,
+            count,
+            counts_on_line: e.closed_wins(),
+            area: e.area().clone(),
+            value: e.value().clone(),
+            kind: c.kind,
+        })
+    }
+
     /// Exactly: are both points strictly on the same side of the line?
     fn keeps_side(&self, p: Point, q: Point) -> bool {
         let sp = orient(self.a, self.b, p).signum();
@@ -252,6 +285,19 @@ struct State {
     points: Vec<Point>,
     d: BigRational,
     worst: Option<HotLine>,
+    /// The band of `points` (with `params.band > 0`).
+    band: Option<Band>,
+}
+
+/// What the band said about a trial.
+enum BandMove {
+    /// A region line of value proven at least the threshold.
+    Reject(Option<HotLine>),
+    /// The exact value is at least the threshold.
+    RejectExact,
+    /// The exact value (below the threshold), its line, and a fresh band when the move left
+    /// the old one (the band itself is updated otherwise).
+    Accept(BigRational, Option<HotLine>, Option<Band>),
 }
 
 /// What the engine said about a trial.
@@ -269,16 +315,124 @@ struct Engine {
 
 impl Engine {
     fn exact(&mut self, points: &[Point], lower: Option<f64>) -> EdgeDiscrepancy {
+        self.exact_band(points, lower, None).0
+    }
+
+    /// The exact value, and with `collect` the lines whose `d` may reach it.
+    fn exact_band(
+        &mut self,
+        points: &[Point],
+        lower: Option<f64>,
+        collect: Option<f64>,
+    ) -> (EdgeDiscrepancy, Vec<(Candidate, Enclosure)>) {
         let opts = line_bound::Options {
             threads: self.threads,
             lower_bound: lower,
+            collect_above: collect,
             ..line_bound::Options::default()
         };
         let out = line_bound::bound_with(points, &opts).expect("the pattern is not empty");
         self.stats.engine_runs += 1;
         self.stats.engine_cells += out.stats.cells;
         assert!(out.upper.is_none(), "bug: an unbounded run stopped early");
-        out.result
+        (out.result, out.collected)
+    }
+
+    /// The exact value and the band `band` below it (two full runs: the value, then the
+    /// collection at its level).
+    fn full_band(&mut self, points: &[Point], band: f64) -> (EdgeDiscrepancy, Band) {
+        let first = self.exact(points, None);
+        let theta = (to_f64(&first.certificate.value) * (1.0 - band)).next_down();
+        let lower = Some(to_f64(&first.certificate.value).next_down());
+        let (again, lines) = self.exact_band(points, lower, Some(theta));
+        assert_eq!(again.certificate.value, first.certificate.value);
+        self.stats.band_refreshes += 1;
+        self.stats.band_lines = lines.len() as u64;
+        (first, Band::new(theta, lines))
+    }
+
+    /// The test of the move `region = [p, q]` (giving `trial`) with a band ([`crate::band`]):
+    /// one region run, and the band's maximum over its unchanged lines.
+    fn band_move(
+        &mut self,
+        band: &mut Band,
+        trial: &[Point],
+        threshold: &BigRational,
+        lower: f64,
+        region: [Point; 2],
+        width: f64,
+    ) -> BandMove {
+        let n = trial.len();
+        let [from, q] = region;
+        let (test, collected) = self.region_band(trial, threshold, lower, region, band.theta);
+        let r = match test {
+            Test::Reject(line) => return BandMove::Reject(line),
+            Test::Below(r) => r,
+        };
+        if r.certificate.value >= *threshold {
+            return BandMove::RejectExact;
+        }
+        let mut value = r.certificate.value.clone();
+        let mut worst = HotLine::from_certificate(&r.certificate);
+        if let Some((line, e)) = band.max_unchanged(n, from, q)
+            && *e.value() > value
+        {
+            value = e.value().clone();
+            worst = HotLine::from_line(&line, &e, n);
+        }
+        if value >= *threshold {
+            return BandMove::RejectExact;
+        }
+        if value < rational(band.theta) {
+            // D' may be any value in [value, theta): a full run, and a fresh band.
+            let (full, fresh) = self.full_band(trial, width);
+            assert!(
+                full.certificate.value < *threshold,
+                "bug: a value below the band is not below the threshold"
+            );
+            let worst = HotLine::from_certificate(&full.certificate);
+            return BandMove::Accept(full.certificate.value, worst, Some(fresh));
+        }
+        band.apply_move(from, q, collected);
+        BandMove::Accept(value, worst, None)
+    }
+
+    /// A region run at a target, collecting the region's lines at `collect`: a rejection, or
+    /// the region's exact maximum and its lines.
+    fn region_band(
+        &mut self,
+        points: &[Point],
+        threshold: &BigRational,
+        lower: f64,
+        region: [Point; 2],
+        collect: f64,
+    ) -> (Test, Vec<(Candidate, Enclosure)>) {
+        let mut target = to_f64(threshold);
+        if rational(target) < *threshold {
+            target = target.next_up();
+        }
+        let opts = line_bound::Options {
+            threads: 1,
+            target: Some(target),
+            lower_bound: Some(lower),
+            separating: Some(region),
+            collect_above: Some(collect),
+            ..line_bound::Options::default()
+        };
+        let out = line_bound::bound_with(points, &opts).expect("the pattern is not empty");
+        self.stats.region_runs += 1;
+        self.stats.region_cells += out.stats.cells;
+        if out.upper.is_none() {
+            return (Test::Below(out.result), out.collected);
+        }
+        assert!(
+            out.result.certificate.value >= *threshold,
+            "bug: a region run stopped for no reason"
+        );
+        (
+            Test::Reject(HotLine::from_certificate(&out.result.certificate)),
+            Vec::new(),
+        )
     }
 
     /// "Is `D(points) >= threshold`?": a line proving it, or the exact value below it; with
@@ -361,11 +515,18 @@ pub fn bound_anneal_observed(
         stats: BoundAnnealStats::default(),
         threads: params.threads,
     };
-    let first = engine.exact(&start, None);
+    let banded = params.band > 0.0 && params.region_tests;
+    let (first, band) = if banded {
+        let (first, band) = engine.full_band(&start, params.band);
+        (first, Some(band))
+    } else {
+        (engine.exact(&start, None), None)
+    };
     let mut state = State {
         d: first.certificate.value.clone(),
         worst: HotLine::from_certificate(&first.certificate),
         points: start,
+        band,
     };
     let start_d = state.d.clone();
     observe(0, &state.points, &state.d);
@@ -387,10 +548,12 @@ pub fn bound_anneal_observed(
             let slack_f;
             (slack_f, step) = schedule.slack_and_step(s, state.points.len());
             if params.reset_to_best && s > 0 && state.d > best.1 {
+                let band = banded.then(|| engine.full_band(&best.0, params.band).1);
                 state = State {
                     points: best.0.clone(),
                     d: best.1.clone(),
                     worst: best.2,
+                    band,
                 };
             }
             slack = rational(slack_f);
@@ -429,6 +592,52 @@ pub fn bound_anneal_observed(
         }
         if kept {
             lower = lower.max(to_f64(&state.d).next_down());
+        }
+        if let Some(band) = state.band.as_mut() {
+            let m = engine.band_move(band, &trial, &threshold, lower, [from, q], params.band);
+            let (value, worst, fresh) = match m {
+                BandMove::Reject(line) => {
+                    engine.stats.rejected_by_engine += 1;
+                    if let Some(l) = line {
+                        if pool.len() == params.pool {
+                            pool.pop_front();
+                        }
+                        pool.push_back(l);
+                    }
+                    continue;
+                }
+                BandMove::RejectExact => {
+                    engine.stats.rejected_exact += 1;
+                    continue;
+                }
+                BandMove::Accept(value, worst, fresh) => (value, worst, fresh),
+            };
+            engine.stats.accepted += 1;
+            state.points[i] = q;
+            state.d = value;
+            state.worst = worst;
+            if fresh.is_some() {
+                state.band = fresh;
+            }
+            // Near the band's floor: a fresh band below the new value.
+            let theta = state.band.as_ref().map_or(0.0, |b| b.theta);
+            if to_f64(&state.d) * (1.0 - params.band / 2.0) < theta {
+                let (again, band) = engine.full_band(&state.points, params.band);
+                assert_eq!(
+                    again.certificate.value, state.d,
+                    "bug: the band's D is not exact"
+                );
+                state.band = Some(band);
+            }
+            observe(it, &state.points, &state.d);
+            if state.d < best.1 {
+                best = (state.points.clone(), state.d.clone(), state.worst);
+                trace.push(TraceStep {
+                    iteration: it,
+                    d: best.1.clone(),
+                });
+            }
+            continue;
         }
         let region = (params.region_tests && !no_slack).then_some([from, q]);
         let (value, worst) = match engine.test(&trial, &threshold, lower, region) {

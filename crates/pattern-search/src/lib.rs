@@ -51,6 +51,7 @@
 #![forbid(unsafe_code)]
 
 pub mod anneal;
+mod band;
 pub mod bound_anneal;
 mod exact;
 mod hot;

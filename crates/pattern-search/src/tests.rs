@@ -302,12 +302,15 @@ fn anneal_is_reproducible_and_checks_its_parameters() {
 #[test]
 fn bound_anneal_tracks_the_exact_value_of_every_accepted_state() {
     use crate::bound_anneal::{BoundAnnealParams, bound_anneal_observed};
-    for (n_side, seed, region_tests) in [
-        (3usize, 1u64, true),
-        (4, 2, true),
-        (5, 3, true),
-        (4, 2, false),
-        (7, 4, true),
+    for (n_side, seed, region_tests, band) in [
+        (3usize, 1u64, true, 0.0),
+        (4, 2, true, 0.0),
+        (5, 3, true, 0.0),
+        (4, 2, false, 0.0),
+        (7, 4, true, 0.0),
+        (4, 5, true, 0.05),
+        (6, 6, true, 0.02),
+        (8, 7, true, 0.1),
     ] {
         let start = sampling_patterns::jittered(n_side, seed).unwrap();
         let params = BoundAnnealParams {
@@ -317,6 +320,7 @@ fn bound_anneal_tracks_the_exact_value_of_every_accepted_state() {
             slack_start: 0.5,
             grid_bits: 6 + seed as u32,
             region_tests,
+            band,
             ..BoundAnnealParams::default()
         };
         let mut seen = 0;
@@ -332,6 +336,7 @@ fn bound_anneal_tracks_the_exact_value_of_every_accepted_state() {
         assert!(r.stats.rejected_by_engine + r.stats.rejected_by_hot_line > 0);
         // The region runs ran (and, tested above, kept the tracked D exact), or were off.
         assert_eq!(r.stats.region_runs > 10, region_tests, "{:?}", r.stats);
+        assert_eq!(r.stats.band_refreshes > 0, band > 0.0, "{:?}", r.stats);
         // Every move on the grid of multiples of 2^-grid_bits (the start is on a finer one).
         let again =
             crate::bound_anneal(sampling_patterns::jittered(n_side, seed).unwrap(), &params)
@@ -379,20 +384,17 @@ fn bound_anneal_decides_region_lines_at_the_threshold_exactly() {
         grid_bits: 12,
         ..BoundAnnealParams::default()
     };
-    let mut seen = 0;
-    let r = bound_anneal_observed(
-        sampling_patterns::jittered(8, 2).unwrap(),
-        &params,
-        |_, pts, d| {
+    for band in [0.0, 0.05] {
+        let params = BoundAnnealParams { band, ..params };
+        let mut seen = 0;
+        let start = sampling_patterns::jittered(8, 2).unwrap();
+        let r = bound_anneal_observed(start, &params, |_, pts, d| {
             assert_eq!(d, &scratch(pts), "an accepted state's tracked D");
             seen += 1;
-        },
-    )
-    .unwrap();
-    assert!(seen > 50, "only {seen} states were accepted");
-    assert!(
-        r.stats.rejected_exact > 0 && r.stats.region_runs > 0,
-        "{:?}",
-        r.stats
-    );
+        })
+        .unwrap();
+        assert!(seen > 50, "only {seen} states were accepted");
+        let s = r.stats;
+        assert!(s.rejected_exact > 0 && s.region_runs > 0, "{s:?}");
+    }
 }
