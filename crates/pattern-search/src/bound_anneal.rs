@@ -49,6 +49,21 @@
 //! across the worst line takes a full run, for the exact value of `D(P')` (with the region's
 //! maximum as its lower bound); in the last stage these moves take the full test.
 //!
+//! **The band** (`band > 0`, 1% by default, with region tests). Moves across the worst line
+//! still need the new maximum over the lines the move leaves unchanged. The search keeps it:
+//! the *band* holds every candidate line of the current pattern whose `d` may be at least a
+//! level `theta` (collected by a full run with [`line_bound::Options::collect_above`], at
+//! `theta` just below `(1 - band) D`). A move is then one region run that also collects the
+//! region's lines at `theta`; with `R` its maximum and `M` the exact maximum over the band's
+//! lines that the move leaves unchanged (two exact orientations per line, values evaluated
+//! lazily and kept), every candidate line of `P'` is in the region, in the band or below
+//! `theta`, so `D(P') = max(R, M)` whenever that is at least `theta`, and the band of `P'` is
+//! the unchanged lines plus the region's. Otherwise (every near-maximal line moved) a full run
+//! gives `D(P')` and a fresh band, as it does when `D` has fallen to `(1 - band/2)` of the level
+//! it was built at, and at each stage's reset. The invariant and its proof are in
+//! `band.rs`. At `N = 4096` a band of 1% holds about 700 lines and 300 moves take 2 s of CPU
+//! instead of 27 s.
+//!
 //! **Schedule.** As [`anneal`](crate::anneal()): `stages` equal stages; in stage `k` of `K` the
 //! slack is `slack_start (K-1-k)/(K-1) / N` (linear to 0, the last stage a strict descent) and the
 //! step `step_start (step_end/step_start)^(k/(K-1)) / sqrt(N)` (geometric); with `reset_to_best`
@@ -132,7 +147,7 @@ pub struct BoundAnnealParams {
 impl Default for BoundAnnealParams {
     /// 10^4 iterations, seed 1, 20 stages, slack from `0.05/N`, steps from `0.3/sqrt(N)` to
     /// `0.01/sqrt(N)`, 80% of the moves aimed (half of them at the worst line), 16 hot lines, a
-    /// `2^-24` grid, stages from the best, region tests, one thread.
+    /// `2^-24` grid, stages from the best, region tests with a band of 1%, one thread.
     fn default() -> Self {
         BoundAnnealParams {
             iterations: 10_000,
@@ -148,7 +163,7 @@ impl Default for BoundAnnealParams {
             region_tests: true,
             worst_share: 0.5,
             threads: 1,
-            band: 0.0,
+            band: 0.01,
         }
     }
 }
