@@ -304,14 +304,14 @@ struct State {
     band: Option<Band>,
 }
 
-/// What the band said about a trial.
-enum BandMove {
-    /// A region line of value proven at least the threshold.
+/// The decision on a trial.
+enum Decision {
+    /// A line of value proven at least the threshold.
     Reject(Option<HotLine>),
     /// The exact value is at least the threshold.
     RejectExact,
-    /// The exact value (below the threshold), its line, and a fresh band when the move left
-    /// the old one (the band itself is updated otherwise).
+    /// The exact value (below the threshold), its line, and (with a band) a fresh band when
+    /// the move left the old one (the band itself is updated otherwise).
     Accept(BigRational, Option<HotLine>, Option<Band>),
 }
 
@@ -366,6 +366,49 @@ impl Engine {
         (first, Band::new(theta, lines))
     }
 
+    /// The test of a move without a band: the region first when given (the worst line
+    /// `kept`, or across it with slack), a full run where the region does not decide.
+    fn plain_move(
+        &mut self,
+        state: &State,
+        trial: &[Point],
+        threshold: &BigRational,
+        lower: f64,
+        kept: bool,
+        region: Option<[Point; 2]>,
+    ) -> Decision {
+        let (value, worst) = match self.test(trial, threshold, lower, region) {
+            Test::Reject(line) => return Decision::Reject(line),
+            // The worst line kept: D' = max(D, R).
+            Test::Below(r) if kept && r.certificate.value <= state.d => {
+                (state.d.clone(), state.worst)
+            }
+            Test::Below(r) if kept || region.is_none() => (
+                r.certificate.value.clone(),
+                HotLine::from_certificate(&r.certificate),
+            ),
+            // Across the worst line, a region line at or above the threshold (not proven by
+            // its enclosure, so the run finished): D' >= D + s.
+            Test::Below(r) if r.certificate.value >= *threshold => return Decision::RejectExact,
+            // Across the worst line, the region below the threshold: D' < D + s is proven,
+            // and its exact value (at least R) takes a full run.
+            Test::Below(r) => {
+                let lo = lower.max(to_f64(&r.certificate.value).next_down());
+                let full = self.exact(trial, Some(lo));
+                assert!(
+                    full.certificate.value < *threshold,
+                    "bug: a move whose region is below the threshold is not"
+                );
+                let worst = HotLine::from_certificate(&full.certificate);
+                (full.certificate.value, worst)
+            }
+        };
+        if value >= *threshold {
+            return Decision::RejectExact;
+        }
+        Decision::Accept(value, worst, None)
+    }
+
     /// The test of the move `region = [p, q]` (giving `trial`) with a band ([`crate::band`]):
     /// one region run, and the band's maximum over its unchanged lines.
     fn band_move(
@@ -376,16 +419,16 @@ impl Engine {
         lower: f64,
         region: [Point; 2],
         width: f64,
-    ) -> BandMove {
+    ) -> Decision {
         let n = trial.len();
         let [from, q] = region;
         let (test, collected) = self.region_band(trial, threshold, lower, region, band.theta);
         let r = match test {
-            Test::Reject(line) => return BandMove::Reject(line),
+            Test::Reject(line) => return Decision::Reject(line),
             Test::Below(r) => r,
         };
         if r.certificate.value >= *threshold {
-            return BandMove::RejectExact;
+            return Decision::RejectExact;
         }
         let mut value = r.certificate.value.clone();
         let mut worst = HotLine::from_certificate(&r.certificate);
@@ -396,7 +439,7 @@ impl Engine {
             worst = HotLine::from_line(&line, &e, n);
         }
         if value >= *threshold {
-            return BandMove::RejectExact;
+            return Decision::RejectExact;
         }
         if value < rational(band.theta) {
             // D' may be any value in [value, theta): a full run, and a fresh band.
@@ -406,10 +449,10 @@ impl Engine {
                 "bug: a value below the band is not below the threshold"
             );
             let worst = HotLine::from_certificate(&full.certificate);
-            return BandMove::Accept(full.certificate.value, worst, Some(fresh));
+            return Decision::Accept(full.certificate.value, worst, Some(fresh));
         }
         band.apply_move(from, q, collected);
-        BandMove::Accept(value, worst, None)
+        Decision::Accept(value, worst, None)
     }
 
     /// A region run at a target, collecting the region's lines at `collect`: a rejection, or
@@ -608,55 +651,13 @@ pub fn bound_anneal_observed(
         if kept {
             lower = lower.max(to_f64(&state.d).next_down());
         }
-        if let Some(band) = state.band.as_mut() {
-            let m = engine.band_move(band, &trial, &threshold, lower, [from, q], params.band);
-            let (value, worst, fresh) = match m {
-                BandMove::Reject(line) => {
-                    engine.stats.rejected_by_engine += 1;
-                    if let Some(l) = line {
-                        if pool.len() == params.pool {
-                            pool.pop_front();
-                        }
-                        pool.push_back(l);
-                    }
-                    continue;
-                }
-                BandMove::RejectExact => {
-                    engine.stats.rejected_exact += 1;
-                    continue;
-                }
-                BandMove::Accept(value, worst, fresh) => (value, worst, fresh),
-            };
-            engine.stats.accepted += 1;
-            state.points[i] = q;
-            state.d = value;
-            state.worst = worst;
-            if fresh.is_some() {
-                state.band = fresh;
-            }
-            // Near the band's floor: a fresh band below the new value.
-            let theta = state.band.as_ref().map_or(0.0, |b| b.theta);
-            if to_f64(&state.d) * (1.0 - params.band / 2.0) < theta {
-                let (again, band) = engine.full_band(&state.points, params.band);
-                assert_eq!(
-                    again.certificate.value, state.d,
-                    "bug: the band's D is not exact"
-                );
-                state.band = Some(band);
-            }
-            observe(it, &state.points, &state.d);
-            if state.d < best.1 {
-                best = (state.points.clone(), state.d.clone(), state.worst);
-                trace.push(TraceStep {
-                    iteration: it,
-                    d: best.1.clone(),
-                });
-            }
-            continue;
-        }
         let region = (params.region_tests && !no_slack).then_some([from, q]);
-        let (value, worst) = match engine.test(&trial, &threshold, lower, region) {
-            Test::Reject(line) => {
+        let decision = match state.band.as_mut() {
+            Some(band) => engine.band_move(band, &trial, &threshold, lower, [from, q], params.band),
+            None => engine.plain_move(&state, &trial, &threshold, lower, kept, region),
+        };
+        let (value, worst, fresh) = match decision {
+            Decision::Reject(line) => {
                 engine.stats.rejected_by_engine += 1;
                 if let Some(l) = line {
                     if pool.len() == params.pool {
@@ -666,41 +667,30 @@ pub fn bound_anneal_observed(
                 }
                 continue;
             }
-            // The worst line kept: D' = max(D, R).
-            Test::Below(r) if kept && r.certificate.value <= state.d => {
-                (state.d.clone(), state.worst)
-            }
-            Test::Below(r) if kept || region.is_none() => (
-                r.certificate.value.clone(),
-                HotLine::from_certificate(&r.certificate),
-            ),
-            // Across the worst line, a region line at or above the threshold (not proven by
-            // its enclosure, so the run finished): D' >= D + s.
-            Test::Below(r) if r.certificate.value >= threshold => {
+            Decision::RejectExact => {
                 engine.stats.rejected_exact += 1;
                 continue;
             }
-            // Across the worst line, the region below the threshold: D' < D + s is proven,
-            // and its exact value (at least R) takes a full run.
-            Test::Below(r) => {
-                let lo = lower.max(to_f64(&r.certificate.value).next_down());
-                let full = engine.exact(&trial, Some(lo));
-                assert!(
-                    full.certificate.value < threshold,
-                    "bug: a move whose region is below the threshold is not"
-                );
-                let worst = HotLine::from_certificate(&full.certificate);
-                (full.certificate.value, worst)
-            }
+            Decision::Accept(value, worst, fresh) => (value, worst, fresh),
         };
-        if value >= threshold {
-            engine.stats.rejected_exact += 1;
-            continue;
-        }
         engine.stats.accepted += 1;
         state.points[i] = q;
         state.d = value;
         state.worst = worst;
+        if fresh.is_some() {
+            state.band = fresh;
+        }
+        // Near the band's floor: a fresh band below the new value.
+        if let Some(theta) = state.band.as_ref().map(|b| b.theta)
+            && to_f64(&state.d) * (1.0 - params.band / 2.0) < theta
+        {
+            let (again, band) = engine.full_band(&state.points, params.band);
+            assert_eq!(
+                again.certificate.value, state.d,
+                "bug: the band's D is not exact"
+            );
+            state.band = Some(band);
+        }
         observe(it, &state.points, &state.d);
         if state.d < best.1 {
             best = (state.points.clone(), state.d.clone(), state.worst);
