@@ -377,7 +377,7 @@ impl Engine {
         kept: bool,
         region: Option<[Point; 2]>,
     ) -> Decision {
-        let (value, worst) = match self.test(trial, threshold, lower, region) {
+        let (value, worst) = match self.test(trial, threshold, lower, region, None).0 {
             Test::Reject(line) => return Decision::Reject(line),
             // The worst line kept: D' = max(D, R).
             Test::Below(r) if kept && r.certificate.value <= state.d => {
@@ -422,7 +422,7 @@ impl Engine {
     ) -> Decision {
         let n = trial.len();
         let [from, q] = region;
-        let (test, collected) = self.region_band(trial, threshold, lower, region, band.theta);
+        let (test, collected) = self.test(trial, threshold, lower, Some(region), Some(band.theta));
         let r = match test {
             Test::Reject(line) => return Decision::Reject(line),
             Test::Below(r) => r,
@@ -455,15 +455,17 @@ impl Engine {
         Decision::Accept(value, worst, None)
     }
 
-    /// A region run at a target, collecting the region's lines at `collect`: a rejection, or
-    /// the region's exact maximum and its lines.
-    fn region_band(
+    /// "Is `D(points) >= threshold`?": a line proving it, or the exact value below it; with
+    /// `separating`, over the lines that may separate the two points only
+    /// ([`line_bound::Options::separating`]), and with `collect`, the lines of the finished
+    /// run at that level ([`line_bound::Options::collect_above`]).
+    fn test(
         &mut self,
         points: &[Point],
         threshold: &BigRational,
         lower: f64,
-        region: [Point; 2],
-        collect: f64,
+        separating: Option<[Point; 2]>,
+        collect: Option<f64>,
     ) -> (Test, Vec<(Candidate, Enclosure)>) {
         let mut target = to_f64(threshold);
         if rational(target) < *threshold {
@@ -473,45 +475,8 @@ impl Engine {
             threads: 1,
             target: Some(target),
             lower_bound: Some(lower),
-            separating: Some(region),
-            collect_above: Some(collect),
-            ..line_bound::Options::default()
-        };
-        let out = line_bound::bound_with(points, &opts).expect("the pattern is not empty");
-        self.stats.region_runs += 1;
-        self.stats.region_cells += out.stats.cells;
-        if out.upper.is_none() {
-            return (Test::Below(out.result), out.collected);
-        }
-        assert!(
-            out.result.certificate.value >= *threshold,
-            "bug: a region run stopped for no reason"
-        );
-        (
-            Test::Reject(HotLine::from_certificate(&out.result.certificate)),
-            Vec::new(),
-        )
-    }
-
-    /// "Is `D(points) >= threshold`?": a line proving it, or the exact value below it; with
-    /// `separating`, over the lines that may separate the two points only
-    /// ([`line_bound::Options::separating`]).
-    fn test(
-        &mut self,
-        points: &[Point],
-        threshold: &BigRational,
-        lower: f64,
-        separating: Option<[Point; 2]>,
-    ) -> Test {
-        let mut target = to_f64(threshold);
-        if rational(target) < *threshold {
-            target = target.next_up();
-        }
-        let opts = line_bound::Options {
-            threads: 1,
-            target: Some(target),
-            lower_bound: Some(lower),
             separating,
+            collect_above: collect,
             ..line_bound::Options::default()
         };
         let out = line_bound::bound_with(points, &opts).expect("the pattern is not empty");
@@ -523,17 +488,18 @@ impl Engine {
             self.stats.engine_cells += out.stats.cells;
         }
         if out.upper.is_none() {
-            return Test::Below(out.result);
+            return (Test::Below(out.result), out.collected);
         }
         if out.result.certificate.value >= *threshold {
-            return Test::Reject(HotLine::from_certificate(&out.result.certificate));
+            let line = HotLine::from_certificate(&out.result.certificate);
+            return (Test::Reject(line), Vec::new());
         }
         // Stopped for no reason of ours (none is set): evaluate in full.
         assert!(
-            separating.is_none(),
+            separating.is_none() && collect.is_none(),
             "bug: a region run stopped for no reason"
         );
-        Test::Below(self.exact(points, Some(lower)))
+        (Test::Below(self.exact(points, Some(lower))), Vec::new())
     }
 }
 
