@@ -116,8 +116,9 @@ pub struct BoundOutcome {
     /// The search tree as a proof of maximality, when asked for ([`Options::proof`]) and the
     /// search finished over both whole roots ([`proof`]).
     pub proof: Option<Box<proof::Proof>>,
-    /// The candidate lines collected with [`Options::collect_above`], each once, in the order
-    /// of [`search::canonical_key`] (empty without it).
+    /// The candidate lines collected with [`Options::collect_above`], in the order of
+    /// [`search::canonical_key`], each candidate once (a line through three or more points
+    /// may appear once per pair); empty without it.
     pub collected: Vec<(edge_core::Candidate, geom_predicates::Enclosure)>,
 }
 

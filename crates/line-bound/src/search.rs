@@ -115,8 +115,8 @@ pub struct Options {
     /// Also collect every offered candidate line whose `d` may be at least this
     /// ([`BoundOutcome::collected`](crate::BoundOutcome::collected)): cells and lines are then
     /// dropped only below `min(best, collect_above)`, so the collection holds every candidate
-    /// line of the cells searched with `d >= collect_above` (some more than once, and some
-    /// below it whose enclosure reaches it). No fallback to the sweep.
+    /// line of the cells searched with `d >= collect_above` (and some below it whose
+    /// enclosure reaches it). No fallback to the sweep.
     pub collect_above: Option<f64>,
 }
 
@@ -691,7 +691,9 @@ pub struct Outcome {
     pub open: Option<f64>,
     /// The search tree, when asked for ([`Options::proof`]) and the search finished.
     pub proof: Option<Proof>,
-    /// The lines collected ([`Options::collect_above`]), by [`canonical_key`], each once.
+    /// The lines collected ([`Options::collect_above`]), by [`canonical_key`]: each candidate
+    /// (its two points and counts) once; a line through three or more points may appear once
+    /// per pair of them.
     pub collected: Vec<(Candidate, Enclosure)>,
 }
 
