@@ -35,11 +35,17 @@ pub(crate) struct Band {
     lines: Vec<BandLine>,
 }
 
-/// Exactly: does the move `p -> q` change the line (are `p` and `q` not strictly on one side)?
+/// Exactly: are `p` and `q` strictly on the same side of the line through `a` and `b` (so that
+/// moving a point from one to the other leaves the line's counts unchanged)?
+pub(crate) fn strictly_one_side(a: Point, b: Point, p: Point, q: Point) -> bool {
+    let sp = orient(a, b, p).signum();
+    sp != 0 && sp == orient(a, b, q).signum()
+}
+
+/// Exactly: does the move `p -> q` change the line?
 fn changes(line: &Candidate, p: Point, q: Point) -> bool {
     let [a, b] = line.through;
-    let sp = orient(a, b, p).signum();
-    sp == 0 || sp != orient(a, b, q).signum()
+    !strictly_one_side(a, b, p, q)
 }
 
 impl Band {

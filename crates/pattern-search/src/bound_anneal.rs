@@ -94,14 +94,14 @@
 //! ```
 
 use crate::anneal::{Budget, Schedule};
-use crate::band::Band;
+use crate::band::{Band, strictly_one_side};
 use crate::rng::SearchRng;
 use crate::{SearchError, TraceStep};
 use edge_core::best::ExactLine;
 use edge_core::discrepancy::d_enclosure;
 use edge_core::{Candidate, Certificate, EdgeDiscrepancy, Side, count_left};
 use geom_predicates::exact::{rational, to_f64};
-use geom_predicates::{Enclosure, Point, orient};
+use geom_predicates::{Enclosure, Point};
 use num_rational::BigRational;
 use std::collections::VecDeque;
 use std::time::Instant;
@@ -285,8 +285,7 @@ impl HotLine {
 
     /// Exactly: are both points strictly on the same side of the line?
     fn keeps_side(&self, p: Point, q: Point) -> bool {
-        let sp = orient(self.a, self.b, p).signum();
-        sp != 0 && sp == orient(self.a, self.b, q).signum()
+        strictly_one_side(self.a, self.b, p, q)
     }
 
     /// The signed distance of `p`, positive on the counted side.
@@ -564,6 +563,7 @@ pub fn bound_anneal_observed(
     let schedule = Schedule::from(params);
     let snap = schedule.snap();
     let (mut stage, mut step, mut slack) = (u64::MAX, 0.0, BigRational::from_integer(0.into()));
+    let mut no_slack = true;
     let mut trial = state.points.clone();
     for it in 1..=params.iterations {
         let s = schedule.stage(it, params.iterations);
@@ -581,6 +581,7 @@ pub fn bound_anneal_observed(
                 };
             }
             slack = rational(slack_f);
+            no_slack = slack_f == 0.0;
         }
         let Some((i, q)) = propose(&state, &pool, params, step, &mut rng, &snap) else {
             engine.stats.skipped += 1;
@@ -608,7 +609,6 @@ pub fn bound_anneal_observed(
         // With region tests (and slack), the lines between the two positions decide first:
         // every other line keeps its value, at most D < D + s (module doc).
         let from = state.points[i];
-        let no_slack = slack == BigRational::from_integer(0.into());
         let kept = params.region_tests && state.worst.is_some_and(|w| w.keeps_side(from, q));
         if kept && no_slack {
             engine.stats.rejected_kept_worst += 1;
