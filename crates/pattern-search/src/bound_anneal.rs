@@ -194,8 +194,8 @@ pub struct BoundAnnealStats {
     pub region_runs: u64,
     /// Cells the region runs popped, summed.
     pub region_cells: u64,
-    /// Bands built from scratch (two full runs each: the start, each stage's reset, and when
-    /// the value fell near the band's floor).
+    /// Bands built from scratch (one full run each, two when the value is not yet known: the
+    /// start, each stage's reset, and when the value fell near the band's floor).
     pub band_refreshes: u64,
     /// Lines in the last band built from scratch.
     pub band_lines: u64,
@@ -352,17 +352,29 @@ impl Engine {
         (out.result, out.collected)
     }
 
-    /// The exact value and the band `band` below it (two full runs: the value, then the
-    /// collection at its level).
-    fn full_band(&mut self, points: &[Point], band: f64) -> (EdgeDiscrepancy, Band) {
-        let first = self.exact(points, None);
-        let theta = (to_f64(&first.certificate.value) * (1.0 - band)).next_down();
-        let lower = Some(to_f64(&first.certificate.value).next_down());
-        let (again, lines) = self.exact_band(points, lower, Some(theta));
-        assert_eq!(again.certificate.value, first.certificate.value);
+    /// The exact value and the band `band` below it: the collection at the level below `known`
+    /// (the exact value when the caller has it, which the run then confirms), else a full run
+    /// for the value first.
+    fn full_band(
+        &mut self,
+        points: &[Point],
+        band: f64,
+        known: Option<&BigRational>,
+    ) -> (EdgeDiscrepancy, Band) {
+        let value = match known {
+            Some(v) => v.clone(),
+            None => self.exact(points, None).certificate.value,
+        };
+        let theta = (to_f64(&value) * (1.0 - band)).next_down();
+        let lower = Some(to_f64(&value).next_down());
+        let (full, lines) = self.exact_band(points, lower, Some(theta));
+        assert_eq!(
+            full.certificate.value, value,
+            "bug: the band's D is not exact"
+        );
         self.stats.band_refreshes += 1;
         self.stats.band_lines = lines.len() as u64;
-        (first, Band::new(theta, lines))
+        (full, Band::new(theta, lines))
     }
 
     /// The test of a move without a band: the region first when given (the worst line
@@ -442,7 +454,7 @@ impl Engine {
         }
         if value < rational(band.theta) {
             // D' may be any value in [value, theta): a full run, and a fresh band.
-            let (full, fresh) = self.full_band(trial, width);
+            let (full, fresh) = self.full_band(trial, width, None);
             assert!(
                 full.certificate.value < *threshold,
                 "bug: a value below the band is not below the threshold"
@@ -540,7 +552,7 @@ pub fn bound_anneal_observed(
     };
     let banded = params.band > 0.0 && params.region_tests;
     let (first, band) = if banded {
-        let (first, band) = engine.full_band(&start, params.band);
+        let (first, band) = engine.full_band(&start, params.band, None);
         (first, Some(band))
     } else {
         (engine.exact(&start, None), None)
@@ -572,7 +584,7 @@ pub fn bound_anneal_observed(
             let slack_f;
             (slack_f, step) = schedule.slack_and_step(s, state.points.len());
             if params.reset_to_best && s > 0 && state.d > best.1 {
-                let band = banded.then(|| engine.full_band(&best.0, params.band).1);
+                let band = banded.then(|| engine.full_band(&best.0, params.band, Some(&best.1)).1);
                 state = State {
                     points: best.0.clone(),
                     d: best.1.clone(),
@@ -650,12 +662,11 @@ pub fn bound_anneal_observed(
         if let Some(theta) = state.band.as_ref().map(|b| b.theta)
             && to_f64(&state.d) * (1.0 - params.band / 2.0) < theta
         {
-            let (again, band) = engine.full_band(&state.points, params.band);
-            assert_eq!(
-                again.certificate.value, state.d,
-                "bug: the band's D is not exact"
+            state.band = Some(
+                engine
+                    .full_band(&state.points, params.band, Some(&state.d))
+                    .1,
             );
-            state.band = Some(band);
         }
         observe(it, &state.points, &state.d);
         if state.d < best.1 {
