@@ -259,7 +259,8 @@ pub fn exact_engines() -> Vec<Engine> {
 
 /// Every exact engine returns the same rational on `points`, every certificate verifies with
 /// `edge_verify::verify`, and the bound engine's proof of maximality replays
-/// ([`check_proof`]); with no points every engine returns `EmptyInput`.
+/// ([`check_proof`]), and the engine's region and collection searches hold ([`check_region_move`],
+/// [`check_collection`]); with no points every engine returns `EmptyInput`.
 pub fn check_engines(points: &[Point]) -> Result<(), CheckFailure> {
     let input = PointSet(points.to_vec());
     let mut reference: Option<(&str, EdgeDiscrepancy)> = None;
@@ -297,6 +298,55 @@ pub fn check_engines(points: &[Point]) -> Result<(), CheckFailure> {
     }
     if points.len() >= 3 {
         check_region_move(points)?;
+    }
+    if !points.is_empty() {
+        check_collection(points)?;
+    }
+    Ok(())
+}
+
+/// The bound engine's collection (`line_bound::Options::collect_above`) at 80% of `D`: its run
+/// still finds `D`, every collected line is a real line at most `D`, and the collection's exact
+/// maximum is `D` unless `D` is attained only by a corner line (which is never collected).
+pub fn check_collection(points: &[Point]) -> Result<(), CheckFailure> {
+    use geom_predicates::filtered_max::Contender;
+    let input = PointSet(points.to_vec());
+    let fail = |m: String| CheckFailure(format!("{m}\npoints: {input:?}"));
+    let d = primal_sweep::sweep(points)
+        .map_err(|e| fail(format!("sweep: {e:?}")))?
+        .certificate;
+    let level = geom_predicates::exact::to_f64(&d.value) * 0.8;
+    let opts = line_bound::Options {
+        collect_above: Some(level),
+        ..line_bound::Options::default()
+    };
+    let o = line_bound::bound_with(points, &opts)
+        .map_err(|e| fail(format!("the collecting run failed with {e:?}")))?;
+    if o.result.certificate.value != d.value {
+        return Err(fail(format!(
+            "the collecting run gives {} but the sweep {}",
+            o.result.certificate.value, d.value
+        )));
+    }
+    let n = points.len();
+    let values: Vec<_> = o
+        .collected
+        .iter()
+        .map(|(c, _)| c.evaluate(&n).value().clone())
+        .collect();
+    if let Some(v) = values.iter().find(|v| **v > d.value) {
+        return Err(fail(format!(
+            "a collected line has d = {v} above D = {}",
+            d.value
+        )));
+    }
+    let corner_only = o.result.certificate.kind == edge_core::CandidateKind::CornerPair;
+    if !corner_only && !values.contains(&d.value) {
+        return Err(fail(format!(
+            "no collected line attains D = {} (collected {})",
+            d.value,
+            values.len()
+        )));
     }
     Ok(())
 }
