@@ -55,6 +55,8 @@ mod band;
 pub mod bound_anneal;
 mod exact;
 mod hot;
+mod line_gradient;
+pub mod minimax;
 mod offline;
 mod online;
 mod pivot;
@@ -66,6 +68,7 @@ mod tests;
 
 pub use anneal::{AnnealParams, AnnealResult, Budget, anneal, anneal_observed};
 pub use bound_anneal::{BoundAnnealParams, BoundAnnealResult, bound_anneal, bound_anneal_observed};
+pub use minimax::{MinimaxParams, MinimaxResult, MinimaxStats, minimax, minimax_observed};
 pub use offline::{NearLine, OfflineSearch};
 pub use online::OnlineSearch;
 

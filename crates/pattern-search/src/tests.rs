@@ -398,3 +398,83 @@ fn bound_anneal_decides_region_lines_at_the_threshold_exactly() {
         assert!(s.rejected_exact > 0 && s.region_runs > 0, "{s:?}");
     }
 }
+
+#[test]
+fn minimax_tracks_the_exact_value_of_every_accepted_state() {
+    use crate::minimax::{MinimaxParams, minimax_observed};
+    let grid: Vec<Point> = (0..25)
+        .map(|i| p(f64::from(i % 5) / 4.0, f64::from(i / 5) / 4.0))
+        .collect();
+    let mut with_duplicates = sampling_patterns::jittered(5, 9).unwrap();
+    let copies = with_duplicates[..4].to_vec();
+    with_duplicates.extend(copies);
+    with_duplicates.push(p(0.0, 0.0));
+    with_duplicates.push(p(1.0, 0.5));
+    let starts = [
+        (sampling_patterns::jittered(6, 1).unwrap(), 40),
+        (sampling_patterns::jittered(10, 2).unwrap(), 40),
+        (grid, 10),
+        (with_duplicates, 10),
+    ];
+    for (k, (start, rounds)) in starts.into_iter().enumerate() {
+        for grid_bits in [12, 40] {
+            let params = MinimaxParams {
+                rounds,
+                grid_bits,
+                threads: 1,
+                ..MinimaxParams::default()
+            };
+            let mut seen = 0;
+            let r = minimax_observed(start.clone(), &params, |_, pts, d| {
+                assert_eq!(d, &scratch(pts), "an accepted state's tracked D");
+                seen += 1;
+            })
+            .unwrap();
+            assert_eq!(seen, r.trace.len());
+            assert!(r.trace.windows(2).all(|w| w[1].d < w[0].d), "not a descent");
+            assert_eq!(r.discrepancy.certificate.value, scratch(&r.points));
+            if k < 2 {
+                // On random starts the linear model finds real descents.
+                assert!(seen > 5, "start {k}: only {seen} states were accepted");
+            }
+        }
+    }
+}
+
+#[test]
+fn minimax_rejects_parameters_outside_their_ranges() {
+    use crate::SearchError;
+    use crate::minimax::{MinimaxParams, minimax};
+    let start = sampling_patterns::jittered(3, 1).unwrap();
+    for params in [
+        MinimaxParams {
+            level: 0.0,
+            ..MinimaxParams::default()
+        },
+        MinimaxParams {
+            level: 1.0,
+            ..MinimaxParams::default()
+        },
+        MinimaxParams {
+            radius: 0.0,
+            ..MinimaxParams::default()
+        },
+        MinimaxParams {
+            guard: f64::NAN,
+            ..MinimaxParams::default()
+        },
+        MinimaxParams {
+            grid_bits: 0,
+            ..MinimaxParams::default()
+        },
+    ] {
+        assert!(matches!(
+            minimax(start.clone(), &params),
+            Err(SearchError::InvalidParameter(_))
+        ));
+    }
+    assert!(matches!(
+        minimax(Vec::new(), &MinimaxParams::default()),
+        Err(SearchError::EmptyPattern)
+    ));
+}

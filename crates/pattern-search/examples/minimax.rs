@@ -1,0 +1,80 @@
+//! Runs the minimax descent ([`pattern_search::minimax()`]) from a start and writes its result.
+//!
+//! ```text
+//! cargo run --release -p pattern-search --example minimax -- N START ROUNDS [OUT] [key=value ...]
+//! ```
+//!
+//! `START` as in the `bound_anneal` example (`file:PATH`, `jittered:S`, ...). The `key=value`
+//! pairs override [`pattern_search::MinimaxParams`] fields: `level`, `radius`, `guard`, `bits`,
+//! `threads`. Prints each accepted round to stderr, then the start and final `D`, the time and
+//! the counters; writes the final pattern (shortest round-trip decimals) to `OUT`.
+use pattern_search::{MinimaxParams, minimax_observed};
+#[path = "start_spec/mod.rs"]
+#[macro_use]
+mod start_spec;
+use sampling_patterns::Point;
+use start_spec::start_pattern;
+use std::time::Instant;
+
+fn write_points(path: &str, pts: &[Point]) {
+    let mut s = String::new();
+    for p in pts {
+        s.push_str(&format!("{:?} {:?}\n", p.x(), p.y()));
+    }
+    std::fs::write(path, s).expect("writable output");
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.len() < 3 {
+        eprintln!("usage: minimax N START ROUNDS [OUT] [key=value ...]");
+        std::process::exit(2);
+    }
+    let n: usize = args[0].parse().expect("N");
+    let start = start_pattern(n, &args[1]);
+    assert_eq!(start.len(), n, "the start has {} points", start.len());
+    let mut params = MinimaxParams {
+        rounds: args[2].parse().expect("ROUNDS"),
+        ..MinimaxParams::default()
+    };
+    let mut out = None;
+    for a in &args[3..] {
+        match a.split_once('=') {
+            Some(("level", v)) => params.level = v.parse().unwrap(),
+            Some(("radius", v)) => params.radius = v.parse().unwrap(),
+            Some(("guard", v)) => params.guard = v.parse().unwrap(),
+            Some(("bits", v)) => params.grid_bits = v.parse().unwrap(),
+            Some(("threads", v)) => params.threads = v.parse().unwrap(),
+            Some((k, _)) => panic!("unknown parameter {k}"),
+            None => out = Some(a.clone()),
+        }
+    }
+    let f = geom_predicates::exact::to_f64;
+    let t = Instant::now();
+    let r = minimax_observed(start, &params, |round, pts, d| {
+        eprintln!(
+            "round={round} D={:.8} t={:.1}s",
+            f(d),
+            t.elapsed().as_secs_f64()
+        );
+        if let Some(path) = &out {
+            write_points(&format!("{path}.partial"), pts);
+        }
+    })
+    .expect("valid parameters");
+    println!(
+        "minimax n={n} start={} D_start={:.8} D={:.8} ({}) D*N^(3/4)={:.4} rounds={} \
+         seconds={:.2} stats={:?} params={params:?}",
+        args[1],
+        f(&r.trace[0].d),
+        f(&r.discrepancy.certificate.value),
+        r.discrepancy.certificate.value,
+        f(&r.discrepancy.certificate.value) * (n as f64).powf(0.75),
+        params.rounds,
+        t.elapsed().as_secs_f64(),
+        r.stats,
+    );
+    if let Some(path) = out {
+        write_points(&path, &r.points);
+    }
+}

@@ -1,0 +1,410 @@
+//! Minimax descent: every point moves at once, by a linear program over the lines near the
+//! maximum, and the exact engine accepts the step only when `D` strictly drops.
+//!
+//! A near-optimal pattern has hundreds of lines within 1% of its maximum (about 500 at
+//! `N = 4096`), so a move of one point lowers `D` only once every line near the top has been
+//! lowered by some other move: single-point searches ([`bound_anneal`](crate::bound_anneal()))
+//! crawl there. This search moves all the points that define those lines together.
+//!
+//! # One round
+//! 1. The band: every candidate line with `d >= theta = (1 - level) D`, from a run of the
+//!    branch-and-bound engine with [`line_bound::Options::collect_above`].
+//! 2. The linear model. A band line through two data points turns with them; its counts stay
+//!    the same as long as no other point crosses it, and its area changes to first order by
+//!    the gradient of [`line_gradient`](crate::line_gradient) (a line through a point and a
+//!    corner turns about the corner; a special slope or a vertical translates with its point).
+//!    Each of the line's two terms, `A - C_open / N` and `C_closed / N - A`, that reaches
+//!    `theta` is a linear function of the moves.
+//! 3. The step: the linear program "minimise `t` such that every term of the model is at most
+//!    `t`, every move is within the trust radius `r` in each coordinate, and every other point
+//!    within reach of a band line keeps its side of it (the linearised orientation)". Solved in
+//!    `f64` by [`microlp`]; moves are rounded to the `2^-grid_bits` grid and clamped to the
+//!    square.
+//! 4. The decision, exact: the branch-and-bound engine with the current `D` as its target
+//!    ("is `D(P') >= D(P)`?") either finds a line at least `D(P)` (the step is rejected, `r`
+//!    halves) or finishes below it with the exact `D(P')` and the band of `P'` (the step is
+//!    accepted, `r` grows by half).
+//!
+//! Only step 4 decides, and it is exact: the linear model, the solver and the rounding only
+//! propose. So every accepted state's `D` is exact and strictly below the previous one, and
+//! the final value is re-checked from scratch.
+
+use crate::line_gradient::{area_gradient_pivot, area_gradient_translation, orientation_gradient};
+use crate::{SearchError, TraceStep};
+use edge_core::{Candidate, CandidateKind, EdgeDiscrepancy};
+use geom_predicates::exact::{rational, to_f64};
+use geom_predicates::{Enclosure, Point, area_left_f64};
+use num_rational::BigRational;
+use std::collections::HashMap;
+use std::time::Instant;
+
+/// Parameters of [`minimax`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MinimaxParams {
+    /// Steps proposed (each costs one linear program and one engine run).
+    pub rounds: u32,
+    /// The band's depth: lines with `d >= (1 - level) D` enter the model (in `(0, 1)`).
+    pub level: f64,
+    /// The first trust radius, in units of `1 / N` (positive).
+    pub radius: f64,
+    /// Other points within `guard * r` of a band line keep their side of it (non-negative).
+    pub guard: f64,
+    /// New coordinates are multiples of `2^-grid_bits` (1 to 52).
+    pub grid_bits: u32,
+    /// Engine threads (`0`: all cores).
+    pub threads: usize,
+}
+
+impl Default for MinimaxParams {
+    fn default() -> MinimaxParams {
+        MinimaxParams {
+            rounds: 100,
+            level: 0.02,
+            radius: 0.01,
+            guard: 4.0,
+            grid_bits: 40,
+            threads: 0,
+        }
+    }
+}
+
+/// Counters of a [`minimax`] run.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MinimaxStats {
+    /// Steps accepted (each strictly lowered `D`).
+    pub accepted: u32,
+    /// Steps whose linear program found no move or failed.
+    pub no_step: u32,
+    /// Band lines at the last round.
+    pub band_lines: usize,
+    /// Linear-program constraints at the last round.
+    pub constraints: usize,
+    /// Seconds in the linear programs.
+    pub lp_seconds: f64,
+    /// Seconds in the engine.
+    pub engine_seconds: f64,
+    /// The trust radius at the end, in units of `1 / N`.
+    pub radius: f64,
+}
+
+/// The outcome of [`minimax`].
+#[derive(Clone, Debug)]
+pub struct MinimaxResult {
+    /// The final pattern.
+    pub points: Vec<Point>,
+    /// Its edge discrepancy, re-evaluated from scratch by [`line_bound::bound`].
+    pub discrepancy: EdgeDiscrepancy,
+    /// `D` at the start and after each accepted step (iteration = round, 1-based).
+    pub trace: Vec<TraceStep>,
+    /// Counters.
+    pub stats: MinimaxStats,
+}
+
+fn check(p: &MinimaxParams) -> Result<(), SearchError> {
+    let bad = |what| Err(SearchError::InvalidParameter(what));
+    if !(p.level > 0.0 && p.level < 1.0) {
+        return bad("level must be in (0, 1)");
+    }
+    if !(p.radius > 0.0 && p.radius.is_finite()) {
+        return bad("radius must be positive and finite");
+    }
+    if !(p.guard >= 0.0 && p.guard.is_finite()) {
+        return bad("guard must be non-negative and finite");
+    }
+    if !(1..=52).contains(&p.grid_bits) {
+        return bad("grid_bits must be in 1..=52");
+    }
+    Ok(())
+}
+
+/// The minimax descent from `start` (module doc). Deterministic: no randomness, and the engine's
+/// value does not depend on the thread count.
+///
+/// # Errors
+/// [`SearchError::EmptyPattern`] for an empty start, [`SearchError::InvalidParameter`] for a
+/// parameter outside its range.
+pub fn minimax(start: Vec<Point>, params: &MinimaxParams) -> Result<MinimaxResult, SearchError> {
+    minimax_observed(start, params, |_, _, _| {})
+}
+
+/// [`minimax`], calling `observe(round, points, d)` with the start (round 0) and every accepted
+/// state.
+///
+/// # Errors
+/// As [`minimax`].
+pub fn minimax_observed(
+    start: Vec<Point>,
+    params: &MinimaxParams,
+    mut observe: impl FnMut(u32, &[Point], &BigRational),
+) -> Result<MinimaxResult, SearchError> {
+    check(params)?;
+    if start.is_empty() {
+        return Err(SearchError::EmptyPattern);
+    }
+    let n = start.len();
+    let mut stats = MinimaxStats::default();
+    let mut points = start;
+    let clock = Instant::now();
+    let first = line_bound::bound_with(
+        &points,
+        &line_bound::Options {
+            threads: params.threads,
+            ..line_bound::Options::default()
+        },
+    )
+    .map_err(|_| SearchError::EmptyPattern)?;
+    let mut d = first.result.certificate.value;
+    let mut band = collect(&points, &d, params, None).1;
+    stats.engine_seconds += clock.elapsed().as_secs_f64();
+    observe(0, &points, &d);
+    let mut trace = vec![TraceStep {
+        iteration: 0,
+        d: d.clone(),
+    }];
+    let mut radius = params.radius;
+    for round in 1..=params.rounds {
+        let clock = Instant::now();
+        let step = propose(&points, &band, to_f64(&d), radius / n as f64, params);
+        stats.lp_seconds += clock.elapsed().as_secs_f64();
+        stats.band_lines = band.len();
+        let Some((trial, constraints)) = step else {
+            stats.no_step += 1;
+            radius *= 0.5;
+            continue;
+        };
+        stats.constraints = constraints;
+        let clock = Instant::now();
+        let (below, lines) = collect(&trial, &d, params, Some(&d));
+        stats.engine_seconds += clock.elapsed().as_secs_f64();
+        match below {
+            Some(value) => {
+                points = trial;
+                d = value;
+                band = lines;
+                stats.accepted += 1;
+                radius *= 1.5;
+                observe(round, &points, &d);
+                trace.push(TraceStep {
+                    iteration: u64::from(round),
+                    d: d.clone(),
+                });
+            }
+            None => radius *= 0.5,
+        }
+    }
+    stats.radius = radius;
+    let discrepancy = line_bound::bound(&points).map_err(|_| SearchError::EmptyPattern)?;
+    assert_eq!(
+        discrepancy.certificate.value, d,
+        "bug: the tracked D differs from a fresh evaluation"
+    );
+    Ok(MinimaxResult {
+        points,
+        discrepancy,
+        trace,
+        stats,
+    })
+}
+
+/// One engine run over `points` collecting the lines at `(1 - level) d`. With `target`: `None`
+/// when some line is at least the target, else the exact value (strictly below it); without,
+/// the exact value.
+fn collect(
+    points: &[Point],
+    d: &BigRational,
+    params: &MinimaxParams,
+    target: Option<&BigRational>,
+) -> (Option<BigRational>, Vec<(Candidate, Enclosure)>) {
+    let theta = (to_f64(d) * (1.0 - params.level)).next_down();
+    let target = target.map(|t| {
+        let f = to_f64(t);
+        if rational(f) < *t { f.next_up() } else { f }
+    });
+    let opts = line_bound::Options {
+        threads: params.threads,
+        target,
+        collect_above: Some(theta),
+        ..line_bound::Options::default()
+    };
+    let out = line_bound::bound_with(points, &opts).expect("the pattern is not empty");
+    if out.upper.is_some() {
+        return (None, Vec::new());
+    }
+    let value = out.result.certificate.value;
+    if target.is_some_and(|_| &value >= d) {
+        return (None, Vec::new());
+    }
+    (Some(value), out.collected)
+}
+
+/// What moves a band line: the data points it turns with (pivot) or translates with.
+enum Motion {
+    Pivot(Option<usize>, Option<usize>),
+    Translate(usize),
+    Fixed,
+}
+
+fn motion(line: &Candidate, index: &HashMap<(u64, u64), usize>) -> Motion {
+    let key = |p: Point| index.get(&(p.x().to_bits(), p.y().to_bits())).copied();
+    let [a, b] = line.through;
+    let (ia, ib) = (key(a), key(b));
+    match line.kind {
+        CandidateKind::PointPair | CandidateKind::PointCorner => Motion::Pivot(ia, ib),
+        CandidateKind::CornerPair => Motion::Fixed,
+        CandidateKind::SpecialSlope | CandidateKind::Vertical => match (ia, ib) {
+            (Some(_), Some(_)) => Motion::Pivot(ia, ib),
+            (Some(i), None) | (None, Some(i)) => Motion::Translate(i),
+            (None, None) => Motion::Fixed,
+        },
+    }
+}
+
+/// The step of the linear program (module doc, step 3), rounded; `None` when the solver fails
+/// or the step moves nothing. Also returns the number of constraints.
+fn propose(
+    points: &[Point],
+    band: &[(Candidate, Enclosure)],
+    d: f64,
+    r: f64,
+    params: &MinimaxParams,
+) -> Option<(Vec<Point>, usize)> {
+    let n = points.len();
+    let nf = n as f64;
+    let theta = d * (1.0 - params.level);
+    let index: HashMap<(u64, u64), usize> = points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| ((p.x().to_bits(), p.y().to_bits()), i))
+        .collect();
+    // Variables: t (in units of d), and each moving point's (u, v) in units of r.
+    let mut lp = Lp::default();
+    let t = lp.add_var((0.0, 2.0));
+    let mut vars: HashMap<usize, [usize; 2]> = HashMap::new();
+    let mut var = |lp: &mut Lp, i: usize| {
+        *vars.entry(i).or_insert_with(|| {
+            let p = points[i];
+            let range = |c: f64| (((0.0 - c) / r).max(-1.0), ((1.0 - c) / r).min(1.0));
+            [lp.add_var(range(p.x())), lp.add_var(range(p.y()))]
+        })
+    };
+    let mut constraints = 0;
+    for (line, _) in band {
+        let [a, b] = line.through;
+        let area = area_left_f64(a, b);
+        let terms = [
+            (area - line.counts.open as f64 / nf, 1.0),
+            (line.counts.closed as f64 / nf - area, -1.0),
+        ];
+        let motion = motion(line, &index);
+        // The area's gradient with respect to each moving point.
+        let grads: Vec<(usize, [f64; 2])> = match motion {
+            Motion::Pivot(ia, ib) => {
+                let (ga, gb) = area_gradient_pivot(a, b);
+                [(ia, ga), (ib, gb)]
+                    .into_iter()
+                    .filter_map(|(i, g)| i.map(|i| (i, g)))
+                    .collect()
+            }
+            Motion::Translate(i) => vec![(i, area_gradient_translation(a, b))],
+            Motion::Fixed => Vec::new(),
+        };
+        for (value, sign) in terms {
+            if value < theta {
+                continue;
+            }
+            // value + sign * grad . (r w) <= t d, in units of d.
+            let mut expr: Vec<(usize, f64)> = vec![(t, -1.0)];
+            for &(i, g) in &grads {
+                let [u, v] = var(&mut lp, i);
+                expr.push((u, sign * g[0] * r / d));
+                expr.push((v, sign * g[1] * r / d));
+            }
+            lp.add_le(expr, -value / d);
+            constraints += 1;
+        }
+        // Other points near a turning line keep their side.
+        if let Motion::Pivot(ia, ib) = motion {
+            let len2 = (b.x() - a.x()).powi(2) + (b.y() - a.y()).powi(2);
+            let len = len2.sqrt();
+            for (k, &pk) in points.iter().enumerate() {
+                if Some(k) == ia || Some(k) == ib {
+                    continue;
+                }
+                let (f, g) = orientation_gradient(a, b, pk);
+                if f == 0.0 {
+                    continue;
+                }
+                let s = (pk.x() - a.x()) * (b.x() - a.x()) + (pk.y() - a.y()) * (b.y() - a.y());
+                let tk = s / len2;
+                let reach = params.guard * r * (1.0 + tk.abs() + (1.0 - tk).abs());
+                if (f / len).abs() > reach {
+                    continue;
+                }
+                // sign(f) * (f + sum grad . (r w)) >= 0, in units of r * len.
+                let sf = f.signum();
+                let mut expr: Vec<(usize, f64)> = Vec::new();
+                for (i, gi) in [(ia, g[0]), (ib, g[1]), (Some(k), g[2])] {
+                    if let Some(i) = i {
+                        let [u, v] = var(&mut lp, i);
+                        expr.push((u, -sf * gi[0] / len));
+                        expr.push((v, -sf * gi[1] / len));
+                    }
+                }
+                lp.add_le(expr, f.abs() / (r * len));
+                constraints += 1;
+            }
+        }
+    }
+    if vars.is_empty() {
+        return None;
+    }
+    let solution = lp.minimise(t)?;
+    let scale = (1u64 << params.grid_bits) as f64;
+    let snap = |c: f64| ((c * scale).round() / scale).clamp(0.0, 1.0);
+    let mut trial = points.to_vec();
+    let mut moved = false;
+    for (&i, &[u, v]) in &vars {
+        let p = points[i];
+        let q = Point::new(snap(p.x() + r * solution[u]), snap(p.y() + r * solution[v])).ok()?;
+        moved |= q != p;
+        trial[i] = q;
+    }
+    moved.then_some((trial, constraints))
+}
+
+/// A linear program `minimise x[objective] subject to rows . x <= rhs, lo <= x <= hi`, solved
+/// by the simplex method of [`microlp`].
+#[derive(Default)]
+struct Lp {
+    bounds: Vec<(f64, f64)>,
+    rows: Vec<(Vec<(usize, f64)>, f64)>,
+}
+
+impl Lp {
+    fn add_var(&mut self, bounds: (f64, f64)) -> usize {
+        self.bounds.push(bounds);
+        self.bounds.len() - 1
+    }
+
+    fn add_le(&mut self, row: Vec<(usize, f64)>, rhs: f64) {
+        self.rows.push((row, rhs));
+    }
+
+    /// The solution, or `None` when the solver does not report one.
+    fn minimise(&self, objective: usize) -> Option<Vec<f64>> {
+        use microlp::{ComparisonOp, OptimizationDirection, Problem};
+        let mut lp = Problem::new(OptimizationDirection::Minimize);
+        let vars: Vec<_> = self
+            .bounds
+            .iter()
+            .enumerate()
+            .map(|(j, &b)| lp.add_var(if j == objective { 1.0 } else { 0.0 }, b))
+            .collect();
+        for (row, rhs) in &self.rows {
+            let expr: Vec<_> = row.iter().map(|&(j, c)| (vars[j], c)).collect();
+            lp.add_constraint(expr.as_slice(), ComparisonOp::Le, *rhs);
+        }
+        let solution = lp.solve().ok()?.into_solution().ok()?;
+        Some(vars.iter().map(|&v| solution.var_value(v)).collect())
+    }
+}
