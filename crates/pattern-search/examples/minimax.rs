@@ -5,7 +5,7 @@
 //! ```
 //!
 //! `START` as in the `bound_anneal` example (`file:PATH`, `jittered:S`, ...). The `key=value`
-//! pairs override [`pattern_search::MinimaxParams`] fields: `level`, `radius`, `guard`, `bits`,
+//! pairs override [`pattern_search::MinimaxParams`] fields: `level`, `radius`, `guard`, `one_sided` (0/1), `bits`,
 //! `threads`. Prints each accepted round to stderr, then the start and final `D`, the time and
 //! the counters; writes the final pattern (shortest round-trip decimals) to `OUT`.
 use pattern_search::{MinimaxParams, minimax_observed};
@@ -43,6 +43,7 @@ fn main() {
             Some(("level", v)) => params.level = v.parse().unwrap(),
             Some(("radius", v)) => params.radius = v.parse().unwrap(),
             Some(("guard", v)) => params.guard = v.parse().unwrap(),
+            Some(("one_sided", v)) => params.one_sided = v == "1",
             Some(("bits", v)) => params.grid_bits = v.parse().unwrap(),
             Some(("threads", v)) => params.threads = v.parse().unwrap(),
             Some((k, _)) => panic!("unknown parameter {k}"),
@@ -51,11 +52,18 @@ fn main() {
     }
     let f = geom_predicates::exact::to_f64;
     let t = Instant::now();
-    let r = minimax_observed(start, &params, |round, pts, d| {
+    let r = minimax_observed(start, &params, |round, pts, d, s| {
         eprintln!(
-            "round={round} D={:.8} t={:.1}s",
+            "round={round} D={:.8} t={:.1}s accepted={} lines={} constraints={} lp={:.1}s \
+             engine={:.1}s radius={:.3}",
             f(d),
-            t.elapsed().as_secs_f64()
+            t.elapsed().as_secs_f64(),
+            s.accepted,
+            s.band_lines,
+            s.constraints,
+            s.lp_seconds,
+            s.engine_seconds,
+            s.radius
         );
         if let Some(path) = &out {
             write_points(&format!("{path}.partial"), pts);

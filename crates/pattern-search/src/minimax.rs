@@ -18,7 +18,7 @@
 //! 3. The step: the linear program "minimise `t` such that every term of the model is at most
 //!    `t`, every move is within the trust radius `r` in each coordinate, and every other point
 //!    within reach of a band line keeps its side of it (the linearised orientation)". Solved in
-//!    `f64` by [`microlp`]; moves are rounded to the `2^-grid_bits` grid and clamped to the
+//!    `f64` by [`clarabel`]'s interior-point method; moves are rounded to the `2^-grid_bits` grid and clamped to the
 //!    square.
 //! 4. The decision, exact: the branch-and-bound engine with the current `D` as its target
 //!    ("is `D(P') >= D(P)`?") either finds a line at least `D(P)` (the step is rejected, `r`
@@ -49,6 +49,9 @@ pub struct MinimaxParams {
     pub radius: f64,
     /// Other points within `guard * r` of a band line keep their side of it (non-negative).
     pub guard: f64,
+    /// Guard only the crossings that raise a line: a point may leave the side of a band line
+    /// that holds too many points, or enter the side that holds too few.
+    pub one_sided: bool,
     /// New coordinates are multiples of `2^-grid_bits` (1 to 52).
     pub grid_bits: u32,
     /// Engine threads (`0`: all cores).
@@ -62,6 +65,7 @@ impl Default for MinimaxParams {
             level: 0.02,
             radius: 0.01,
             guard: 4.0,
+            one_sided: false,
             grid_bits: 40,
             threads: 0,
         }
@@ -124,18 +128,18 @@ fn check(p: &MinimaxParams) -> Result<(), SearchError> {
 /// [`SearchError::EmptyPattern`] for an empty start, [`SearchError::InvalidParameter`] for a
 /// parameter outside its range.
 pub fn minimax(start: Vec<Point>, params: &MinimaxParams) -> Result<MinimaxResult, SearchError> {
-    minimax_observed(start, params, |_, _, _| {})
+    minimax_observed(start, params, |_, _, _, _| {})
 }
 
-/// [`minimax`], calling `observe(round, points, d)` with the start (round 0) and every accepted
-/// state.
+/// [`minimax`], calling `observe(round, points, d, stats)` with the start (round 0) and every
+/// accepted state, and the counters so far.
 ///
 /// # Errors
 /// As [`minimax`].
 pub fn minimax_observed(
     start: Vec<Point>,
     params: &MinimaxParams,
-    mut observe: impl FnMut(u32, &[Point], &BigRational),
+    mut observe: impl FnMut(u32, &[Point], &BigRational, &MinimaxStats),
 ) -> Result<MinimaxResult, SearchError> {
     check(params)?;
     if start.is_empty() {
@@ -156,7 +160,7 @@ pub fn minimax_observed(
     let mut d = first.result.certificate.value;
     let mut band = collect(&points, &d, params, None).1;
     stats.engine_seconds += clock.elapsed().as_secs_f64();
-    observe(0, &points, &d);
+    observe(0, &points, &d, &stats);
     let mut trace = vec![TraceStep {
         iteration: 0,
         d: d.clone(),
@@ -183,7 +187,8 @@ pub fn minimax_observed(
                 band = lines;
                 stats.accepted += 1;
                 radius *= 1.5;
-                observe(round, &points, &d);
+                stats.radius = radius;
+                observe(round, &points, &d, &stats);
                 trace.push(TraceStep {
                     iteration: u64::from(round),
                     d: d.clone(),
@@ -308,6 +313,10 @@ fn propose(
             Motion::Translate(i) => vec![(i, area_gradient_translation(a, b))],
             Motion::Fixed => Vec::new(),
         };
+        // A point may cross a line freely where that lowers the line's active term: out of
+        // its left side when the left holds too many points, into it when too few.
+        let excess_left = terms[1].0 >= theta && terms[0].0 < theta;
+        let deficit_left = terms[0].0 >= theta && terms[1].0 < theta;
         for (value, sign) in terms {
             if value < theta {
                 continue;
@@ -331,7 +340,9 @@ fn propose(
                     continue;
                 }
                 let (f, g) = orientation_gradient(a, b, pk);
-                if f == 0.0 {
+                if f == 0.0
+                    || params.one_sided && ((excess_left && f > 0.0) || (deficit_left && f < 0.0))
+                {
                     continue;
                 }
                 let s = (pk.x() - a.x()) * (b.x() - a.x()) + (pk.y() - a.y()) * (b.y() - a.y());
@@ -373,7 +384,9 @@ fn propose(
 }
 
 /// A linear program `minimise x[objective] subject to rows . x <= rhs, lo <= x <= hi`, solved
-/// by the simplex method of [`microlp`].
+/// by the interior-point method of [`clarabel`] (on the
+/// highly degenerate programs of a flattened maximum it is about three times faster than a
+/// simplex, and its central solutions spread the moves).
 #[derive(Default)]
 struct Lp {
     bounds: Vec<(f64, f64)>,
@@ -392,19 +405,47 @@ impl Lp {
 
     /// The solution, or `None` when the solver does not report one.
     fn minimise(&self, objective: usize) -> Option<Vec<f64>> {
-        use microlp::{ComparisonOp, OptimizationDirection, Problem};
-        let mut lp = Problem::new(OptimizationDirection::Minimize);
-        let vars: Vec<_> = self
-            .bounds
-            .iter()
-            .enumerate()
-            .map(|(j, &b)| lp.add_var(if j == objective { 1.0 } else { 0.0 }, b))
-            .collect();
-        for (row, rhs) in &self.rows {
-            let expr: Vec<_> = row.iter().map(|&(j, c)| (vars[j], c)).collect();
-            lp.add_constraint(expr.as_slice(), ComparisonOp::Le, *rhs);
+        use clarabel::algebra::CscMatrix;
+        use clarabel::solver::{
+            DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+        };
+        let nv = self.bounds.len();
+        let (mut ri, mut ci, mut vals, mut rhs) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        for (row, b) in &self.rows {
+            for &(j, c) in row {
+                ri.push(rhs.len());
+                ci.push(j);
+                vals.push(c);
+            }
+            rhs.push(*b);
         }
-        let solution = lp.solve().ok()?.into_solution().ok()?;
-        Some(vars.iter().map(|&v| solution.var_value(v)).collect())
+        for (j, &(lo, hi)) in self.bounds.iter().enumerate() {
+            for (c, b) in [(1.0, hi), (-1.0, -lo)] {
+                ri.push(rhs.len());
+                ci.push(j);
+                vals.push(c);
+                rhs.push(b);
+            }
+        }
+        let m = rhs.len();
+        let a = CscMatrix::new_from_triplets(m, nv, ri, ci, vals);
+        let p = CscMatrix::zeros((nv, nv));
+        let mut q = vec![0.0; nv];
+        q[objective] = 1.0;
+        let settings = DefaultSettingsBuilder::default()
+            .verbose(false)
+            .max_iter(100)
+            .tol_gap_abs(1e-6)
+            .tol_gap_rel(1e-6)
+            .build()
+            .ok()?;
+        let mut solver =
+            DefaultSolver::new(&p, &q, &a, &rhs, &[NonnegativeConeT(m)], settings).ok()?;
+        solver.solve();
+        matches!(
+            solver.solution.status,
+            SolverStatus::Solved | SolverStatus::AlmostSolved
+        )
+        .then(|| solver.solution.x.clone())
     }
 }

@@ -417,15 +417,16 @@ fn minimax_tracks_the_exact_value_of_every_accepted_state() {
         (with_duplicates, 10),
     ];
     for (k, (start, rounds)) in starts.into_iter().enumerate() {
-        for grid_bits in [12, 40] {
+        for (grid_bits, one_sided) in [(12, false), (40, false), (40, true)] {
             let params = MinimaxParams {
                 rounds,
                 grid_bits,
+                one_sided,
                 threads: 1,
                 ..MinimaxParams::default()
             };
             let mut seen = 0;
-            let r = minimax_observed(start.clone(), &params, |_, pts, d| {
+            let r = minimax_observed(start.clone(), &params, |_, pts, d, _| {
                 assert_eq!(d, &scratch(pts), "an accepted state's tracked D");
                 seen += 1;
             })
