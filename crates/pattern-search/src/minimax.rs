@@ -18,7 +18,7 @@
 //! 3. The step: the linear program "minimise `t` such that every term of the model is at most
 //!    `t`, every move is within the trust radius `r` in each coordinate, and every other point
 //!    within reach of a band line keeps its side of it (the linearised orientation)". Solved in
-//!    `f64` by [`clarabel`]'s interior-point method; moves are rounded to the `2^-grid_bits` grid and clamped to the
+//!    `f64` (an interior point or a simplex, by size: [`Lp`]); moves are rounded to the `2^-grid_bits` grid and clamped to the
 //!    square.
 //! 4. The decision, exact: the branch-and-bound engine with the current `D` as its target
 //!    ("is `D(P') >= D(P)`?") either finds a line at least `D(P)` (the step is rejected, `r`
@@ -52,6 +52,9 @@ pub struct MinimaxParams {
     /// Guard only the crossings that raise a line: a point may leave the side of a band line
     /// that holds too many points, or enter the side that holds too few.
     pub one_sided: bool,
+    /// Linear programs with at most this many variables go to the interior point, larger ones
+    /// to the simplex ([`Lp`]; two per moving point).
+    pub interior_point_vars: usize,
     /// New coordinates are multiples of `2^-grid_bits` (1 to 52).
     pub grid_bits: u32,
     /// Engine threads (`0`: all cores).
@@ -66,6 +69,7 @@ impl Default for MinimaxParams {
             radius: 0.01,
             guard: 4.0,
             one_sided: false,
+            interior_point_vars: 4000,
             grid_bits: 40,
             threads: 0,
         }
@@ -369,7 +373,7 @@ fn propose(
     if vars.is_empty() {
         return None;
     }
-    let solution = lp.minimise(t)?;
+    let solution = lp.minimise(t, params.interior_point_vars)?;
     let scale = (1u64 << params.grid_bits) as f64;
     let snap = |c: f64| ((c * scale).round() / scale).clamp(0.0, 1.0);
     let mut trial = points.to_vec();
@@ -383,10 +387,13 @@ fn propose(
     moved.then_some((trial, constraints))
 }
 
-/// A linear program `minimise x[objective] subject to rows . x <= rhs, lo <= x <= hi`, solved
-/// by the interior-point method of [`clarabel`] (on the
-/// highly degenerate programs of a flattened maximum it is about three times faster than a
-/// simplex, and its central solutions spread the moves).
+/// A linear program `minimise x[objective] subject to rows . x <= rhs, lo <= x <= hi`.
+///
+/// Two solvers, by size ([`Lp::minimise`]): the interior-point method of [`clarabel`] for small
+/// programs (on the highly degenerate programs of a flattened maximum at `N = 1024` it is about
+/// three times faster than a simplex per round, and its central solutions spread the moves),
+/// the sparse simplex of [`microlp`] for large ones (the interior point's factorisation fills
+/// in: at `N = 4096`, 8 600 lines, a round took 70 s against about 7 s).
 #[derive(Default)]
 struct Lp {
     bounds: Vec<(f64, f64)>,
@@ -399,12 +406,48 @@ impl Lp {
         self.bounds.len() - 1
     }
 
-    fn add_le(&mut self, row: Vec<(usize, f64)>, rhs: f64) {
-        self.rows.push((row, rhs));
+    /// Adds `row . x <= rhs`; a variable named twice (a line through two equal points) gets the
+    /// sum of its coefficients.
+    fn add_le(&mut self, mut row: Vec<(usize, f64)>, rhs: f64) {
+        row.sort_by_key(|&(j, _)| j);
+        let mut merged: Vec<(usize, f64)> = Vec::with_capacity(row.len());
+        for (j, c) in row {
+            match merged.last_mut() {
+                Some((k, sum)) if *k == j => *sum += c,
+                _ => merged.push((j, c)),
+            }
+        }
+        self.rows.push((merged, rhs));
     }
 
-    /// The solution, or `None` when the solver does not report one.
-    fn minimise(&self, objective: usize) -> Option<Vec<f64>> {
+    /// The solution, or `None` when the solver does not report one: the interior point up to
+    /// `interior_point_vars` variables, the simplex above.
+    fn minimise(&self, objective: usize, interior_point_vars: usize) -> Option<Vec<f64>> {
+        if self.bounds.len() <= interior_point_vars {
+            self.interior_point(objective)
+        } else {
+            self.simplex(objective)
+        }
+    }
+
+    fn simplex(&self, objective: usize) -> Option<Vec<f64>> {
+        use microlp::{ComparisonOp, OptimizationDirection, Problem};
+        let mut lp = Problem::new(OptimizationDirection::Minimize);
+        let vars: Vec<_> = self
+            .bounds
+            .iter()
+            .enumerate()
+            .map(|(j, &b)| lp.add_var(if j == objective { 1.0 } else { 0.0 }, b))
+            .collect();
+        for (row, rhs) in &self.rows {
+            let expr: Vec<_> = row.iter().map(|&(j, c)| (vars[j], c)).collect();
+            lp.add_constraint(expr.as_slice(), ComparisonOp::Le, *rhs);
+        }
+        let solution = lp.solve().ok()?.into_solution().ok()?;
+        Some(vars.iter().map(|&v| solution.var_value(v)).collect())
+    }
+
+    fn interior_point(&self, objective: usize) -> Option<Vec<f64>> {
         use clarabel::algebra::CscMatrix;
         use clarabel::solver::{
             DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
@@ -447,5 +490,47 @@ impl Lp {
             SolverStatus::Solved | SolverStatus::AlmostSolved
         )
         .then(|| solver.solution.x.clone())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Lp;
+    use crate::rng::SearchRng;
+
+    /// The two solvers agree on the optimum of minimax programs of the shape the descent
+    /// builds (a few hundred terms, box-bounded moves).
+    #[test]
+    fn the_interior_point_and_the_simplex_agree() {
+        let mut rng = SearchRng::from_seed(5);
+        for _ in 0..5 {
+            let mut lp = Lp::default();
+            let t = lp.add_var((0.0, 2.0));
+            let w: Vec<usize> = (0..60).map(|_| lp.add_var((-1.0, 1.0))).collect();
+            for _ in 0..200 {
+                let mut row = vec![(t, -1.0)];
+                for _ in 0..4 {
+                    let j = w[rng.below(w.len() as u64) as usize];
+                    row.push((j, 0.2 * (rng.unit() - 0.5)));
+                }
+                lp.add_le(row, -(0.9 + 0.1 * rng.unit()));
+            }
+            let ipm = lp.interior_point(t).expect("solved");
+            let simplex = lp.simplex(t).expect("solved");
+            assert!(
+                (ipm[t] - simplex[t]).abs() < 1e-5,
+                "{} {}",
+                ipm[t],
+                simplex[t]
+            );
+            // Both solutions are feasible.
+            for x in [&ipm, &simplex] {
+                for (row, rhs) in &lp.rows {
+                    let lhs: f64 = row.iter().map(|&(j, c)| c * x[j]).sum();
+                    assert!(lhs <= rhs + 1e-6, "{lhs} > {rhs}");
+                }
+            }
+            assert!(ipm[t] < 0.99, "the moves lower the maximum: {}", ipm[t]);
+        }
     }
 }

@@ -417,11 +417,18 @@ fn minimax_tracks_the_exact_value_of_every_accepted_state() {
         (with_duplicates, 10),
     ];
     for (k, (start, rounds)) in starts.into_iter().enumerate() {
-        for (grid_bits, one_sided) in [(12, false), (40, false), (40, true)] {
+        // The last two use the simplex (no program goes to the interior point).
+        for (grid_bits, one_sided, interior_point_vars) in [
+            (12, false, 4000),
+            (40, true, 4000),
+            (40, false, 0),
+            (40, true, 0),
+        ] {
             let params = MinimaxParams {
                 rounds,
                 grid_bits,
                 one_sided,
+                interior_point_vars,
                 threads: 1,
                 ..MinimaxParams::default()
             };
