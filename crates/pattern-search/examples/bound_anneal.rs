@@ -12,7 +12,9 @@
 //! `pool`, `bits`, `reset` (0/1), `region` (0/1: `region_tests`), `worst` (`worst_share`),
 //! `threads`, `band`. Prints progress to stderr (every 1000 iterations), the start
 //! and final `D`, the budget and the counters; writes the best pattern (shortest round-trip
-//! decimals) to `OUT`, and while it runs, the best so far at most once a minute.
+//! decimals) to `OUT` and the last accepted state to `OUT.last` (the perturbation step of a
+//! basin-hopping chain: anneal, then polish with the `minimax` example), and while it runs,
+//! the best so far at most once a minute.
 use pattern_search::{BoundAnnealParams, bound_anneal_observed};
 #[path = "start_spec/mod.rs"]
 #[macro_use]
@@ -79,8 +81,11 @@ fn main() {
     let mut best = f64::INFINITY;
     let (mut last_print, mut last_write) = (0u64, Instant::now());
     let (mut accepted, mut improved) = (0u64, false);
+    let mut last: Vec<Point> = Vec::new();
     let r = bound_anneal_observed(start, &params, |it, pts, d| {
         accepted += 1;
+        last.clear();
+        last.extend_from_slice(pts);
         let v = f(d);
         if v < best {
             best = v;
@@ -122,5 +127,6 @@ fn main() {
     );
     if let Some(path) = out {
         write_points(&path, &r.points);
+        write_points(&format!("{path}.last"), &last);
     }
 }

@@ -1,25 +1,26 @@
 //! Minimax descent: every point moves at once, by a linear program over the lines near the
 //! maximum, and the exact engine accepts the step only when `D` strictly drops.
 //!
-//! A near-optimal pattern has hundreds of lines within 1% of its maximum (about 500 at
-//! `N = 4096`), so a move of one point lowers `D` only once every line near the top has been
-//! lowered by some other move: single-point searches ([`bound_anneal`](crate::bound_anneal()))
-//! crawl there. This search moves all the points that define those lines together.
+//! A pattern polished by single-point moves has hundreds to thousands of lines within 1% of its
+//! maximum, so a move of one point lowers `D` only once every line near the top has been lowered
+//! by some other move: single-point searches ([`bound_anneal`](crate::bound_anneal())) crawl
+//! there. This search moves all the points that define those lines together.
 //!
 //! # One round
 //! 1. The band: every candidate line with `d >= theta = (1 - level) D`, from a run of the
 //!    branch-and-bound engine with [`line_bound::Options::collect_above`].
 //! 2. The linear model. A band line through two data points turns with them; its counts stay
 //!    the same as long as no other point crosses it, and its area changes to first order by
-//!    the gradient of [`line_gradient`](crate::line_gradient) (a line through a point and a
-//!    corner turns about the corner; a special slope or a vertical translates with its point).
-//!    Each of the line's two terms, `A - C_open / N` and `C_closed / N - A`, that reaches
-//!    `theta` is a linear function of the moves.
+//!    the gradient of `line_gradient` (a line through a point and a corner turns about the
+//!    corner; a special slope or a vertical translates with its point). Each of the line's two
+//!    terms, `A - C_open / N` and `C_closed / N - A`, that reaches `theta` is a linear function
+//!    of the moves.
 //! 3. The step: the linear program "minimise `t` such that every term of the model is at most
 //!    `t`, every move is within the trust radius `r` in each coordinate, and every other point
-//!    within reach of a band line keeps its side of it (the linearised orientation)". Solved in
-//!    `f64` (an interior point or a simplex, by size: [`Lp`]); moves are rounded to the `2^-grid_bits` grid and clamped to the
-//!    square.
+//!    within `guard * r` of a band line keeps its side of it (the linearised orientation)";
+//!    with `one_sided`, only the crossings that raise the line are forbidden (a point may leave
+//!    the side that holds too many points). Solved in `f64` (an interior point or a simplex, by
+//!    size: `Lp`); moves are rounded to the `2^-grid_bits` grid and clamped to the square.
 //! 4. The decision, exact: the branch-and-bound engine with the current `D` as its target
 //!    ("is `D(P') >= D(P)`?") either finds a line at least `D(P)` (the step is rejected, `r`
 //!    halves) or finishes below it with the exact `D(P')` and the band of `P'` (the step is
@@ -28,6 +29,14 @@
 //! Only step 4 decides, and it is exact: the linear model, the solver and the rounding only
 //! propose. So every accepted state's `D` is exact and strictly below the previous one, and
 //! the final value is re-checked from scratch.
+//!
+//! # What it does, and where it stops
+//! Each accepted step leaves the lines it lowered tied near the new maximum, so the band grows
+//! (at `N = 4096`, 1%: from about 500 lines to 8 000) until the active lines are about as many
+//! as the moving coordinates; the combinatorics (which point is on which side of which line)
+//! never change, and the descent stalls in a local minimum of `D` over patterns with those
+//! combinatorics. It is then a polishing step: the records search alternates it with a short
+//! threshold-accepting run that changes the combinatorics (basin hopping, `docs/records.md`).
 
 use crate::line_gradient::{area_gradient_pivot, area_gradient_translation, orientation_gradient};
 use crate::{SearchError, TraceStep};
@@ -53,7 +62,7 @@ pub struct MinimaxParams {
     /// that holds too many points, or enter the side that holds too few.
     pub one_sided: bool,
     /// Linear programs with at most this many variables go to the interior point, larger ones
-    /// to the simplex ([`Lp`]; two per moving point).
+    /// to the simplex (two variables per moving point; the module doc says why).
     pub interior_point_vars: usize,
     /// New coordinates are multiples of `2^-grid_bits` (1 to 52).
     pub grid_bits: u32,
@@ -65,10 +74,10 @@ impl Default for MinimaxParams {
     fn default() -> MinimaxParams {
         MinimaxParams {
             rounds: 100,
-            level: 0.02,
+            level: 0.01,
             radius: 0.01,
             guard: 4.0,
-            one_sided: false,
+            one_sided: true,
             interior_point_vars: 4000,
             grid_bits: 40,
             threads: 0,

@@ -429,6 +429,7 @@ fn minimax_tracks_the_exact_value_of_every_accepted_state() {
                 grid_bits,
                 one_sided,
                 interior_point_vars,
+                level: 0.05,
                 threads: 1,
                 ..MinimaxParams::default()
             };
