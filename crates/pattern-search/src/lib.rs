@@ -12,6 +12,9 @@
 //! - [`bound_anneal()`]: the same threshold accepting for large `N`, with the branch-and-bound
 //!   engine's "is `D >= t`?" test in the loop instead of the line table (see
 //!   [`bound_anneal`](mod@bound_anneal)).
+//! - [`minimax()`]: every point moved at once by a linear program over the lines near the
+//!   maximum, each step decided exactly by the branch-and-bound engine; a polishing step that
+//!   stalls where the combinatorics would have to change (see [`minimax`](mod@minimax)).
 //! - [`starts`]: rotated and sheared (optionally jittered) lattices as start patterns.
 //!
 //! Both keep a table of every candidate line of the current pattern (pairs of points, point and
