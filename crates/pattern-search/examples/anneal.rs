@@ -13,7 +13,7 @@ use pattern_search::{AnnealParams, anneal};
 #[path = "start_spec/mod.rs"]
 #[macro_use]
 mod start_spec;
-use start_spec::start_pattern;
+use start_spec::{start_pattern, write_points};
 use std::time::Instant;
 
 fn main() {
@@ -56,10 +56,6 @@ fn main() {
         r.trace.len() - 1,
     );
     if let Some(path) = out {
-        let mut s = String::new();
-        for p in &r.points {
-            s.push_str(&format!("{:?} {:?}\n", p.x(), p.y()));
-        }
-        std::fs::write(&path, s).expect("writable output");
+        write_points(&path, &r.points);
     }
 }

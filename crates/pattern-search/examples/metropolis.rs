@@ -33,7 +33,7 @@ use num_rational::BigRational;
 use pattern_search::rng::SearchRng;
 #[path = "start_spec/mod.rs"]
 mod start_spec;
-use start_spec::start_pattern;
+use start_spec::{start_pattern, write_points};
 use std::time::Instant;
 
 /// The exact edge discrepancy of `p`.
@@ -54,14 +54,6 @@ fn normal(rng: &mut SearchRng) -> f64 {
 /// `c + sigma z`, clamped to `[0, 1]` and rounded to a multiple of `2^-bits`.
 fn step(c: f64, sigma: f64, z: f64, scale: f64) -> f64 {
     (((c + sigma * z).clamp(0.0, 1.0)) * scale).round() / scale
-}
-
-fn write_points(path: &str, p: &[Point]) {
-    let mut s = String::new();
-    for q in p {
-        s.push_str(&format!("{:?} {:?}\n", q.x(), q.y()));
-    }
-    std::fs::write(path, s).expect("writable output");
 }
 
 fn main() {

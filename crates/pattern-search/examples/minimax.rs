@@ -13,17 +13,8 @@ use pattern_search::{MinimaxParams, minimax_observed};
 #[path = "start_spec/mod.rs"]
 #[macro_use]
 mod start_spec;
-use sampling_patterns::Point;
-use start_spec::start_pattern;
+use start_spec::{start_pattern, write_points};
 use std::time::Instant;
-
-fn write_points(path: &str, pts: &[Point]) {
-    let mut s = String::new();
-    for p in pts {
-        s.push_str(&format!("{:?} {:?}\n", p.x(), p.y()));
-    }
-    std::fs::write(path, s).expect("writable output");
-}
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -55,6 +55,17 @@ pub fn start_pattern(n: usize, spec: &str) -> Vec<Point> {
     }
 }
 
+/// Writes a pattern as a point file: `x y` per line, shortest round-trip decimals (so it reads
+/// back to the same `f64` coordinates, exactly).
+#[allow(dead_code)] // each example uses what it needs
+pub fn write_points(path: &str, points: &[Point]) {
+    let mut s = String::new();
+    for p in points {
+        s.push_str(&format!("{:?} {:?}\n", p.x(), p.y()));
+    }
+    std::fs::write(path, s).expect("writable output");
+}
+
 /// Sets one of the schedule parameters that `AnnealParams` and `BoundAnnealParams` share from
 /// a command-line `key=value` (`stages`, `slack`, `step0`, `step1`, `aimed`, `bits`, `reset`);
 /// `false` when `key` is none of them. Panics with the key on a bad value.
