@@ -30,6 +30,17 @@
 //! propose. So every accepted state's `D` is exact and strictly below the previous one, and
 //! the final value is re-checked from scratch.
 //!
+//! ```
+//! use pattern_search::{MinimaxParams, minimax};
+//! let start = sampling_patterns::jittered(8, 1).unwrap();
+//! let params = MinimaxParams { rounds: 10, level: 0.05, threads: 1, ..MinimaxParams::default() };
+//! let r = minimax(start, &params).unwrap();
+//! // Every accepted step strictly lowered the exact D, and the last value is the engine's.
+//! assert!(r.trace.windows(2).all(|w| w[1].d < w[0].d));
+//! assert_eq!(r.trace.last().unwrap().d, r.discrepancy.certificate.value);
+//! assert_eq!(r.discrepancy.certificate.value, primal_sweep::sweep(&r.points).unwrap().certificate.value);
+//! ```
+//!
 //! # What it does, and where it stops
 //! Each accepted step leaves the lines it lowered tied near the new maximum, so the band grows
 //! (at `N = 4096`, 1%: from about 500 lines to 8 000) until the active lines are about as many
