@@ -81,6 +81,15 @@ mod tests {
     }
 
     /// Central differences of the float area, against the formulas.
+    /// `q` moved by `s` along the axis (0: x, 1: y).
+    fn shifted(q: Point, axis: usize, s: f64) -> Point {
+        if axis == 0 {
+            p(q.x() + s, q.y())
+        } else {
+            p(q.x(), q.y() + s)
+        }
+    }
+
     #[test]
     fn the_gradients_match_central_differences() {
         let h = 1e-7;
@@ -94,13 +103,7 @@ mod tests {
             let (ga, gb) = area_gradient_pivot(a, b);
             let gt = area_gradient_translation(a, b);
             for axis in 0..2 {
-                let shift = |q: Point, s: f64| {
-                    if axis == 0 {
-                        p(q.x() + s, q.y())
-                    } else {
-                        p(q.x(), q.y() + s)
-                    }
-                };
+                let shift = |q: Point, s: f64| shifted(q, axis, s);
                 let da =
                     (area_left_f64(shift(a, h), b) - area_left_f64(shift(a, -h), b)) / (2.0 * h);
                 let db =
@@ -136,13 +139,7 @@ mod tests {
         assert!((f - 0.27).abs() < 1e-15, "{f}");
         let h = 1e-6;
         for axis in 0..2 {
-            let e = |q: Point, s: f64| {
-                if axis == 0 {
-                    p(q.x() + s, q.y())
-                } else {
-                    p(q.x(), q.y() + s)
-                }
-            };
+            let e = |q: Point, s: f64| shifted(q, axis, s);
             let d = [
                 (orient(e(a, h), b, k) - orient(e(a, -h), b, k)) / (2.0 * h),
                 (orient(a, e(b, h), k) - orient(a, e(b, -h), k)) / (2.0 * h),
