@@ -188,9 +188,15 @@ impl Schedule {
 
     /// The snapping of a coordinate to the grid of multiples of `2^-grid_bits` in `[0, 1]`.
     pub(crate) fn snap(&self) -> impl Fn(f64) -> f64 + use<> {
-        let scale = (1u64 << self.grid_bits) as f64;
-        move |v: f64| ((v * scale).round() / scale).clamp(0.0, 1.0)
+        grid_snap(self.grid_bits)
     }
+}
+
+/// The snapping of a coordinate to the grid of multiples of `2^-grid_bits` in `[0, 1]`
+/// (`grid_bits` in 1 to 52), shared by every search that moves points.
+pub(crate) fn grid_snap(grid_bits: u32) -> impl Fn(f64) -> f64 {
+    let scale = (1u64 << grid_bits) as f64;
+    move |v: f64| ((v * scale).round() / scale).clamp(0.0, 1.0)
 }
 
 impl From<&AnnealParams> for Schedule {

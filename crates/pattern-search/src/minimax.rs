@@ -17,7 +17,8 @@
 //!    of the moves.
 //! 3. The step: the linear program "minimise `t` such that every term of the model is at most
 //!    `t`, every move is within the trust radius `r` in each coordinate, and every other point
-//!    within `guard * r` of a band line keeps its side of it (the linearised orientation)";
+//!    within `guard * r` of a band line that turns with its points keeps its side of it (the
+//!    linearised orientation; a line that translates is not guarded);
 //!    with `one_sided`, only the crossings that raise the line are forbidden (a point may leave
 //!    the side that holds too many points). Solved in `f64` (an interior point or a simplex, by
 //!    size: `Lp`); moves are rounded to the `2^-grid_bits` grid and clamped to the square.
@@ -49,6 +50,7 @@
 //! combinatorics. It is then a polishing step: the records search alternates it with a short
 //! threshold-accepting run that changes the combinatorics (basin hopping, `docs/records.md`).
 
+use crate::anneal::grid_snap;
 use crate::line_gradient::{area_gradient_pivot, area_gradient_translation, orientation_gradient};
 use crate::{SearchError, TraceStep};
 use edge_core::{Candidate, CandidateKind, EdgeDiscrepancy};
@@ -67,7 +69,8 @@ pub struct MinimaxParams {
     pub level: f64,
     /// The first trust radius, in units of `1 / N` (positive).
     pub radius: f64,
-    /// Other points within `guard * r` of a band line keep their side of it (non-negative).
+    /// Other points within `guard * r` of a band line that turns with its points keep their side
+    /// of it (non-negative).
     pub guard: f64,
     /// Guard only the crossings that raise a line: a point may leave the side of a band line
     /// that holds too many points, or enter the side that holds too few.
@@ -120,7 +123,8 @@ pub struct MinimaxStats {
 pub struct MinimaxResult {
     /// The final pattern.
     pub points: Vec<Point>,
-    /// Its edge discrepancy, re-evaluated from scratch by [`line_bound::bound`].
+    /// Its edge discrepancy, re-evaluated from scratch by [`line_bound::bound_with`] (on
+    /// `threads` threads).
     pub discrepancy: EdgeDiscrepancy,
     /// `D` at the start and after each accepted step (iteration = round, 1-based).
     pub trace: Vec<TraceStep>,
@@ -222,7 +226,15 @@ pub fn minimax_observed(
         }
     }
     stats.radius = radius;
-    let discrepancy = line_bound::bound(&points).map_err(|_| SearchError::EmptyPattern)?;
+    let discrepancy = line_bound::bound_with(
+        &points,
+        &line_bound::Options {
+            threads: params.threads,
+            ..line_bound::Options::default()
+        },
+    )
+    .map_err(|_| SearchError::EmptyPattern)?
+    .result;
     assert_eq!(
         discrepancy.certificate.value, d,
         "bug: the tracked D differs from a fresh evaluation"
@@ -394,8 +406,7 @@ fn propose(
         return None;
     }
     let solution = lp.minimise(t, params.interior_point_vars)?;
-    let scale = (1u64 << params.grid_bits) as f64;
-    let snap = |c: f64| ((c * scale).round() / scale).clamp(0.0, 1.0);
+    let snap = grid_snap(params.grid_bits);
     let mut trial = points.to_vec();
     let mut moved = false;
     for (&i, &[u, v]) in &vars {
@@ -413,7 +424,7 @@ fn propose(
 /// programs (on the highly degenerate programs of a flattened maximum at `N = 1024` it is about
 /// three times faster than a simplex per round, and its central solutions spread the moves),
 /// the sparse simplex of [`microlp`] for large ones (the interior point's factorisation fills
-/// in: at `N = 4096`, 8 600 lines, a round took 70 s against about 7 s).
+/// in: at `N = 4096`, 8 600 lines, a round took 70 s against about 10 s).
 #[derive(Default)]
 struct Lp {
     bounds: Vec<(f64, f64)>,
