@@ -15,6 +15,8 @@
 //! - [`minimax()`]: every point moved at once by a linear program over the lines near the
 //!   maximum, each step decided exactly by the branch-and-bound engine; a polishing step that
 //!   stalls where the combinatorics would have to change (see [`minimax`](mod@minimax)).
+//! - [`fan`]: the exact floor a point on a midline puts under `D` (its fan of lines of
+//!   constant area), and the shifts along the midline that lower it.
 //! - [`starts`]: rotated and sheared (optionally jittered) lattices as start patterns.
 //!
 //! Both keep a table of every candidate line of the current pattern (pairs of points, point and
@@ -57,6 +59,7 @@ pub mod anneal;
 mod band;
 pub mod bound_anneal;
 mod exact;
+pub mod fan;
 mod hot;
 mod line_gradient;
 mod lp;
