@@ -11,13 +11,18 @@
 # e.g. the N = 1024 record: basin_hop.sh 1024 best.txt 3100 40 20000 80 0.05 0.01
 # BEST.txt is read at the start of every cycle and replaced when a cycle ends below it; each
 # cycle's files and logs go to DIR (default: basin_hop_N), one line per cycle to DIR/hop.log.
+# BEST.txt.value holds BEST's value; chains with different seeds and DIRs may share one BEST:
+# each compares with the value at the end of its cycle, under a lock (flock).
 # MINIMAX_KEYS adds key=value pairs to every minimax run (e.g. MINIMAX_KEYS="fo_iters=2500").
 set -euo pipefail
 N=$1; BEST=$2; S=$3; C=$4; IT=$5; R=$6; SL=$7; LV=$8; DIR=${9:-basin_hop_$N}
 BIN=${BIN:-target/release/examples}
 mkdir -p "$DIR"
 value() { grep -o ' D=[0-9.e-]* (' "$1" | head -1 | tr -d ' (' | cut -d= -f2; }
-"$BIN/bound_anneal" "$N" "file:$BEST" 0 1 | grep -o 'D=[0-9.e-]*' | cut -d= -f2 > "$DIR/best_value"
+exec 9> "$BEST.lock"
+flock 9
+"$BIN/bound_anneal" "$N" "file:$BEST" 0 1 | grep -o 'D=[0-9.e-]*' | cut -d= -f2 > "$BEST.value"
+flock -u 9
 for ((i = 0; i < C; i++)); do
   s=$((S + i))
   "$BIN/bound_anneal" "$N" "file:$BEST" "$IT" "$s" "$DIR/anneal_$s.txt" slack="$SL" stages=2 \
@@ -26,11 +31,13 @@ for ((i = 0; i < C; i++)); do
   "$BIN/minimax" "$N" "file:$DIR/anneal_$s.txt.last" "$R" "$DIR/polish_$s.txt" level="$LV" \
     one_sided=1 threads=1 ${MINIMAX_KEYS:-} > "$DIR/polish_$s.log" 2> "$DIR/polish_$s.err"
   new=$(value "$DIR/polish_$s.log")
-  old=$(cat "$DIR/best_value")
-  echo "seed $s perturbed from $old, polished $new" >> "$DIR/hop.log"
+  flock 9
+  old=$(cat "$BEST.value")
+  echo "seed $s polished $new, best $old" >> "$DIR/hop.log"
   if python3 -c "import sys; sys.exit(0 if float('$new') < float('$old') else 1)"; then
-    cp "$DIR/polish_$s.txt" "$BEST"
-    echo "$new" > "$DIR/best_value"
+    cp "$DIR/polish_$s.txt" "$BEST.tmp" && mv "$BEST.tmp" "$BEST"
+    echo "$new" > "$BEST.value"
     echo "  kept $new" >> "$DIR/hop.log"
   fi
+  flock -u 9
 done
