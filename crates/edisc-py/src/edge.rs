@@ -12,7 +12,9 @@
 //! certificate verifies) and `upper` the search's proven bound over the lines not visited.
 //! On Ctrl-C the sweep and the bound engine are stopped through the stop flag of
 //! [`off_the_gil`] (the sweep between pivot chunks, the search within a few hundred cells);
-//! the other engines finish on their thread, their answer dropped.
+//! the other engines finish on their thread, their answer dropped. Sets of at most
+//! [`INLINE_POINTS`] points are evaluated on the calling thread, GIL released
+//! ([`detached`](crate::run::detached)): a millisecond at most, less than a thread's start.
 //!
 //! With `proof=PATH` the bound engine records its search tree (`line_bound::Options::proof`)
 //! and the tree is written to `PATH` on the engine's thread, as `edisc edge --proof` does; the
@@ -21,7 +23,7 @@
 //! function has no `--gap` or `--shard`).
 
 use crate::convert::points_from;
-use crate::run::off_the_gil;
+use crate::run::{INLINE_POINTS, detached, off_the_gil};
 use clap::ValueEnum;
 use edge_core::{EdgeDiscrepancy, EngineError};
 use edisc::certjson::{EdgeJson, ProofJson, rational_string};
@@ -422,10 +424,11 @@ pub fn edge(
             None => None,
         };
     let pts = points_from(points)?;
+    let pts_len = pts.len();
     let stop = Arc::new(AtomicBool::new(false));
     let flag = Arc::clone(&stop);
     let cancellable = matches!(engine, Engine::Sweep | Engine::Bound).then_some(stop);
-    let (r, seconds, written) = off_the_gil(py, cancellable, move || {
+    let job = move || {
         let t = Instant::now();
         let mut r = run_engine(
             &pts,
@@ -443,7 +446,12 @@ pub fn edge(
             _ => None,
         };
         (r, seconds, written)
-    })?;
+    };
+    let (r, seconds, written) = if pts_len <= INLINE_POINTS {
+        detached(py, job)?
+    } else {
+        off_the_gil(py, cancellable, job)?
+    };
     match r {
         Ok(Some(outcome)) => Ok(EdgeResult {
             engine,

@@ -11,6 +11,11 @@
 //! cannot (the dual arrangement, the O(N^3) naive engine, the float sweep, the pattern searches)
 //! is left to finish on its thread, its answer dropped. Jobs own their data, so nothing they
 //! touch goes away under them.
+//!
+//! A job known to be short ([`detached`]: an engine on at most [`INLINE_POINTS`] points, a
+//! millisecond or so) runs on the calling thread instead, the GIL released: starting a thread
+//! and waking the waiting one cost more than such a job, and a search loop calls it millions
+//! of times. It cannot be interrupted, but it ends before a signal would be looked at.
 
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
@@ -18,6 +23,10 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::Duration;
+
+/// Up to this many points an engine runs on the calling thread ([`detached`]): the sweep of 128
+/// points takes under a millisecond, the O(N^3) reference some milliseconds.
+pub const INLINE_POINTS: usize = 128;
 
 /// How often the waiting thread looks for signals.
 pub const POLL: Duration = Duration::from_millis(50);
@@ -64,4 +73,18 @@ where
             }
         }
     })
+}
+
+/// Runs `job` on the calling thread with the GIL released: for jobs of a millisecond or so
+/// (see the module doc), which need no thread of their own. The job's panic (a bug) comes back
+/// as a `RuntimeError`, as from [`off_the_gil`].
+pub fn detached<T, F>(py: Python<'_>, job: F) -> PyResult<T>
+where
+    T: Send,
+    F: FnOnce() -> T + Send,
+{
+    py.detach(|| std::panic::catch_unwind(std::panic::AssertUnwindSafe(job)))
+        .map_err(|_| {
+            PyRuntimeError::new_err("the engine panicked: this is a bug in edisc, please report it")
+        })
 }

@@ -797,15 +797,22 @@ pub fn search(
         let open = if done { 0.0 } else { s.open_bound() };
         (s.tracker, open, s.terminals)
     };
-    let results: Vec<(Tracker<'_>, f64, Option<Vec<u128>>)> = if opts.threads == 1 {
-        tasks.into_iter().enumerate().map(run_task).collect()
-    } else {
-        use rayon::prelude::*;
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(opts.threads)
-            .build()
-            .expect("a thread pool can be built");
-        pool.install(|| tasks.into_par_iter().enumerate().map(run_task).collect())
+    // A pool that cannot start (no threads to be had) changes the speed, not the answer: the
+    // tasks then run here, in order, as on one thread.
+    let pool = (opts.threads != 1)
+        .then(|| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(opts.threads)
+                .build()
+                .ok()
+        })
+        .flatten();
+    let results: Vec<(Tracker<'_>, f64, Option<Vec<u128>>)> = match pool {
+        Some(pool) => {
+            use rayon::prelude::*;
+            pool.install(|| tasks.into_par_iter().enumerate().map(run_task).collect())
+        }
+        None => tasks.into_iter().enumerate().map(run_task).collect(),
     };
     let mut merged = Tracker::new(n, shared);
     merged.max = max;

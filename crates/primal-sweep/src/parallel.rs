@@ -24,6 +24,11 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 /// measured 80 ns per candidate line (`docs/performance.md`).
 pub const CHUNK_ITEMS: usize = 1 << 21;
 
+/// Up to this many items (pivots times points: N = 128 distinct points, under a millisecond of
+/// one core) the sweep runs on the calling thread whatever `threads` says: starting a rayon
+/// pool costs several hundred microseconds, more than it could save (`docs/performance.md`).
+pub const SERIAL_ITEMS: usize = 1 << 14;
+
 /// [`sweep`](crate::sweep) on `threads` threads (0 is taken as 1). `progress(done, total)` is
 /// called after each chunk of pivots, from the worker that finished it, with `done` the
 /// pivots swept so far and `total` the distinct pivots.
@@ -98,14 +103,17 @@ pub fn sweep_threads_until(
         progress(d, total);
         Some(best)
     };
-    // A pool that cannot start (no threads to be had) changes the speed, not the answer: the
-    // chunks then run here, in order.
-    let trackers: Vec<Option<BestLine>> = match rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.clamp(1, chunks))
-        .build()
-    {
-        Ok(pool) => pool.install(|| (0..chunks).into_par_iter().map(sweep_chunk).collect()),
-        Err(_) => (0..chunks).map(sweep_chunk).collect(),
+    // One worker, or a sweep smaller than the pool's start-up, runs here, in order; so does a
+    // pool that cannot start (no threads to be had): that changes the speed, not the answer.
+    let workers = threads.clamp(1, chunks);
+    let serial = || (0..chunks).map(sweep_chunk).collect();
+    let trackers: Vec<Option<BestLine>> = if workers == 1 || total * set.len() <= SERIAL_ITEMS {
+        serial()
+    } else {
+        match rayon::ThreadPoolBuilder::new().num_threads(workers).build() {
+            Ok(pool) => pool.install(|| (0..chunks).into_par_iter().map(sweep_chunk).collect()),
+            Err(_) => serial(),
+        }
     };
     let mut merged = BestLine::new(set.len());
     for best in trackers {
