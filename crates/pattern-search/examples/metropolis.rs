@@ -12,8 +12,9 @@
 //! default 30).
 //!
 //! **Move.** One point, chosen uniformly, gets a Gaussian step of standard deviation `sigma` in
-//! each coordinate (Box-Muller on the seeded [`SearchRng`]); the new point is clamped to
-//! `[0, 1]` and rounded to the `2^-bits` grid, so every coordinate stays an exact short dyadic.
+//! each coordinate (`pattern_search::population::gaussian_move`: Box-Muller on the seeded
+//! [`SearchRng`]); the new point is clamped to `[0, 1]` and rounded to the `2^-bits` grid, so
+//! every coordinate stays an exact short dyadic.
 //!
 //! **Acceptance.** With `D` and `D'` the exact values before and after, the move is taken with
 //! probability `min(1, exp(-(D' - D)/T))`, using the f64 values of the exact rationals: the
@@ -30,6 +31,7 @@
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
+use pattern_search::population::gaussian_move;
 use pattern_search::rng::SearchRng;
 #[path = "start_spec/mod.rs"]
 mod start_spec;
@@ -42,18 +44,6 @@ fn exact_d(p: &[Point]) -> BigRational {
         .expect("a valid point set")
         .certificate
         .value
-}
-
-/// A standard normal draw (Box-Muller; `1 - unit()` is in `(0, 1]`, so the log is finite).
-fn normal(rng: &mut SearchRng) -> f64 {
-    let u = 1.0 - rng.unit();
-    let v = rng.unit();
-    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
-}
-
-/// `c + sigma z`, clamped to `[0, 1]` and rounded to a multiple of `2^-bits`.
-fn step(c: f64, sigma: f64, z: f64, scale: f64) -> f64 {
-    (((c + sigma * z).clamp(0.0, 1.0)) * scale).round() / scale
 }
 
 fn main() {
@@ -103,12 +93,7 @@ fn main() {
         let t = t0 * ratio.powf(i as f64 / iterations as f64);
         let k = rng.below(n as u64) as usize;
         let old = cur[k];
-        let (zx, zy) = (normal(&mut rng), normal(&mut rng));
-        let q = Point::new(
-            step(old.x(), sigma, zx, scale),
-            step(old.y(), sigma, zy, scale),
-        )
-        .expect("clamped to the unit square");
+        let q = gaussian_move(&mut rng, old, sigma, bits);
         let u = rng.unit();
         if q != old {
             cur[k] = q;

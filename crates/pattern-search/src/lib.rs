@@ -15,6 +15,8 @@
 //! - [`minimax()`]: every point moved at once by a linear program over the lines near the
 //!   maximum, each step decided exactly by the branch-and-bound engine; a polishing step that
 //!   stalls where the combinatorics would have to change (see [`minimax`](mod@minimax)).
+//! - [`population`]: population annealing, Metropolis chains cooled together and resampled
+//!   by their Boltzmann weights, each set evaluated exactly from scratch (small `N`).
 //! - [`fan`]: the exact floor a point on a midline puts under `D` (its fan of lines of
 //!   constant area), and the shifts along the midline that lower it.
 //! - [`starts`]: rotated and sheared (optionally jittered) lattices as start patterns.
@@ -67,6 +69,7 @@ pub mod minimax;
 mod offline;
 mod online;
 mod pivot;
+pub mod population;
 pub mod rng;
 pub mod starts;
 mod table;

@@ -41,6 +41,15 @@ impl SearchRng {
         Point::new(x, y).expect("unit() is in [0, 1)")
     }
 
+    /// A standard normal draw: Box-Muller on two [`unit`](Self::unit) draws (`1 - unit()` is in
+    /// `(0, 1]`, so the logarithm is finite).
+    #[inline]
+    pub fn normal(&mut self) -> f64 {
+        let u = 1.0 - self.unit();
+        let v = self.unit();
+        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+    }
+
     /// A uniform integer in `0..bound` (0 when `bound` is 0).
     #[inline]
     pub fn below(&mut self, bound: u64) -> u64 {
