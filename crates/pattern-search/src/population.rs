@@ -382,6 +382,37 @@ mod tests {
     }
 
     #[test]
+    fn with_one_move_a_step_every_accepted_state_is_re_evaluated() {
+        // One move per chain and step: the report after each step shows every state a chain
+        // accepted, and each must be its set's exact value; the accepted count ties them.
+        let params = PopulationParams {
+            n: 6,
+            chains: 4,
+            steps: 60,
+            moves: 1,
+            t0: 0.05,
+            t1: 1e-3,
+            seed: 9,
+            ..Default::default()
+        };
+        let (mut seen, mut changed) = (Vec::<Vec<Point>>::new(), 0u64);
+        let r = population_anneal(None, &params, |s| {
+            for (i, c) in s.chains.iter().enumerate() {
+                assert_eq!(exact_d(&c.points), c.d, "step {} chain {i}", s.step);
+            }
+            let now: Vec<Vec<Point>> = s.chains.iter().map(|c| c.points.clone()).collect();
+            changed += now.iter().filter(|p| !seen.contains(p)).count() as u64;
+            seen.extend(now);
+        })
+        .unwrap();
+        assert!(r.budget.accepted > 0, "some moves were taken");
+        assert!(
+            changed >= r.budget.accepted.min(2),
+            "accepted states were reported"
+        );
+    }
+
+    #[test]
     fn a_start_is_copied_into_every_chain_on_the_grid() {
         let start = vec![
             Point::new(0.1, 0.2).unwrap(),
