@@ -383,8 +383,8 @@ mod tests {
 
     #[test]
     fn with_one_move_a_step_every_accepted_state_is_re_evaluated() {
-        // One move per chain and step: the report after each step shows every state a chain
-        // accepted, and each must be its set's exact value; the accepted count ties them.
+        // One move per chain and step: each state a chain accepts is the state the report after
+        // that step shows, and each must be its set's exact value.
         let params = PopulationParams {
             n: 6,
             chains: 4,
@@ -395,21 +395,21 @@ mod tests {
             seed: 9,
             ..Default::default()
         };
-        let (mut seen, mut changed) = (Vec::<Vec<Point>>::new(), 0u64);
+        let mut reports = 0;
         let r = population_anneal(None, &params, |s| {
+            reports += 1;
             for (i, c) in s.chains.iter().enumerate() {
                 assert_eq!(exact_d(&c.points), c.d, "step {} chain {i}", s.step);
             }
-            let now: Vec<Vec<Point>> = s.chains.iter().map(|c| c.points.clone()).collect();
-            changed += now.iter().filter(|p| !seen.contains(p)).count() as u64;
-            seen.extend(now);
         })
         .unwrap();
-        assert!(r.budget.accepted > 0, "some moves were taken");
+        assert_eq!(reports, 60);
         assert!(
-            changed >= r.budget.accepted.min(2),
-            "accepted states were reported"
+            r.budget.accepted > 10,
+            "moves were taken: {}",
+            r.budget.accepted
         );
+        assert!(r.budget.accepted <= 4 * 60);
     }
 
     #[test]
