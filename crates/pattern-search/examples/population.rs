@@ -10,7 +10,7 @@
 //! start pattern of `examples/start_spec` copied into every chain; default a fresh uniform set
 //! per chain). Ten progress lines go to standard error; the result line (start and best `D`,
 //! exact and f64, the budget) to standard output, the best set (shortest round-trip decimals)
-//! to `OUT`.
+//! to `OUT`, and the final population's lowest chain to `OUT.last`.
 use geom_predicates::exact::to_f64;
 use pattern_search::population::{PopulationParams, population_anneal};
 #[path = "start_spec/mod.rs"]
@@ -100,5 +100,13 @@ fn main() {
     );
     if let Some(path) = out {
         write_points(&path, &r.points);
+        // The final population's lowest chain, which differs from the best set when the run
+        // started from a set it did not improve on: the input of a polish (basin hopping).
+        let last = r
+            .chains
+            .iter()
+            .min_by(|a, b| a.d.cmp(&b.d))
+            .expect("R >= 1");
+        write_points(&format!("{path}.last"), &last.points);
     }
 }
