@@ -439,38 +439,20 @@ mod tests {
     #[test]
     fn bad_parameters_are_refused() {
         let ok = PopulationParams::default();
-        let refused = |p: PopulationParams| population_anneal(None, &p, |_| {}).unwrap_err();
-        assert_eq!(
-            refused(PopulationParams { n: 0, ..ok.clone() }),
-            SearchError::EmptyPattern
-        );
-        assert!(matches!(
-            refused(PopulationParams {
-                chains: 0,
-                ..ok.clone()
-            }),
-            SearchError::InvalidParameter(_)
-        ));
-        assert!(matches!(
-            refused(PopulationParams {
-                t1: 0.0,
-                ..ok.clone()
-            }),
-            SearchError::InvalidParameter(_)
-        ));
-        assert!(matches!(
-            refused(PopulationParams {
-                target: 1.0,
-                ..ok.clone()
-            }),
-            SearchError::InvalidParameter(_)
-        ));
-        assert!(matches!(
-            refused(PopulationParams {
-                grid_bits: 53,
-                ..ok
-            }),
-            SearchError::InvalidParameter(_)
-        ));
+        let refused = |p: &PopulationParams| population_anneal(None, p, |_| {}).unwrap_err();
+        let empty = PopulationParams { n: 0, ..ok.clone() };
+        assert_eq!(refused(&empty), SearchError::EmptyPattern);
+        let mut invalid = vec![ok.clone(); 5];
+        invalid[0].chains = 0;
+        invalid[1].t1 = 0.0;
+        invalid[2].target = 1.0;
+        invalid[3].grid_bits = 53;
+        invalid[4].sigma = f64::NAN;
+        for p in &invalid {
+            assert!(
+                matches!(refused(p), SearchError::InvalidParameter(_)),
+                "{p:?}"
+            );
+        }
     }
 }
