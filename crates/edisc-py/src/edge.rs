@@ -14,7 +14,8 @@
 //! [`off_the_gil`] (the sweep between pivot chunks, the search within a few hundred cells);
 //! the other engines finish on their thread, their answer dropped. Sets of at most
 //! [`INLINE_POINTS`] points are evaluated on the calling thread, GIL released
-//! ([`detached`](crate::run::detached)): a millisecond at most, less than a thread's start.
+//! ([`detached`](crate::run::detached)): milliseconds at most, where a thread's start and
+//! wake-up cost more than the job.
 //!
 //! With `proof=PATH` the bound engine records its search tree (`line_bound::Options::proof`)
 //! and the tree is written to `PATH` on the engine's thread, as `edisc edge --proof` does; the

@@ -12,8 +12,8 @@
 //! is left to finish on its thread, its answer dropped. Jobs own their data, so nothing they
 //! touch goes away under them.
 //!
-//! A job known to be short ([`detached`]: an engine on at most [`INLINE_POINTS`] points, a
-//! millisecond or so) runs on the calling thread instead, the GIL released: starting a thread
+//! A job known to be short ([`detached`]: an engine on at most [`INLINE_POINTS`] points, about
+//! a millisecond, some tens for the O(N^3) reference) runs on the calling thread instead, the GIL released: starting a thread
 //! and waking the waiting one cost more than such a job, and a search loop calls it millions
 //! of times. It cannot be interrupted, but it ends before a signal would be looked at.
 
@@ -24,8 +24,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::Duration;
 
-/// Up to this many points an engine runs on the calling thread ([`detached`]): the sweep of 128
-/// points takes under a millisecond, the O(N^3) reference some milliseconds.
+/// Up to this many points an engine runs on the calling thread ([`detached`]): at 128 points
+/// the sweep and the bound engine take one or two milliseconds, the O(N^3) reference about 20.
 pub const INLINE_POINTS: usize = 128;
 
 /// How often the waiting thread looks for signals.
@@ -75,8 +75,8 @@ where
     })
 }
 
-/// Runs `job` on the calling thread with the GIL released: for jobs of a millisecond or so
-/// (see the module doc), which need no thread of their own. The job's panic (a bug) comes back
+/// Runs `job` on the calling thread with the GIL released: for jobs of milliseconds (see the
+/// module doc), which need no thread of their own. The job's panic (a bug) comes back
 /// as a `RuntimeError`, as from [`off_the_gil`].
 pub fn detached<T, F>(py: Python<'_>, job: F) -> PyResult<T>
 where
