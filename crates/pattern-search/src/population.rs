@@ -57,7 +57,7 @@ pub struct PopulationParams {
     pub moves: u64,
     /// The first temperature (> 0).
     pub t0: f64,
-    /// The last temperature (> 0).
+    /// The last temperature (> 0, at most `t0`).
     pub t1: f64,
     /// The first step deviation (> 0).
     pub sigma: f64,
@@ -186,6 +186,8 @@ fn check(params: &PopulationParams, start: Option<&[Point]>) -> Result<(), Searc
         Some("steps must be at least 1")
     } else if !positive(params.t0) || !positive(params.t1) {
         Some("t0 and t1 must be finite and positive")
+    } else if params.t1 > params.t0 {
+        Some("t1 must not exceed t0: the temperatures fall")
     } else if !positive(params.sigma) {
         Some("sigma must be finite and positive")
     } else if !(params.target > 0.0 && params.target < 1.0) {
@@ -442,12 +444,13 @@ mod tests {
         let refused = |p: &PopulationParams| population_anneal(None, p, |_| {}).unwrap_err();
         let empty = PopulationParams { n: 0, ..ok.clone() };
         assert_eq!(refused(&empty), SearchError::EmptyPattern);
-        let mut invalid = vec![ok.clone(); 5];
+        let mut invalid = vec![ok.clone(); 6];
         invalid[0].chains = 0;
         invalid[1].t1 = 0.0;
         invalid[2].target = 1.0;
         invalid[3].grid_bits = 53;
         invalid[4].sigma = f64::NAN;
+        invalid[5].t1 = 2.0 * ok.t0;
         for p in &invalid {
             assert!(
                 matches!(refused(p), SearchError::InvalidParameter(_)),
