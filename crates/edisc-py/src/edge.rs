@@ -14,7 +14,7 @@
 //! [`off_the_gil`] (the sweep between pivot chunks, the search within a few hundred cells);
 //! the other engines finish on their thread, their answer dropped. Sets of at most
 //! [`INLINE_POINTS`] points are evaluated on the calling thread, GIL released
-//! ([`detached`](crate::run::detached)): milliseconds at most, where a thread's start and
+//! ([`detached`]): milliseconds at most, where a thread's start and
 //! wake-up cost more than the job.
 //!
 //! With `proof=PATH` the bound engine records its search tree (`line_bound::Options::proof`)
