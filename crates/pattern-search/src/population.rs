@@ -95,6 +95,7 @@ pub struct Chain {
     pub d: BigRational,
     /// The index of its first-step ancestor.
     pub family: usize,
+    /// `to_f64(&d)`, kept so that acceptance and resampling do not convert it again.
     f: f64,
 }
 
