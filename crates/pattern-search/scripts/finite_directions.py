@@ -41,12 +41,16 @@ def sum_cdf(s, a, b):
     )
 
 
+def area_at_least(nx, ny, o):
+    """Area of {x in [0,1]^2 : nx x + ny y >= o} for a unit normal, elementwise in o."""
+    a, b = sorted((abs(nx), abs(ny)), reverse=True)
+    return 1.0 - sum_cdf(np.asarray(o) - (min(0.0, nx) + min(0.0, ny)), a, b)
+
+
 def direction_error(points, theta):
     """D(theta): the largest error over the lines with normal (cos theta, sin theta)."""
     c, s = np.cos(theta), np.sin(theta)
-    t = np.sort(points[:, 0] * c + points[:, 1] * s)
-    a, b = sorted((abs(c), abs(s)), reverse=True)
-    area = sum_cdf(t - (min(0.0, c) + min(0.0, s)), a, b)
+    area = 1.0 - area_at_least(c, s, np.sort(points[:, 0] * c + points[:, 1] * s))
     n = len(points)
     below = np.arange(1, n + 1) / n
     return max(np.max(np.abs(below - area)), np.max(np.abs(below - 1 / n - area)))
@@ -89,23 +93,6 @@ def relax(k, steps, seeds, n):
               f"all_directions={relaxed_error(best_points, fine):.6f}", flush=True)
 
 
-def clipped_area(nx, ny, o):
-    """Area of {x in [0,1]^2 : nx x + ny y >= o}."""
-    square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]
-    kept = []
-    for k in range(4):
-        p, q = square[k], square[(k + 1) % 4]
-        fp, fq = nx * p[0] + ny * p[1] - o, nx * q[0] + ny * q[1] - o
-        if fp >= 0:
-            kept.append(p)
-        if (fp >= 0) != (fq >= 0):
-            t = fp / (fp - fq)
-            kept.append((p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])))
-    twice = sum(kept[k][0] * kept[k - 1][1] - kept[k - 1][0] * kept[k][1]
-                for k in range(len(kept)))
-    return abs(twice) / 2
-
-
 def half_planes(m, delta, n):
     """Rows (nx, ny, o, j): the half-plane n.x >= o of area (j-1)/n + delta (rounded up)."""
     rows = []
@@ -119,7 +106,7 @@ def half_planes(m, delta, n):
             lo, hi = min(0.0, nx) + min(0.0, ny), max(0.0, nx) + max(0.0, ny)
             for _ in range(80):
                 mid = (lo + hi) / 2
-                lo, hi = (mid, hi) if clipped_area(nx, ny, mid) >= area else (lo, mid)
+                lo, hi = (mid, hi) if area_at_least(nx, ny, mid) >= area else (lo, mid)
             rows.append((nx, ny, lo, j))
     return np.array(rows)
 
@@ -161,11 +148,11 @@ def covering_holds(points, delta, normals):
     """Whether every closed half-plane of area (j-1)/N + delta, for each of the given unit
     normals, holds j points: the j-th largest projection cuts off at most that area."""
     n = len(points)
+    target = np.arange(n) / n + delta
     for nx, ny in normals:
-        t = np.sort(points @ np.array([nx, ny]))[::-1]
-        for j in range(1, n + 1):
-            if (j - 1) / n + delta <= 1 and clipped_area(nx, ny, t[j - 1]) > (j - 1) / n + delta:
-                return False
+        cut = area_at_least(nx, ny, np.sort(points @ np.array([nx, ny]))[::-1])
+        if np.any((target <= 1) & (cut > target)):
+            return False
     return True
 
 
