@@ -8,8 +8,9 @@
 //!   coordinates on a coarse dyadic grid, duplicates, points on the edges and at the corners,
 //!   runs of collinear points, one-ulp nudges, raw binary64 coordinates (subnormals included)
 //!   and non-dyadic decimals.
-//! - [`check_engines`]: every exact engine returns the same rational, and every certificate
-//!   verifies with `edge_verify::verify`.
+//! - [`check_engines`]: every exact engine returns the same rational, every certificate
+//!   verifies with `edge_verify::verify`, and the bound engine's intervals and answers to a
+//!   lower bound are true ([`crate::claims`]).
 //! - [`check_arrangement`]: the dual arrangement built one insertion at a time, in several
 //!   orders, passes `validate()` after every insertion and ends with the same edge discrepancy
 //!   as `naive`.
@@ -259,8 +260,10 @@ pub fn exact_engines() -> Vec<Engine> {
 
 /// Every exact engine returns the same rational on `points`, every certificate verifies with
 /// `edge_verify::verify`, and the bound engine's proof of maximality replays
-/// ([`check_proof`]), and the engine's region and collection searches hold ([`check_region_move`],
-/// [`check_collection`]); with no points every engine returns `EmptyInput`.
+/// ([`check_proof`]), its stopped and lower-bound runs claim only what is true
+/// ([`crate::claims::check_claims`]), and the engine's region and collection searches hold
+/// ([`check_region_move`], [`check_collection`]); with no points every engine returns
+/// `EmptyInput`.
 pub fn check_engines(points: &[Point]) -> Result<(), CheckFailure> {
     let input = PointSet(points.to_vec());
     let mut reference: Option<(&str, EdgeDiscrepancy)> = None;
@@ -293,7 +296,8 @@ pub fn check_engines(points: &[Point]) -> Result<(), CheckFailure> {
             Some(_) => {}
         }
     }
-    if !points.is_empty() {
+    if let Some((_, r)) = &reference {
+        crate::claims::check_claims(points, &r.certificate.value)?;
         check_proof(points)?;
     }
     if points.len() >= 3 {

@@ -180,6 +180,70 @@ fn on_half_vertical() -> Vec<Point> {
     (0..64).map(|i| pt(0.5, i as f64 / 63.0)).collect()
 }
 
+fn vertical_run_and_two() -> Vec<Point> {
+    // 32 points on the dyadic vertical x = 11/128 at coordinates of a 2^-16 grid, and two
+    // points off it: one leaf holds the whole run, so the search gives up for the sweep.
+    let ys = [
+        0.0776824951171875,
+        0.4492645263671875,
+        0.2630615234375,
+        0.3668060302734375,
+        0.09136962890625,
+        0.6624908447265625,
+        0.7698516845703125,
+        0.20751953125,
+        0.271148681640625,
+        0.78936767578125,
+        0.4297943115234375,
+        0.4005889892578125,
+        0.79876708984375,
+        0.9563140869140625,
+        0.093963623046875,
+        0.376068115234375,
+        0.4059295654296875,
+        0.71710205078125,
+        0.693359375,
+        0.4783935546875,
+        0.1432037353515625,
+        0.78155517578125,
+        0.195709228515625,
+        0.62457275390625,
+        0.583099365234375,
+        0.43341064453125,
+        0.208465576171875,
+        0.5081939697265625,
+        0.4941253662109375,
+        0.244781494140625,
+        0.2812957763671875,
+        0.62957763671875,
+    ];
+    let mut points: Vec<Point> = ys.iter().map(|&y| pt(0.0859375, y)).collect();
+    points.push(pt(0.11187744140625, 0.82513427734375));
+    points.push(pt(0.559356689453125, 0.435028076171875));
+    points
+}
+
+fn three_exact_lines() -> Vec<Point> {
+    // 97 points on three exact lines: 50 on x = 3/16, 30 on y = 5/8, 17 on the diagonal,
+    // at pseudo-random dyadic positions along each.
+    let along = |i: u64, k: u64| (splitmix(i * 7919 + k) >> 48) as f64 / 65536.0;
+    let mut points: Vec<Point> = (0..50).map(|i| pt(0.1875, along(i, 1))).collect();
+    points.extend((0..30).map(|i| pt(along(i, 2), 0.625)));
+    points.extend((0..17).map(|i| {
+        let t = along(i, 3);
+        pt(t, t)
+    }));
+    points
+}
+
+fn close_pair() -> Vec<Point> {
+    // Two points 1.2e-15 apart near the centre: D = 0.592 is attained by a line between them.
+    vec![
+        pt(0.41460407597137994, 0.49175481636980695),
+        pt(0.4146040759713811, 0.4917548163698059),
+    ]
+}
+
 fn on_general_line() -> Vec<Point> {
     // y = x / 2 + 1/4 at dyadic x: all 65 points exactly collinear on a line of slope 1/2.
     (0..=64)
@@ -440,6 +504,21 @@ pub fn hard_cases() -> Vec<HardCase> {
             "line-x-half",
             "64 points on x = 1/2: all dual lines parallel; the worst lines are vertical.",
             on_half_vertical(),
+        ),
+        c(
+            "line-vertical-run-and-two",
+            "32 points on the vertical x = 11/128 and two off it: the search gives up for the sweep, and a stopped run's interval must still hold D.",
+            vertical_run_and_two(),
+        ),
+        c(
+            "lines-three-exact",
+            "97 points on three exact lines (a vertical, a horizontal, the diagonal): long collinear runs in three directions; the search gives up for the sweep.",
+            three_exact_lines(),
+        ),
+        c(
+            "close-pair",
+            "Two points 1.2e-15 apart: the worst line passes between them, in a cell that a lower bound above D drops.",
+            close_pair(),
         ),
         c(
             "line-slope-half",

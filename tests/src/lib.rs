@@ -5,6 +5,7 @@
 use geom_predicates::Point;
 use proptest::prelude::*;
 
+pub mod claims;
 pub mod fuzz_checks;
 pub mod hard_cases;
 pub mod oracle;

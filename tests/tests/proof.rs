@@ -190,18 +190,21 @@ fn a_proof_catches_a_wrong_lower_bound() {
     // smaller value, and its own proof does not replay.
     let pts = small_set();
     let (cert, _) = prove(&pts);
-    let too_high = geom_predicates::exact::to_f64(&cert.value) * 1.5;
-    let o = bound_with(
-        &pts,
-        &Options {
-            proof: true,
-            lower_bound: Some(too_high),
-            ..Options::default()
-        },
-    )
-    .unwrap();
-    assert!(o.result.certificate.value < cert.value);
-    let proof = o.proof.unwrap();
+    // The outcome of such a run says it missed its bound and carries no proof; the search
+    // underneath still records the tree, and that tree is what must not replay.
+    let too_high = &cert.value * BigRational::new(3.into(), 2.into());
+    let opts = Options {
+        proof: true,
+        lower_bound: Some(too_high),
+        ..Options::default()
+    };
+    let o = bound_with(&pts, &opts).unwrap();
+    assert!(o.below_lower_bound && o.proof.is_none() && o.upper.is_some());
+    let set = primal_sweep::Multiset::new(&pts);
+    let roots = line_bound::cell::Family::BOTH.map(line_bound::cell::Cell::root);
+    let raw = line_bound::search::search(set.distinct(), &pts, &roots, &opts, None).unwrap();
+    assert!(raw.certificate.value < cert.value);
+    let proof = raw.proof.unwrap();
     assert!(matches!(
         replay(&pts, &proof),
         Err(ProofError::DroppedAboveValue { .. } | ProofError::LineAboveValue { .. })

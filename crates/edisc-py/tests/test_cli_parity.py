@@ -91,6 +91,19 @@ def test_the_bound_engine_stopped_early_gives_a_proven_interval():
         assert r.to_dict()["upper"] == f"{r.upper.numerator}/{r.upper.denominator}"
 
 
+def test_a_stopped_run_that_gave_up_for_the_sweep_still_holds_the_value():
+    # 32 points on one vertical line and two off it: the search gives up for the sweep, and
+    # a zero time limit stops the sweep too; the interval is the search's own.
+    ys = [(i * 2654435761 % 65536) / 65536 for i in range(32)]
+    pts = [(0.0859375, y) for y in ys]
+    pts += [(0.11187744140625, 0.82513427734375), (0.559356689453125, 0.435028076171875)]
+    exact = edisc.edge(pts, engine="naive").value
+    for threads in (1, 2):
+        r = edisc.edge(pts, engine="bound", time_limit=0.0, threads=threads)
+        assert r.to_dict()["search"]["sweep_fallback"]
+        assert r.lower <= exact <= r.upper
+
+
 @pytest.mark.parametrize("engine", ["dual", "naive", "bound", "auto"])
 def test_every_exact_engine_gives_the_sweeps_value(engine):
     pts = edisc.generate("uniform", 150, seed=11)

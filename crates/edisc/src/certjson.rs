@@ -109,6 +109,11 @@ pub struct EdgeJson {
     /// A proven upper bound of the edge discrepancy, `"p/q"`, when the search stopped early.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub upper: Option<String>,
+    /// True when a `bound` run was given a `--lower-bound` that its value did not reach:
+    /// `"exact"` is then false, `"lower"` the best line found and `"upper"` a proven bound
+    /// below the given one (for a shard, of the maximum over its part). Absent otherwise.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub below_lower_bound: bool,
     /// The work of the branch-and-bound search (the `bound` engine).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub search: Option<SearchStatsJson>,
@@ -332,6 +337,7 @@ impl EdgeJson {
             seconds,
             lower: None,
             upper: None,
+            below_lower_bound: false,
             search: None,
             points_hash: None,
             shard: None,
@@ -360,6 +366,7 @@ impl EdgeJson {
             seconds,
             lower: None,
             upper: None,
+            below_lower_bound: false,
             search: None,
             points_hash: None,
             shard: None,

@@ -26,7 +26,9 @@ enum Command {
     /// Points are read one per line as `x y` (white space or a comma between them; `#` starts a
     /// comment; blank lines are skipped); every coordinate must be a finite number in [0, 1].
     /// Without FILE, a built-in default pattern (the 256-point Zaremba pattern) is used; `-`
-    /// reads standard input. Exit code 2 on bad input, with the line and the problem on stderr.
+    /// reads standard input. Exit code 2 on bad input, with the line and the problem on stderr;
+    /// exit code 3 when a --lower-bound turns out above the edge discrepancy (the answer, an
+    /// interval below the bound, is printed all the same, with a note on stderr).
     Edge {
         /// The point file, or `-` for standard input; omit for the built-in default pattern.
         file: Option<PathBuf>,
@@ -65,7 +67,11 @@ enum Command {
         #[arg(long, value_name = "I/K", value_parser = cmd::edge::parse_shard)]
         shard: Option<(usize, usize)>,
         /// Bound engine: a known lower bound p/q of the edge discrepancy (for example from a
-        /// faster run) to prune with; a wrong (too large) bound is detected by `edisc merge`.
+        /// faster run) to prune with. If D >= p/q the result is D exactly; if not, the run
+        /// says so: `"exact": false`, `"below_lower_bound": true`, the best line found as
+        /// `lower`, a proven `upper` below p/q, a note on stderr and exit code 3. A shard whose
+        /// part stays below the bound exits 0 (another part may reach it); `edisc merge`
+        /// refuses a bound above the merged value.
         #[arg(long, value_name = "p/q", value_parser = parse_lower_bound)]
         lower_bound: Option<num_rational::BigRational>,
         /// Bound engine: write the search tree to OUT as a proof that no line is worse than
@@ -444,10 +450,18 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     proof,
                     title: cmd::input_title(file.as_deref()),
                 },
-            )?;
-            match rms {
-                Some(r) => cmd::rms::with_rms(out, &r, rms_seed, json),
+            );
+            let with_rms = |out: String| match &rms {
+                Some(r) => cmd::rms::with_rms(out, r, rms_seed, json),
                 None => Ok(out),
+            };
+            match out {
+                Ok(out) => with_rms(out),
+                Err(Failure::Refuted { output, message }) => Err(Failure::Refuted {
+                    output: with_rms(output)?,
+                    message,
+                }),
+                Err(f) => Err(f),
             }
         }
         Command::Profile {
@@ -655,6 +669,12 @@ fn main() -> ExitCode {
             ExitCode::SUCCESS
         }
         Err(f) => {
+            if let Failure::Refuted { output, .. } = &f {
+                let mut stdout = std::io::stdout().lock();
+                let _ = stdout
+                    .write_all(output.as_bytes())
+                    .and_then(|_| stdout.flush());
+            }
             eprintln!("edisc: {f}");
             ExitCode::from(f.exit_code())
         }

@@ -379,3 +379,145 @@ fn a_zero_time_limit_gives_an_interval_that_contains_the_exact_value() {
         );
     }
 }
+
+fn write_points(name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("edisc-bound-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// 32 points on one vertical and two off it: the search gives up for the sweep.
+fn vertical_run_file() -> std::path::PathBuf {
+    let mut text = String::new();
+    for i in 0..32u64 {
+        let y = (i * 2654435761 % 65536) as f64 / 65536.0;
+        text.push_str(&format!("0.0859375 {y}\n"));
+    }
+    text.push_str("0.11187744140625 0.82513427734375\n0.559356689453125 0.435028076171875\n");
+    write_points("vertical-run.txt", &text)
+}
+
+#[test]
+fn a_stopped_run_after_a_fallback_gives_an_interval_that_holds_d() {
+    let file = vertical_run_file();
+    let f = file.to_str().unwrap();
+    let exact = json(&edisc(&["edge", f, "--engine", "naive", "--json"]));
+    let d = rational(&exact["value"]);
+    for threads in ["1", "2"] {
+        let r = json(&edisc(&[
+            "edge",
+            f,
+            "--time-limit",
+            "0",
+            "--json",
+            "--threads",
+            threads,
+        ]));
+        assert_eq!(r["search"]["sweep_fallback"], true, "{r}");
+        if r["exact"] == true {
+            assert_eq!(rational(&r["value"]), d);
+        } else {
+            let (lo, up) = (rational(&r["lower"]), rational(&r["upper"]));
+            assert!(lo <= d && d <= up, "{d} not in [{lo}, {up}]");
+        }
+    }
+}
+
+#[test]
+fn a_lower_bound_above_d_is_refuted_not_answered_as_exact() {
+    let file = write_points(
+        "close-pair.txt",
+        "0.41460407597137994 0.49175481636980695\n0.4146040759713811 0.4917548163698059\n",
+    );
+    let f = file.to_str().unwrap();
+    let d = rational(&json(&edisc(&["edge", f, "--engine", "naive", "--json"]))["value"]);
+    let t = "58188845633969139057380784786845/81129638414606681695789005144064";
+    let proof = file.with_extension("proof");
+    let out = edisc(&[
+        "edge",
+        f,
+        "--json",
+        "--lower-bound",
+        t,
+        "--proof",
+        proof.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(3));
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+    assert_eq!(r["exact"], false);
+    assert_eq!(r["below_lower_bound"], true);
+    let (lo, up, t) = (
+        rational(&r["lower"]),
+        rational(&r["upper"]),
+        t.parse::<BigRational>().unwrap(),
+    );
+    assert!(
+        lo <= d && d <= up && up <= t,
+        "{d} not in [{lo}, {up}], or above {t}"
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("is above the edge discrepancy") && err.contains("no proof was written"),
+        "{err}"
+    );
+    assert!(!proof.exists(), "a proof was written for a missed bound");
+    // The text report says it too, with the same exit code.
+    let out = edisc(&["edge", f, "--lower-bound", "3/4", "-q"]);
+    assert_eq!(out.status.code(), Some(3));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("D >= ") && text.contains("below --lower-bound: D in ["),
+        "{text}"
+    );
+    // At D the run is exact (exit 0), with no mention of the bound.
+    let at = json(&edisc(&[
+        "edge",
+        f,
+        "--json",
+        "--lower-bound",
+        &d.to_string(),
+    ]));
+    assert_eq!(at["exact"], true);
+    assert_eq!(rational(&at["value"]), d);
+    assert!(at.get("below_lower_bound").is_none());
+}
+
+#[test]
+fn a_shard_below_the_bound_exits_zero_and_the_merge_is_exact() {
+    let file = points_file(400);
+    let f = file.to_str().unwrap();
+    let single = json(&edisc(&["edge", f, "--json"]));
+    let value = single["value"].as_str().unwrap().to_string();
+    let mut paths = Vec::new();
+    let mut below = 0;
+    for i in 0..4 {
+        let out = edisc(&[
+            "edge",
+            f,
+            "--json",
+            "--lower-bound",
+            &value,
+            "--shard",
+            &format!("{i}/4"),
+        ]);
+        let r = json(&out);
+        if r["below_lower_bound"] == true {
+            below += 1;
+            assert_eq!(r["exact"], false);
+            assert!(rational(&r["upper"]) <= rational(&single["value"]));
+        }
+        let path = file.with_extension(format!("shard-lb-{i}.json"));
+        std::fs::write(&path, &out.stdout).unwrap();
+        paths.push(path);
+    }
+    assert!(below >= 1, "every shard holds the maximum?");
+    let args: Vec<&str> = std::iter::once("merge")
+        .chain(paths.iter().map(|p| p.to_str().unwrap()))
+        .collect();
+    let merged = json(&edisc(&args));
+    assert_eq!(merged["exact"], true);
+    assert_eq!(merged["value"], single["value"]);
+    assert_eq!(merged["certificate"], single["certificate"]);
+}

@@ -150,6 +150,40 @@ pub fn to_f64(r: &BigRational) -> f64 {
     if sign == Sign::Minus { -mag } else { mag }
 }
 
+/// The largest f64 at most `r` (`-inf` below `-f64::MAX`): a proven lower bound of `r` for a
+/// float filter, equal to `r` when `r` is an f64.
+///
+/// ```
+/// use geom_predicates::exact::{f64_at_most, rational};
+/// use num_rational::BigRational;
+/// let third = BigRational::new(1.into(), 3.into());
+/// assert!(rational(f64_at_most(&third)) < third);
+/// assert_eq!(f64_at_most(&rational(0.1)), 0.1);
+/// ```
+pub fn f64_at_most(r: &BigRational) -> f64 {
+    let f = to_f64(r);
+    if f.is_finite() && rational(f) > *r {
+        f.next_down()
+    } else if f == f64::INFINITY {
+        f64::MAX
+    } else {
+        f
+    }
+}
+
+/// The least f64 at least `r` (`+inf` above `f64::MAX`): a proven upper bound of `r`, equal to
+/// `r` when `r` is an f64.
+///
+/// ```
+/// use geom_predicates::exact::{f64_at_least, rational};
+/// use num_rational::BigRational;
+/// let third = BigRational::new(1.into(), 3.into());
+/// assert!(rational(f64_at_least(&third)) > third);
+/// ```
+pub fn f64_at_least(r: &BigRational) -> f64 {
+    -f64_at_most(&-r)
+}
+
 /// The binary64 value nearest to `num / den` (ties to even), with integer arithmetic only.
 ///
 /// Requires `0 < den < 2^72` and `num < 2^72`.
@@ -267,6 +301,25 @@ mod tests {
         ] {
             let r = BigRational::new(BigInt::from(num), BigInt::from(den));
             assert_eq!(ratio_to_f64(num, den), to_f64(&r), "{num}/{den}");
+        }
+    }
+
+    #[test]
+    fn the_f64_bounds_of_a_rational_enclose_it_tightly() {
+        let cases = [
+            BigRational::new(1.into(), 3.into()),
+            BigRational::new((-2).into(), 7.into()),
+            rational(0.5),
+            rational(f64::from_bits(1)),
+            dyadic(BigInt::from(1), 1100),
+            BigRational::zero(),
+        ];
+        for r in cases {
+            let (lo, hi) = (f64_at_most(&r), f64_at_least(&r));
+            assert!(rational(lo) <= r && r <= rational(hi), "{r}");
+            // Tight: no f64 strictly between the bound and r.
+            assert!(rational(lo.next_up()) > r || rational(lo) == r, "{r}");
+            assert!(rational(hi.next_down()) < r || rational(hi) == r, "{r}");
         }
     }
 

@@ -108,13 +108,23 @@ pub struct BoundOutcome {
     /// `upper` is `None`). Among lines of equal value, the canonical one
     /// ([`search::canonical_key`]), whatever the thread count.
     pub result: EdgeDiscrepancy,
-    /// `None` when the search finished (the value is exact); otherwise a proven upper bound of
-    /// `D`, at least the value found.
+    /// `None` when the value is exact: the search finished (or gave up for the sweep, which
+    /// finished), and its value is at least [`Options::lower_bound`] if one was given.
+    /// Otherwise a proven upper bound of the maximum over the lines searched (`D` for a whole
+    /// run), at least the value found: the bound over the unfinished cells of a stopped search,
+    /// and at least the drop level of a lower bound that the value did not reach (the dropped
+    /// cells may hold lines up to it).
     pub upper: Option<BigRational>,
+    /// The search finished but its value is below [`Options::lower_bound`] (an exact
+    /// comparison): the bound was wrong, and what is proven is `value <= max < lower_bound`
+    /// (with `max` the maximum over the lines searched, `D` for a whole run), `upper` the
+    /// tightest such bound the search has (the value itself when it is known to be the
+    /// maximum: after a fallback to the sweep, or when the bound's f64 was already below it).
+    pub below_lower_bound: bool,
     /// What the search did.
     pub stats: BoundStats,
     /// The search tree as a proof of maximality, when asked for ([`Options::proof`]) and the
-    /// search finished over both whole roots ([`proof`]).
+    /// search finished over both whole roots with an exact value ([`proof`]).
     pub proof: Option<Box<proof::Proof>>,
     /// The candidate lines collected with [`Options::collect_above`], in the order of
     /// [`search::canonical_key`], each candidate once (a line through three or more points
@@ -194,13 +204,23 @@ fn run(
     let set = primal_sweep::Multiset::new(points);
     let out = search::search(set.distinct(), points, roots, opts, shard)?;
     let value = out.certificate.value.clone();
-    let upper = out.open.map(|open| {
-        // Every d is at most 1.
+    // A finished fallback is the sweep's exact value, whatever the bound.
+    let swept = out.stats.sweep_fallback && out.open.is_none();
+    let missed_bound = opts.lower_bound.as_ref().is_some_and(|t| value < *t);
+    let upper = (out.open.is_some() || missed_bound).then(|| {
+        if swept {
+            return value.clone();
+        }
+        // Every cell dropped had its bound below the drop level: the best value or the
+        // lower bound's f64, whichever was higher. Every d is at most 1.
         let one = BigRational::from_integer(1.into());
-        rational(open).min(one).max(value)
+        let open = rational(out.open.unwrap_or(0.0));
+        let dropped = rational(search::lower_bound_f64(opts));
+        open.max(dropped).min(one).max(value.clone())
     });
+    let below_lower_bound = missed_bound && out.open.is_none();
     let stats = out.stats;
-    let proof = out.proof.map(Box::new);
+    let proof = out.proof.filter(|_| upper.is_none()).map(Box::new);
     let collected = out.collected;
     Ok(BoundOutcome {
         result: EdgeDiscrepancy {
@@ -211,6 +231,7 @@ fn run(
             },
         },
         upper,
+        below_lower_bound,
         stats,
         proof,
         collected,

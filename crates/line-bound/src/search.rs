@@ -87,16 +87,22 @@ pub struct Options {
     /// Worker threads (`0`: rayon's default, all cores). Neither the value nor the
     /// certificate depends on it.
     pub threads: usize,
-    /// A proven lower bound of the value (for example another shard's result), used to drop
-    /// cells from the start. Must not exceed the true maximum over the cells searched, or the
-    /// search may find no line at all (it then reports the corner lines).
-    pub lower_bound: Option<f64>,
+    /// A lower bound `t` of the value believed in advance (for example another shard's
+    /// result), used to drop cells from the start: every cell whose bound is below the largest
+    /// f64 at most `t` is dropped. If the maximum over the lines searched is at least `t`, the
+    /// result is that maximum exactly. If not, the dropped cells may have held it, and the
+    /// outcome says so ([`BoundOutcome::below_lower_bound`](crate::BoundOutcome)): the value is
+    /// only the best line found and `upper` a proven bound below which the maximum lies.
+    pub lower_bound: Option<num_rational::BigRational>,
     /// Stop (as with a deadline) once this flag is set, e.g. on Ctrl-C.
     pub stop: Option<Arc<AtomicBool>>,
     /// Stop as soon as a line whose value is proven at least this is found: the answer to
-    /// "is D >= target?" (yes: the outcome is an interval whose lower end is at least the
-    /// target; no: the search finishes, exact, below it). For searches that only need to know
-    /// whether a set beats a value.
+    /// "is D >= target?" for searches that only need to know whether a set beats a value.
+    /// The answer is the exact comparison `value >= target` of the outcome's value: yes, the
+    /// certificate proves `D >= target` (the outcome is then usually an interval, `upper` a
+    /// proven bound); no, and with no other stop rule and no missed lower bound
+    /// ([`BoundOutcome::upper`](crate::BoundOutcome) is `None`), the value is the exact
+    /// maximum, below the target. A fallback to the sweep ignores the target and finishes.
     pub target: Option<f64>,
     /// Called with the certified interval as the search runs ([`ProgressFn`]).
     pub progress: Option<ProgressFn>,
@@ -107,10 +113,13 @@ pub struct Options {
     /// Search only the lines that may separate these two points: a cell whose every line is
     /// proven to have both strictly on one side ([`Cell::separates_neither`]) is dropped.
     /// Moving one point from the first to the second changes the value of no dropped line,
-    /// so a search that moves points needs only these ([`crate`] doc, "Regions"). The
-    /// result is then the exact maximum over the candidate lines of the cells kept (a set
-    /// that holds every candidate line through or between the two points) and the six
-    /// corner lines: a lower bound of `D`. No proof is recorded.
+    /// so a search that moves points needs only these ([`crate`] doc, "Regions"). When the
+    /// outcome is exact (`upper` is `None`), its value is the exact maximum over a set of
+    /// candidate lines that holds every one through or between the two points (the cells
+    /// kept, the six corner lines, and after a fallback to the sweep every line): a lower
+    /// bound of `D`, and `D` itself if `D` is attained by a line of the region. `upper` and
+    /// [`BoundOutcome::below_lower_bound`](crate::BoundOutcome) speak of that maximum, not of
+    /// `D`. No proof is recorded.
     pub separating: Option<[Point; 2]>,
     /// Also collect every offered candidate line whose `d` may be at least this
     /// ([`BoundOutcome::collected`](crate::BoundOutcome::collected)): cells and lines are then
@@ -236,7 +245,7 @@ pub struct Shared {
 impl Shared {
     fn new(opts: &Options) -> Shared {
         Shared {
-            best_lo: AtomicU64::new(opts.lower_bound.unwrap_or(0.0).max(0.0).to_bits()),
+            best_lo: AtomicU64::new(lower_bound_f64(opts).to_bits()),
             deadline: opts.deadline,
             gap: opts.gap,
             stop: opts.stop.clone(),
@@ -531,11 +540,14 @@ impl<'a, 's> Search<'a, 's> {
         self.stack.iter().map(|f| f.ub).fold(0.0, f64::max)
     }
 
-    /// Runs until the stack is empty (returns `true`) or a stop rule fires (`false`).
+    /// Runs until the stack is empty (returns `true`) or a stop rule fires (`false`, with
+    /// every unfinished frame still on the stack, so that `open_bound` bounds them).
     fn run(&mut self) -> bool {
         let mut since_check = u32::MAX - 1;
         while let Some(f) = self.stack.pop() {
             if self.tracker.shared.give_up.load(Ordering::Relaxed) {
+                // The frame stays open: its bound is part of the interval of a stopped run.
+                self.stack.push(f);
                 return false;
             }
             since_check = since_check.wrapping_add(1);
@@ -891,6 +903,15 @@ pub fn search(
         proof,
         collected,
     })
+}
+
+/// The level the search drops cells below from the start: the largest f64 at most
+/// [`Options::lower_bound`] (not negative), or 0.
+pub fn lower_bound_f64(opts: &Options) -> f64 {
+    opts.lower_bound
+        .as_ref()
+        .map_or(0.0, geom_predicates::exact::f64_at_most)
+        .max(0.0)
 }
 
 /// The thread count `0` (all cores) made explicit.

@@ -265,16 +265,23 @@ fn check_region_of_move(pts: &[Point], i: usize, to: Point, what: &str) -> (bool
     moved[i] = to;
     let before = primal_sweep::sweep(pts).unwrap().certificate;
     let after = primal_sweep::sweep(&moved).unwrap().certificate.value;
-    let lower = geom_predicates::exact::to_f64(&before.value).next_down();
+    let lower =
+        geom_predicates::exact::rational(geom_predicates::exact::to_f64(&before.value).next_down());
     for lower_bound in [None, Some(lower)] {
         let opts = Options {
             separating: Some([from, to]),
-            lower_bound,
+            lower_bound: lower_bound.clone(),
             threads: 1,
             ..Options::default()
         };
         let o = bound_with(&moved, &opts).unwrap();
-        assert!(o.upper.is_none() && o.proof.is_none(), "{what}");
+        assert!(o.proof.is_none(), "{what}");
+        // Exact, or (given D(P) as the bound) a region whose maximum stays below it.
+        assert_eq!(o.upper.is_some(), o.below_lower_bound, "{what}");
+        if let Some(up) = &o.upper {
+            let t = lower_bound.as_ref().expect("below a bound given");
+            assert!(o.result.certificate.value < *t && up <= t, "{what}");
+        }
         let region = o.result.certificate.value;
         assert!(region <= after, "{what}: the region exceeds D(P')");
         if after > before.value {

@@ -100,7 +100,7 @@ use crate::{SearchError, TraceStep};
 use edge_core::best::ExactLine;
 use edge_core::discrepancy::d_enclosure;
 use edge_core::{Candidate, Certificate, EdgeDiscrepancy, Side, count_left};
-use geom_predicates::exact::{rational, to_f64};
+use geom_predicates::exact::{f64_at_least, rational, to_f64};
 use geom_predicates::{Enclosure, Point};
 use num_rational::BigRational;
 use std::collections::VecDeque;
@@ -341,7 +341,7 @@ impl Engine {
     ) -> (EdgeDiscrepancy, Vec<(Candidate, Enclosure)>) {
         let opts = line_bound::Options {
             threads: self.threads,
-            lower_bound: lower,
+            lower_bound: lower.map(rational),
             collect_above: collect,
             ..line_bound::Options::default()
         };
@@ -478,14 +478,10 @@ impl Engine {
         separating: Option<[Point; 2]>,
         collect: Option<f64>,
     ) -> (Test, Vec<(Candidate, Enclosure)>) {
-        let mut target = to_f64(threshold);
-        if rational(target) < *threshold {
-            target = target.next_up();
-        }
         let opts = line_bound::Options {
             threads: 1,
-            target: Some(target),
-            lower_bound: Some(lower),
+            target: Some(f64_at_least(threshold)),
+            lower_bound: Some(rational(lower)),
             separating,
             collect_above: collect,
             ..line_bound::Options::default()
@@ -498,7 +494,9 @@ impl Engine {
             self.stats.engine_runs += 1;
             self.stats.engine_cells += out.stats.cells;
         }
-        if out.upper.is_none() {
+        // A region's maximum below `lower` is reported as found: every caller combines it with
+        // lines known to reach `lower` (the kept worst line, the band) or runs in full.
+        if out.upper.is_none() || (separating.is_some() && out.below_lower_bound) {
             return (Test::Below(out.result), out.collected);
         }
         if out.result.certificate.value >= *threshold {

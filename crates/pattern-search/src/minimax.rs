@@ -62,7 +62,7 @@ use crate::line_gradient::{area_gradient_pivot, area_gradient_translation, orien
 use crate::lp::{Choice, Lp};
 use crate::{SearchError, TraceStep};
 use edge_core::{Candidate, CandidateKind, EdgeDiscrepancy};
-use geom_predicates::exact::{rational, to_f64};
+use geom_predicates::exact::{f64_at_least, to_f64};
 use geom_predicates::{Enclosure, Point, area_left_f64};
 use num_rational::BigRational;
 use std::collections::HashMap;
@@ -288,10 +288,7 @@ fn collect(
     target: Option<&BigRational>,
 ) -> (Option<BigRational>, Vec<(Candidate, Enclosure)>) {
     let theta = (to_f64(d) * (1.0 - params.level)).next_down();
-    let target = target.map(|t| {
-        let f = to_f64(t);
-        if rational(f) < *t { f.next_up() } else { f }
-    });
+    let target = target.map(f64_at_least);
     let opts = line_bound::Options {
         threads: params.threads,
         target,

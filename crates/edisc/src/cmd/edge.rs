@@ -94,8 +94,7 @@ pub fn bound_options(opts: &EdgeOptions) -> line_bound::Options {
             .map(|s| Instant::now() + std::time::Duration::from_secs_f64(s)),
         gap: opts.gap,
         threads: opts.threads,
-        // A proven lower bound: the f64 below the rational (to_f64 is within one ulp).
-        lower_bound: opts.lower_bound.as_ref().map(|r| to_f64(r).next_down()),
+        lower_bound: opts.lower_bound.clone(),
         proof: opts.proof.is_some(),
         ..line_bound::Options::default()
     }
@@ -256,8 +255,12 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
         (r, None)
     };
     let seconds = t.elapsed().as_secs_f64();
+    // A whole run whose value missed the given lower bound: the bound was wrong.
+    let missed = outcome
+        .as_ref()
+        .filter(|o| o.below_lower_bound && opts.shard.is_none());
     let proof = match (&opts.proof, &outcome) {
-        (Some(path), Some(o)) => Some(write_proof(path, o)?),
+        (Some(path), Some(o)) if missed.is_none() => Some(write_proof(path, o)?),
         _ => None,
     };
     if let Some(path) = &opts.svg {
@@ -278,7 +281,7 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
             });
         }
         json.proof = proof;
-        return Ok(pretty(&json));
+        return refuted_if(missed, opts, pretty(&json));
     }
     let mut s = describe(&r, opts.engine.name(), seconds);
     if let Some(o) = &outcome {
@@ -303,7 +306,31 @@ pub fn edge(points: &[Point], opts: &EdgeOptions) -> Result<String, Failure> {
             p.file, p.bytes, p.cells, p.write_seconds, p.file
         );
     }
-    Ok(s)
+    refuted_if(missed, opts, s)
+}
+
+/// The output as it is, or with the exit status of a `--lower-bound` above `D`
+/// ([`Failure::Refuted`]) when the whole run's value missed it.
+fn refuted_if(
+    missed: Option<&line_bound::BoundOutcome>,
+    opts: &EdgeOptions,
+    output: String,
+) -> Result<String, Failure> {
+    let (Some(o), Some(t)) = (missed, &opts.lower_bound) else {
+        return Ok(output);
+    };
+    let upper = o.upper.as_ref().map_or_else(String::new, rational_string);
+    let mut message = format!(
+        "--lower-bound {} is above the edge discrepancy: no line reaches it, so D < {} \
+         (proven D in [{}, {upper}]); rerun without it for the exact value",
+        rational_string(t),
+        rational_string(t),
+        rational_string(&o.result.certificate.value),
+    );
+    if opts.proof.is_some() {
+        message.push_str("; no proof was written");
+    }
+    Err(Failure::Refuted { output, message })
 }
 
 /// Writes the search tree of a finished bound run to `path`.
@@ -447,6 +474,7 @@ pub fn describe(r: &EdgeDiscrepancy, engine: &str, seconds: f64) -> String {
 /// The bound engine's interval and work counters in the JSON.
 pub fn add_bound_fields(json: &mut EdgeJson, o: &line_bound::BoundOutcome) {
     json.exact = o.upper.is_none();
+    json.below_lower_bound = o.below_lower_bound;
     if let Some(up) = &o.upper {
         json.lower = Some(rational_string(&o.result.certificate.value));
         json.upper = Some(rational_string(up));
@@ -468,9 +496,14 @@ pub fn describe_bound(o: &line_bound::BoundOutcome) -> String {
     let s_ = o.stats;
     if let Some(up) = &o.upper {
         let lo = &o.result.certificate.value;
+        let why = if o.below_lower_bound {
+            "below --lower-bound"
+        } else {
+            "stopped early"
+        };
         let _ = writeln!(
             s,
-            "  stopped early: D in [{}, {}] ~ [{:.12e}, {:.12e}]",
+            "  {why}: D in [{}, {}] ~ [{:.12e}, {:.12e}]",
             rational_string(lo),
             rational_string(up),
             to_f64(lo),
@@ -478,7 +511,8 @@ pub fn describe_bound(o: &line_bound::BoundOutcome) -> String {
         );
         let _ = writeln!(
             s,
-            "    (the worst line found proves the lower end; the search's bound over the unvisited lines the upper)"
+            "    (the worst line found proves the lower end; the search's bound over the lines \
+             it did not evaluate the upper)"
         );
     } else {
         let _ = writeln!(

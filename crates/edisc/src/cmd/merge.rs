@@ -5,9 +5,11 @@
 //! that maximum (the smallest coordinates of the two points through it, the rule the engine
 //! itself applies), which is what one run over the whole space returns. The merge refuses
 //! inputs that are not one complete set of shards of one point file: different points hashes,
-//! point counts or shard counts, a missing or repeated shard. When a shard stopped early the
-//! result is an interval (`"exact": false`); when a shard pruned with a `--lower-bound` above
-//! the merged value, that bound was wrong and the merge says so.
+//! point counts or shard counts, a missing or repeated shard. A shard that stopped early, or
+//! whose part stayed below its `--lower-bound`, gives a proven upper bound of its part; the
+//! result is an interval (`"exact": false`) when some such bound is above the best shard's
+//! value, and exact otherwise. When a shard pruned with a `--lower-bound` above the merged
+//! value, that bound was wrong and the merge says so (exit 1).
 
 use super::Failure;
 use crate::certjson::{EdgeJson, SearchStatsJson, StatsJson, parse_rational, rational_string};
@@ -138,8 +140,11 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
             upper = Some(upper.map_or(u.clone(), |v: BigRational| v.max(u)));
         }
     }
-    let upper = upper.map(|u| u.max(value.clone()));
+    // A shard that stopped, or stayed below the lower bound, bounds its part; the interval
+    // closes when no such bound is above the best shard's value.
+    let upper = upper.filter(|u| *u > value);
     let mut out = best.json.clone();
+    out.below_lower_bound = false;
     out.shard = None;
     out.seconds = None;
     out.exact = upper.is_none();

@@ -31,6 +31,15 @@ pub enum Failure {
     BadInput(String),
     /// The command ran and the answer is "no", as when a certificate does not verify (exit 1).
     Rejected(String),
+    /// The command ran and printed its answer (`output`, for stdout), which refutes what the
+    /// user asserted: a `--lower-bound` above the edge discrepancy (exit 3, `message` on
+    /// stderr).
+    Refuted {
+        /// The answer, printed on stdout as on success.
+        output: String,
+        /// What was refuted, for stderr.
+        message: String,
+    },
 }
 
 impl Failure {
@@ -39,6 +48,7 @@ impl Failure {
         match self {
             Failure::BadInput(_) => 2,
             Failure::Rejected(_) => 1,
+            Failure::Refuted { .. } => 3,
         }
     }
 }
@@ -47,6 +57,7 @@ impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Failure::BadInput(m) | Failure::Rejected(m) => f.write_str(m),
+            Failure::Refuted { message, .. } => f.write_str(message),
         }
     }
 }
