@@ -76,7 +76,8 @@ fn check_outcome(
             "a bound {t} above D = {d} gave the exact value {value}"
         ));
     };
-    if !stopped && !(o.below_lower_bound && o.proof.is_none() && u <= t) {
+    let said_so = o.below_lower_bound && o.proof.is_none() && u <= t;
+    if !(stopped || said_so) {
         return Err(format!(
             "a bound {t} above D = {d}: below_lower_bound {}, proof {}, upper {u}",
             o.below_lower_bound,

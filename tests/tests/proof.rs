@@ -210,3 +210,54 @@ fn a_proof_catches_a_wrong_lower_bound() {
         Err(ProofError::DroppedAboveValue { .. } | ProofError::LineAboveValue { .. })
     ));
 }
+
+#[test]
+fn a_forged_proof_of_one_huge_leaf_is_refused_before_its_work() {
+    // One leaf per family holding all 6400 points would take about 1.3e11 point tests (hours).
+    let pts = sampling_patterns::uniform(6400, 3);
+    let forged = Proof {
+        n: pts.len() as u64,
+        points_sha256: line_bound::proof::points_sha256(&pts),
+        value: BigRational::new(1.into(), 2.into()),
+        trees: [vec![Node::Leaf], vec![Node::Leaf]],
+    };
+    let e = verify_proof(&pts, &forged.value, &forged.to_bytes()).unwrap_err();
+    match e {
+        ProofError::OverBudget {
+            points,
+            work,
+            budget,
+            ..
+        } => {
+            assert_eq!(points, 6400);
+            assert_eq!(budget, edge_verify::proof::DEFAULT_MAX_LEAF_WORK);
+            assert!(work > budget);
+        }
+        e => panic!("not refused for its cost: {e}"),
+    }
+}
+
+#[test]
+fn the_budget_is_the_leaf_work_an_honest_replay_reports() {
+    use edge_verify::proof::{DEFAULT_MAX_LEAF_WORK, verify_proof_within};
+    let pts = small_set();
+    let (_, proof) = prove(&pts);
+    let bytes = proof.to_bytes();
+    let stats = verify_proof(&pts, &proof.value, &bytes).unwrap();
+    assert!(stats.leaf_work > 0);
+    // Exactly its own work passes; one point test less is refused.
+    assert!(verify_proof_within(&pts, &proof.value, &bytes, stats.leaf_work).is_ok());
+    let e = verify_proof_within(&pts, &proof.value, &bytes, stats.leaf_work - 1).unwrap_err();
+    assert!(matches!(e, ProofError::OverBudget { .. }), "{e}");
+    // Every hard case's honest proof stays below a thousandth of the default budget.
+    for case in hard_cases() {
+        let (_, proof) = prove(&case.points);
+        let s = verify_proof(&case.points, &proof.value, &proof.to_bytes()).unwrap();
+        assert!(
+            s.leaf_work < DEFAULT_MAX_LEAF_WORK / 1000,
+            "{}: leaf work {}",
+            case.name,
+            s.leaf_work
+        );
+    }
+}

@@ -58,6 +58,7 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 use sha2::{Digest, Sha256};
 use std::cmp::Ordering;
 use std::fmt;
+use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
 
 /// The file's first eight bytes.
 const MAGIC: &[u8; 8] = b"EDISCPRF";
@@ -141,6 +142,18 @@ pub enum ProofError {
         /// Its exact upper bound.
         bound: Box<BigRational>,
     },
+    /// Checking a leaf's lines would take the replay past its budget of leaf work
+    /// ([`verify_proof_within`]); refused before that leaf is checked.
+    OverBudget {
+        /// The leaf.
+        cell: CellAt,
+        /// Its undecided distinct points.
+        points: u64,
+        /// The leaf work that this leaf would bring the replay to.
+        work: u64,
+        /// The budget.
+        budget: u64,
+    },
     /// A candidate line of a leaf has `d` above the value.
     LineAboveValue {
         /// The leaf (`None` for the lines through two corners).
@@ -180,6 +193,18 @@ impl fmt::Display for ProofError {
                 "{cell} is dropped, but its upper bound {bound} (~{:.6e}) exceeds the value",
                 ratio_f64(bound)
             ),
+            ProofError::OverBudget {
+                cell,
+                points,
+                work,
+                budget,
+            } => write!(
+                f,
+                "replaying the proof would take more than the budget of {budget} point tests in \
+                 its leaves: the leaf {cell} holds {points} points, bringing the work to {work}; \
+                 the proofs the engine writes stay far below the default, so raise the budget \
+                 (`--max-replay`) only for a proof whose cost you accept"
+            ),
             ProofError::LineAboveValue { cell, through, d } => {
                 let [(a, b), (c, e)] = through;
                 write!(
@@ -213,14 +238,46 @@ pub struct ReplayStats {
     pub classifications: u64,
     /// Decisions the float filter left to rationals.
     pub exact_fallbacks: u64,
+    /// Leaf work: for each leaf of `k` points, `k (k + 8) k / 2` point tests at most (its
+    /// `k (k - 1) / 2` pairs and `8 k` lines through a point and a corner or chord end, each
+    /// counted over the `k` points), summed; what [`verify_proof_within`] budgets.
+    pub leaf_work: u64,
+}
+
+/// The default budget of [`verify_proof_within`]: `10^11` point tests in leaves, a few minutes
+/// of replay (about 2 ns a test: the proof of 1000 points within `1e-9` of one line, the
+/// engine's worst kind of input, has leaf work `1.1e9` and replays in 2.3 s on the 2-core Xeon
+/// of `docs/performance.md`). The proof of every hard case needs less than a thousandth of it
+/// (a test holds them to that); a forged proof whose one leaf holds 6400 points would need
+/// 1.3 times it, and is refused before any leaf work.
+pub const DEFAULT_MAX_LEAF_WORK: u64 = 100_000_000_000;
+
+/// The leaf work of a leaf of `k` points ([`ReplayStats::leaf_work`]), saturating.
+pub fn leaf_work(k: u64) -> u64 {
+    k.saturating_mul(k.saturating_add(8)).saturating_mul(k) / 2
 }
 
 /// Replays the proof `bytes` for `points` and the certificate's `value`: `Ok` means no line
-/// has `d` above `value` (module doc).
+/// has `d` above `value` (module doc). Within the default budget, [`DEFAULT_MAX_LEAF_WORK`].
 pub fn verify_proof(
     points: &[Point],
     value: &BigRational,
     bytes: &[u8],
+) -> Result<ReplayStats, ProofError> {
+    verify_proof_within(points, value, bytes, DEFAULT_MAX_LEAF_WORK)
+}
+
+/// [`verify_proof`] that refuses ([`ProofError::OverBudget`]) a proof whose leaves would take
+/// more than `max_leaf_work` point tests ([`ReplayStats::leaf_work`]), before checking the
+/// leaf that would pass it. The rest of the replay (rebuilding and classifying cells) costs
+/// at most the number of cells, which the file's size bounds (two bits each), times the
+/// points; the leaves are where a forged proof could ask for far more (cubic in a leaf's
+/// size), so the leaf work is what is bounded.
+pub fn verify_proof_within(
+    points: &[Point],
+    value: &BigRational,
+    bytes: &[u8],
+    max_leaf_work: u64,
 ) -> Result<ReplayStats, ProofError> {
     let file = ProofFile::parse(bytes)?;
     if file.n != points.len() as u64 {
@@ -240,9 +297,13 @@ pub fn verify_proof(
     }
     let mut stats = ReplayStats::default();
     corner_lines(points, value)?;
-    // The two families on two threads (they share nothing but the inputs).
+    // The two families on two threads (they share nothing but the inputs and the budget).
+    let budget = Budget {
+        used: AtomicU64::new(0),
+        max: max_leaf_work,
+    };
     let replay = |family: Family, codes: Codes<'_>| {
-        let mut r = Replay::new(points, value, family, codes);
+        let mut r = Replay::new(points, value, family, codes, &budget);
         r.root().map(|()| r.stats)
     };
     let (shallow, steep) = std::thread::scope(|s| {
@@ -257,8 +318,15 @@ pub fn verify_proof(
         stats.leaf_lines += s.leaf_lines;
         stats.classifications += s.classifications;
         stats.exact_fallbacks += s.exact_fallbacks;
+        stats.leaf_work += s.leaf_work;
     }
     Ok(stats)
+}
+
+/// The leaf work both families' replays share.
+struct Budget {
+    used: AtomicU64,
+    max: u64,
 }
 
 /// The SHA-256 the proof names its point multiset by: the count, then every point's `x` and
@@ -540,6 +608,7 @@ struct Replay<'a> {
     codes: Codes<'a>,
     next: u64,
     stats: ReplayStats,
+    budget: &'a Budget,
 }
 
 /// A cell being replayed.
@@ -552,7 +621,13 @@ struct Box2 {
 }
 
 impl<'a> Replay<'a> {
-    fn new(points: &[Point], value: &'a BigRational, family: Family, codes: Codes<'a>) -> Self {
+    fn new(
+        points: &[Point],
+        value: &'a BigRational,
+        family: Family,
+        codes: Codes<'a>,
+        budget: &'a Budget,
+    ) -> Self {
         let mut frame: Vec<(u64, u64)> = points
             .iter()
             .map(|p| match family {
@@ -589,6 +664,7 @@ impl<'a> Replay<'a> {
             codes,
             next: 0,
             stats: ReplayStats::default(),
+            budget,
         }
     }
 
@@ -780,6 +856,21 @@ impl<'a> Replay<'a> {
         below: u64,
     ) -> Result<(), ProofError> {
         self.stats.leaves += 1;
+        let work = leaf_work(len as u64);
+        let total = self
+            .budget
+            .used
+            .fetch_add(work, AtomicOrdering::Relaxed)
+            .saturating_add(work);
+        if total > self.budget.max {
+            return Err(ProofError::OverBudget {
+                cell: self.at(&b, index),
+                points: len as u64,
+                work: total,
+                budget: self.budget.max,
+            });
+        }
+        self.stats.leaf_work += work;
         let ids: Vec<(f64, f64, u64)> = self.arena[off..off + len].to_vec();
         let corners = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
         // The cell's corner-line areas bound every line's area in it.

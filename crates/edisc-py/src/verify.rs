@@ -130,21 +130,25 @@ fn certificate_from(certificate: &Bound<'_, PyAny>) -> PyResult<Certificate> {
 /// --proof PATH` wrote, as a path (str or os.PathLike) or its contents (bytes); after the
 /// certificate holds, the search tree is replayed with the verifier's own exact arithmetic
 /// (off the GIL; Ctrl-C returns at once), proving that no line is worse, so `D == value`.
+/// `max_replay`: the most point tests the replay may spend in the proof's leaves (`edisc
+/// verify --max-replay`, default 10^11, a few minutes); a proof that needs more is refused
+/// with `ProofError` before that work.
 ///
 /// Returns `{"count": int, "area": Fraction, "value": Fraction, "maximal": bool, "proof":
 /// dict or None}`: the recomputed values; `maximal` True when a proof was replayed, and
 /// `proof` its work (`cells`, `dropped`, `leaves`, `leaf_lines`, `classifications`,
-/// `exact_fallbacks`, `seconds`). Raises `VerificationError` (a ValueError) naming each
+/// `exact_fallbacks`, `leaf_work`, `seconds`). Raises `VerificationError` (a ValueError) naming each
 /// mismatch of the certificate, `ProofError` (a VerificationError) naming what in the proof
 /// fails (another point set, another value, a truncated or damaged file), ValueError for
 /// points or a certificate that cannot be read, OSError for a proof file that cannot be.
 #[pyfunction]
-#[pyo3(signature = (points, certificate, *, proof = None))]
+#[pyo3(signature = (points, certificate, *, proof = None, max_replay = edge_verify::proof::DEFAULT_MAX_LEAF_WORK))]
 pub fn verify<'py>(
     py: Python<'py>,
     points: &Bound<'py, PyAny>,
     certificate: &Bound<'py, PyAny>,
     proof: Option<&Bound<'py, PyAny>>,
+    max_replay: u64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = points_from(points)?;
     let cert = certificate_from(certificate)?;
@@ -157,7 +161,7 @@ pub fn verify<'py>(
             d.set_item("area", re.area)?;
             d.set_item("value", re.value)?;
             let replayed = match proof {
-                Some((name, bytes)) => Some(replay(py, pts, cert.value, &name, bytes)?),
+                Some((name, bytes)) => Some(replay(py, pts, cert.value, &name, bytes, max_replay)?),
                 None => None,
             };
             d.set_item("maximal", replayed.is_some())?;
@@ -185,10 +189,11 @@ fn replay<'py>(
     value: num_rational::BigRational,
     name: &str,
     bytes: Vec<u8>,
+    max_replay: u64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (replayed, seconds) = off_the_gil(py, None, move || {
         let t = std::time::Instant::now();
-        let r = edge_verify::proof::verify_proof(&points, &value, &bytes);
+        let r = edge_verify::proof::verify_proof_within(&points, &value, &bytes, max_replay);
         (r, t.elapsed().as_secs_f64())
     })?;
     match replayed {
@@ -200,13 +205,17 @@ fn replay<'py>(
             d.set_item("leaf_lines", stats.leaf_lines)?;
             d.set_item("classifications", stats.classifications)?;
             d.set_item("exact_fallbacks", stats.exact_fallbacks)?;
+            d.set_item("leaf_work", stats.leaf_work)?;
             d.set_item("seconds", seconds)?;
             Ok(d)
         }
         Err(e) => {
             let reason = e.to_string();
-            let err =
-                ProofError::new_err(format!("proof {name}: the proof does not hold: {reason}"));
+            let verdict = match e {
+                edge_verify::proof::ProofError::OverBudget { .. } => "not replayed",
+                _ => "the proof does not hold",
+            };
+            let err = ProofError::new_err(format!("proof {name}: {verdict}: {reason}"));
             err.value(py).setattr("mismatches", vec![reason])?;
             Err(err)
         }

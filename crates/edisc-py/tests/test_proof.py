@@ -42,6 +42,15 @@ def test_the_proof_is_written_and_replays(pts, proven):
         assert edisc.verify(pts, r, proof=given)["proof"]["cells"] == replay["cells"]
 
 
+def test_a_proof_over_the_replay_budget_is_refused(pts, proven):
+    r, path = proven
+    work = edisc.verify(pts, r, proof=path)["proof"]["leaf_work"]
+    assert work > 0
+    assert edisc.verify(pts, r, proof=path, max_replay=work)["maximal"] is True
+    with pytest.raises(edisc.ProofError, match="not replayed: .*--max-replay"):
+        edisc.verify(pts, r, proof=path, max_replay=work // 2)
+
+
 def test_without_a_proof_verify_proves_only_the_lower_bound(pts, proven):
     r, _ = proven
     ok = edisc.verify(pts, r)

@@ -294,6 +294,13 @@ enum Command {
         /// independent verifier, it shows that no line is worse, so D equals the value.
         #[arg(long, value_name = "PROOF")]
         proof: Option<PathBuf>,
+        /// With --proof: refuse (exit 1, before the work) a proof whose leaves would take more
+        /// than this many point tests to replay (the confirmation prints what a replay used).
+        /// The default, 10^11, is a few minutes of replay: far above what the engine's proofs
+        /// of ordinary sets need, and it stops a forged proof that asks for more; raise it
+        /// only for a proof whose cost you accept.
+        #[arg(long, value_name = "TESTS", default_value_t = edge_verify::proof::DEFAULT_MAX_LEAF_WORK)]
+        max_replay: u64,
     },
 }
 
@@ -635,6 +642,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             points,
             cert,
             proof,
+            max_replay,
         } => {
             let pts = cmd::read_points(&points)?;
             let text = cmd::read_text(&cert)?;
@@ -647,7 +655,13 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 )),
                 None => None,
             };
-            cmd::verify::verify(&pts, &text, &cert.display().to_string(), proof.as_ref())
+            cmd::verify::verify(
+                &pts,
+                &text,
+                &cert.display().to_string(),
+                proof.as_ref(),
+                max_replay,
+            )
         }
     }
 }

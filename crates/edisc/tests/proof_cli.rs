@@ -151,3 +151,40 @@ fn proof_needs_a_whole_finished_bound_search() {
     assert_eq!(out.status.code(), Some(2));
     assert!(!out_path.exists());
 }
+
+#[test]
+fn a_proof_over_the_replay_budget_is_refused_before_the_work() {
+    let points = generate("uniform", 300, 4);
+    let (cert, proof) = prove(&points);
+    let out = verify(&points, &cert, &proof);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let said = text(&out.stdout);
+    // The confirmation says how much leaf work the replay took.
+    let work: u64 = said
+        .split("leaf work ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("no leaf work in {said}"));
+    let p = |v: u64| v.to_string();
+    let run = |budget: &str| {
+        edisc(&[
+            "verify",
+            points.to_str().unwrap(),
+            cert.to_str().unwrap(),
+            "--proof",
+            proof.to_str().unwrap(),
+            "--max-replay",
+            budget,
+        ])
+    };
+    assert!(run(&p(work)).status.success());
+    let out = run(&p(work / 2));
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stdout.is_empty());
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("not replayed") && err.contains("--max-replay"),
+        "{err}"
+    );
+}

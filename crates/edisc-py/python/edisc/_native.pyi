@@ -68,6 +68,7 @@ class _Replayed(TypedDict):
     leaf_lines: int
     classifications: int
     exact_fallbacks: int
+    leaf_work: int
     seconds: float
 
 class _Verified(TypedDict):
@@ -152,9 +153,11 @@ def verify(
     certificate: Union[EdgeResult, str, Mapping[str, Any]],
     *,
     proof: Union[str, os.PathLike[str], bytes, bytearray, None] = None,
+    max_replay: int = 100_000_000_000,
 ) -> _Verified:
     """Re-checks a certificate with the independent exact verifier, and replays a proof of
-    maximality (a path, or the file's bytes) if one is given."""
+    maximality (a path, or the file's bytes) if one is given, within max_replay point tests
+    in its leaves."""
 
 def star(
     points: _Points, measures: Union[str, Iterable[str], None] = None

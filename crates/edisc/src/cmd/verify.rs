@@ -11,7 +11,8 @@ use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 
 /// Verifies the JSON certificate `cert_text` for `points`, and replays the proof of
-/// maximality `(name, bytes)` if one is given; the confirmation on success.
+/// maximality `(name, bytes)` if one is given, within `max_replay` point tests in its leaves
+/// ([`edge_verify::proof::verify_proof_within`]); the confirmation on success.
 ///
 /// # Errors
 /// [`Failure::BadInput`] when the text holds no certificate; [`Failure::Rejected`] naming
@@ -21,6 +22,7 @@ pub fn verify(
     cert_text: &str,
     cert_name: &str,
     proof: Option<&(String, Vec<u8>)>,
+    max_replay: u64,
 ) -> Result<String, Failure> {
     let bad = |e: crate::certjson::CertError| Failure::BadInput(format!("{cert_name}: {e}"));
     let json = parse_edge_json(cert_text).map_err(bad)?;
@@ -65,16 +67,22 @@ pub fn verify(
         ));
     };
     let t = std::time::Instant::now();
-    let stats = edge_verify::proof::verify_proof(points, &cert.value, bytes)
-        .map_err(|e| Failure::Rejected(format!("{name}: the proof does not hold: {e}")))?;
+    let stats = edge_verify::proof::verify_proof_within(points, &cert.value, bytes, max_replay)
+        .map_err(|e| match e {
+            edge_verify::proof::ProofError::OverBudget { .. } => {
+                Failure::Rejected(format!("{name}: not replayed: {e}"))
+            }
+            e => Failure::Rejected(format!("{name}: the proof does not hold: {e}")),
+        })?;
     Ok(format!(
         "{confirmed}proof {name}: replayed {} cells ({} dropped, {} leaves, {} leaf lines \
-         checked) in {:.3} s: no line is worse\n\
+         checked, leaf work {} of the budget {max_replay}) in {:.3} s: no line is worse\n\
          this proves D = {} exactly\n",
         stats.cells,
         stats.dropped,
         stats.leaves,
         stats.leaf_lines,
+        stats.leaf_work,
         t.elapsed().as_secs_f64(),
         rational_display(&cert.value)
     ))
