@@ -258,7 +258,8 @@ pub fn exact_engines() -> Vec<Engine> {
     ]
 }
 
-/// Every exact engine returns the same rational on `points`, every certificate verifies with
+/// Every exact engine returns the same rational and the same (canonical) certificate on
+/// `points`, every certificate verifies with
 /// `edge_verify::verify`, and the bound engine's proof of maximality replays
 /// ([`check_proof`]), its stopped and lower-bound runs claim only what is true
 /// ([`crate::claims::check_claims`]), and the engine's region and collection searches hold
@@ -291,6 +292,13 @@ pub fn check_engines(points: &[Point]) -> Result<(), CheckFailure> {
                 return Err(CheckFailure(format!(
                     "{name} returned {} but {rname} returned {}\n{name}: {:?}\n{rname}: {:?}\npoints: {input:?}",
                     r.certificate.value, rr.certificate.value, r.certificate, rr.certificate
+                )));
+            }
+            // The canonical line (edge_core::canonical): one certificate for every engine.
+            Some((rname, rr)) if rr.certificate != r.certificate => {
+                return Err(CheckFailure(format!(
+                    "{name} and {rname} return the value {} with other certificates\n{name}: {:?}\n{rname}: {:?}\npoints: {input:?}",
+                    r.certificate.value, r.certificate, rr.certificate
                 )));
             }
             Some(_) => {}

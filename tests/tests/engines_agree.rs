@@ -1,5 +1,6 @@
-//! The engines return the same exact rational on random and degenerate inputs, and every
-//! certificate they return verifies independently.
+//! The engines return the same exact rational and the same certificate (the canonical line,
+//! `edge_core::canonical`) on random and degenerate inputs, and every certificate they return
+//! verifies independently.
 
 use geom_predicates::Point;
 use proptest::prelude::*;
@@ -18,6 +19,18 @@ fn check(points: &[Point]) -> Result<(), TestCaseError> {
         &bound.certificate.value,
         &slow.certificate.value,
         "bound on points: {:?}",
+        points
+    );
+    prop_assert_eq!(
+        &fast.certificate,
+        &slow.certificate,
+        "sweep on {:?}",
+        points
+    );
+    prop_assert_eq!(
+        &bound.certificate,
+        &slow.certificate,
+        "bound on {:?}",
         points
     );
     for r in [&slow, &fast, &bound] {

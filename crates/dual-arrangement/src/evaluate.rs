@@ -96,7 +96,7 @@ impl Arrangement {
         offer_verticals(&mut best, &points);
         best.offer_corner_pairs(&points);
         progress(total, total);
-        best.into_result()
+        best.into_result(&points)
     }
 
     /// The data points, each repeated by its multiplicity, in line order.

@@ -6,10 +6,12 @@
 //! tracker of the union with the same exact rule, so work can be split freely.
 //!
 //! Invariant: `best` is a candidate whose exact `d` is the maximum over every candidate offered
-//! so far (the first one offered among equal maxima, unless a merge says otherwise). A new
-//! candidate replaces it only when its enclosure lies strictly above the current one, or when the
-//! exact values say it is strictly larger: the rule of the kernel's
-//! [`FilteredMax`], which it is built on.
+//! so far, and among those of that `d` the least line by
+//! [`line_order`](crate::canonical::line_order) (so the same line whatever the order of the
+//! offers or the split into merged trackers). A new candidate replaces it only when its
+//! enclosure lies strictly above the current one, or when the exact values say it is strictly
+//! larger or equal and its line is less: the rule of the kernel's [`FilteredMax`], which it is
+//! built on.
 
 use crate::discrepancy::{SideCounts, d_enclosure, d_enclosure_from_area, d_exact};
 use crate::{CandidateKind, Certificate, Side};
@@ -78,6 +80,11 @@ impl Contender for Candidate {
 
     fn value(exact: &ExactLine) -> &BigRational {
         &exact.d
+    }
+
+    /// Among lines of equal `d`, the least by [`line_order`](crate::canonical::line_order).
+    fn wins_tie(&self, held: &Self) -> bool {
+        crate::canonical::line_order(self.through, held.through) == std::cmp::Ordering::Less
     }
 }
 

@@ -95,9 +95,11 @@ impl BestLine {
         }
     }
 
-    /// Turns the tracker into an engine result.
-    pub fn into_result(self) -> Result<EdgeDiscrepancy, EngineError> {
+    /// Turns the tracker of `points` into an engine result, its certificate written
+    /// canonically ([`crate::canonical::canonical_certificate`]).
+    pub fn into_result(self, points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
         let (certificate, stats) = self.finish().ok_or(EngineError::EmptyInput)?;
+        let certificate = crate::canonical::canonical_certificate(points, &certificate);
         Ok(EdgeDiscrepancy { certificate, stats })
     }
 }

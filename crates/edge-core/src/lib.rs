@@ -23,7 +23,7 @@
 //!     best.offer(Candidate { through: [a, b], counts, kind: CandidateKind::PointPair });
 //! }
 //! best.offer_corner_pairs(&pts);
-//! let result = best.into_result().unwrap();
+//! let result = best.into_result(&pts).unwrap();
 //! assert_eq!(result.stats.candidates, 8);
 //! // The certificate's value is the exact d of its own line.
 //! let [a, b] = result.certificate.through;
@@ -43,6 +43,7 @@
 //! enclosures have their module path only.
 
 pub mod best;
+pub mod canonical;
 mod certificate;
 pub mod discrepancy;
 mod engine;

@@ -246,8 +246,8 @@ pub struct ReplayStats {
 
 /// The default budget of [`verify_proof_within`]: `10^11` point tests in leaves, a few minutes
 /// of replay (about 2 ns a test: the proof of 1000 points within `1e-9` of one line, the
-/// engine's worst kind of input, has leaf work `1.1e9` and replays in 2.3 s on the 2-core Xeon
-/// of `docs/performance.md`). The proof of every hard case needs less than a thousandth of it
+/// engine's worst kind of input, has leaf work `1.1e9` and replays in 2.3 s on a 2-core Intel
+/// Xeon @ 2.60 GHz). The proof of every hard case needs less than a thousandth of it
 /// (a test holds them to that); a forged proof whose one leaf holds 6400 points would need
 /// 1.3 times it, and is refused before any leaf work.
 pub const DEFAULT_MAX_LEAF_WORK: u64 = 100_000_000_000;

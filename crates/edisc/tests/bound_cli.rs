@@ -521,3 +521,53 @@ fn a_shard_below_the_bound_exits_zero_and_the_merge_is_exact() {
     assert_eq!(merged["value"], single["value"]);
     assert_eq!(merged["certificate"], single["certificate"]);
 }
+
+/// Merges `edge --shard i/k --json` of `f` for every `i`, with `extra` arguments.
+fn merged_shards(f: &str, k: usize, extra: &[&str], tag: &str) -> serde_json::Value {
+    let mut paths = Vec::new();
+    for i in 0..k {
+        let shard = format!("{i}/{k}");
+        let mut args = vec!["edge", f, "--json", "--shard", &shard];
+        args.extend_from_slice(extra);
+        let out = edisc(&args);
+        json(&out);
+        let path = std::path::PathBuf::from(format!("{f}.{tag}-{i}-of-{k}.json"));
+        std::fs::write(&path, &out.stdout).unwrap();
+        paths.push(path);
+    }
+    let args: Vec<&str> = std::iter::once("merge")
+        .chain(paths.iter().map(|p| p.to_str().unwrap()))
+        .collect();
+    json(&edisc(&args))
+}
+
+#[test]
+fn on_inputs_that_give_up_every_shard_split_merges_into_the_single_runs_certificate() {
+    // Points on the two midlines, and points on one vertical: the search gives up for the
+    // sweep in the single run or in some shards.
+    let mut midlines = String::new();
+    for k in 0..40u32 {
+        let t = f64::from(k * 13 % 40) / 39.0;
+        midlines.push_str(&format!("0.5 {t}\n{t} 0.5\n"));
+    }
+    let files = [write_points("midlines.txt", &midlines), vertical_run_file()];
+    for file in &files {
+        let f = file.to_str().unwrap();
+        let single = json(&edisc(&["edge", f, "--json"]));
+        let sweep = json(&edisc(&["edge", f, "--json", "--engine", "sweep"]));
+        assert_eq!(single["certificate"], sweep["certificate"], "{f}");
+        for k in [2, 4, 8] {
+            let merged = merged_shards(f, k, &["--threads", "1"], "split");
+            assert_eq!(merged["exact"], true, "{f}, {k} shards");
+            assert_eq!(merged["value"], single["value"], "{f}, {k} shards");
+            assert_eq!(
+                merged["certificate"], single["certificate"],
+                "{f}, {k} shards"
+            );
+        }
+        // With the exact value as every shard's lower bound, too.
+        let value = single["value"].as_str().unwrap().to_string();
+        let merged = merged_shards(f, 4, &["--lower-bound", &value], "lb");
+        assert_eq!(merged["certificate"], single["certificate"], "{f}, bound");
+    }
+}

@@ -64,10 +64,10 @@
 //! (`m` distinct points), or one leaf alone holds half the points (`k^2 > m^2 / 4`), it stops
 //! and runs the exact sweep ([`primal_sweep::sweep_threads`]) instead, so such inputs cost at
 //! most about two sweeps, and those with one dominant line about one
-//! ([`BoundStats::sweep_fallback`] says so). The fallback's certificate is the sweep's (it does
-//! not depend on the thread count either, but it is not the canonical line of
-//! [`search::canonical_key`]). It stops under the same rules (deadline, stop flag) between its
-//! chunks, with the interval the branch and bound had when it gave up.
+//! ([`BoundStats::sweep_fallback`] says so). The sweep breaks ties by the same rule
+//! (`edge_core::canonical`), so the fallback's certificate is the one the search would have
+//! returned. It stops under the same rules (deadline, stop flag) between its chunks, with the
+//! interval the branch and bound had when it gave up.
 //!
 //! ```
 //! use geom_predicates::Point;
@@ -105,8 +105,9 @@ pub use search::{BoundStats, Options};
 #[derive(Clone, Debug)]
 pub struct BoundOutcome {
     /// The best line found, with its exact value (a lower bound of `D`; `D` itself when
-    /// `upper` is `None`). Among lines of equal value, the canonical one
-    /// ([`search::canonical_key`]), whatever the thread count.
+    /// `upper` is `None`). Among lines of equal value, the canonical one, written canonically
+    /// (`edge_core::canonical`): the same whatever the thread count, the shard split, the run
+    /// or a fallback to the sweep.
     pub result: EdgeDiscrepancy,
     /// `None` when the value is exact: the search finished (or gave up for the sweep, which
     /// finished), and its value is at least [`Options::lower_bound`] if one was given.
@@ -127,7 +128,7 @@ pub struct BoundOutcome {
     /// search finished over both whole roots with an exact value ([`proof`]).
     pub proof: Option<Box<proof::Proof>>,
     /// The candidate lines collected with [`Options::collect_above`], in the order of
-    /// [`search::canonical_key`], each candidate once (a line through three or more points
+    /// [`search::description_key`], each candidate once (a line through three or more points
     /// may appear once per pair); empty without it.
     pub collected: Vec<(edge_core::Candidate, geom_predicates::Enclosure)>,
 }
@@ -224,7 +225,7 @@ fn run(
     let collected = out.collected;
     Ok(BoundOutcome {
         result: EdgeDiscrepancy {
-            certificate: out.certificate,
+            certificate: edge_core::canonical::canonical_certificate(points, &out.certificate),
             stats: FilterStats {
                 candidates: stats.offered,
                 exact_evaluations: stats.exact_evaluations,

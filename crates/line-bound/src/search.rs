@@ -21,9 +21,10 @@
 //!
 //! # The canonical line
 //! The value is the exact maximum whatever the order. The certificate is made independent of
-//! the order (and so of the thread count) by a canonical choice among lines of equal value: the
-//! smallest by [`canonical_key`] (the coordinates of the two points through it, then the
-//! counts). That this minimum is the same in every run follows from the strict drop rules: a
+//! the order (and so of the thread count) by the canonical choice among lines of equal value
+//! that every engine makes: the least line by `edge_core::canonical::line_order`, an order of
+//! lines as point sets, written canonically at the end. That this minimum is the same in every
+//! run (and the sweep's) follows from the strict drop rules: a
 //! cell is dropped only when its bound is *strictly* below a proven lower bound of the best
 //! value, and a line is skipped only when its enclosure is strictly below it; a line of the
 //! maximal value `D` has `d = D >= best_lo`, so neither rule ever removes it or a cell that
@@ -35,14 +36,12 @@ use crate::cell::{Cell, Family, Half};
 use crate::classify::{Soa, keep_not_above, keep_not_below};
 use crate::leaf::Leaf;
 use crate::proof::{Node, Proof, points_sha256, terminal_key, trees};
-use edge_core::best::ExactLine;
 use edge_core::discrepancy::{d_enclosure, d_enclosure_from_area};
 use edge_core::{Candidate, CandidateKind, Certificate, EngineError, Side, SideCounts, count_left};
 use geom_predicates::area_uv::area_below_uv_enclosure;
 use geom_predicates::exact::U;
-use geom_predicates::filtered_max::{Contender, FilteredMax};
+use geom_predicates::filtered_max::FilteredMax;
 use geom_predicates::{Enclosure, Point};
-use std::cmp::Ordering as Cmp;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::{Duration, Instant};
@@ -180,10 +179,10 @@ impl BoundStats {
     }
 }
 
-/// The total order that picks the canonical line among lines of equal value: the bits of the
-/// four coordinates of the two points through it (all non-negative, so the bit order is the
-/// numeric order), then the open and closed counts.
-pub fn canonical_key(c: &Candidate) -> [u64; 6] {
+/// The order of candidate descriptions that lists each collected line once
+/// ([`Options::collect_above`]): the bits of the four coordinates of the two points through it
+/// (all non-negative, so the bit order is the numeric order), then the open and closed counts.
+pub fn description_key(c: &Candidate) -> [u64; 6] {
     let [a, b] = c.through;
     [
         a.x().to_bits(),
@@ -193,27 +192,6 @@ pub fn canonical_key(c: &Candidate) -> [u64; 6] {
         c.counts.open as u64,
         c.counts.closed as u64,
     ]
-}
-
-/// A candidate line that wins ties by [`canonical_key`].
-#[derive(Clone, Debug)]
-pub struct CanonicalLine(pub Candidate);
-
-impl Contender for CanonicalLine {
-    type Context = usize;
-    type Exact = ExactLine;
-
-    fn evaluate(&self, n: &usize) -> ExactLine {
-        self.0.evaluate(n)
-    }
-
-    fn value(exact: &ExactLine) -> &num_rational::BigRational {
-        exact.value()
-    }
-
-    fn wins_tie(&self, held: &Self) -> bool {
-        canonical_key(&self.0).cmp(&canonical_key(&held.0)) == Cmp::Less
-    }
 }
 
 /// What the threads share: the proven lower bound of the best value (the bits of a
@@ -326,7 +304,7 @@ impl Shared {
 #[derive(Debug)]
 pub struct Tracker<'s> {
     n: usize,
-    max: FilteredMax<CanonicalLine>,
+    max: FilteredMax<Candidate>,
     shared: &'s Shared,
     /// The lines collected ([`Options::collect_above`]).
     collected: Vec<(Candidate, Enclosure)>,
@@ -390,7 +368,7 @@ impl<'s> Tracker<'s> {
         if e.hi < self.shared.best_lo() {
             return;
         }
-        if self.max.offer(CanonicalLine(cand), e) {
+        if self.max.offer(cand, e) {
             self.shared.raise(e.lo);
         }
     }
@@ -405,7 +383,7 @@ impl<'s> Tracker<'s> {
             counts,
             kind,
         };
-        if self.max.offer(CanonicalLine(cand), e) {
+        if self.max.offer(cand, e) {
             self.shared.raise(e.lo);
         }
     }
@@ -423,7 +401,7 @@ impl<'s> Tracker<'s> {
         let (line, exact, evaluations) =
             self.max.finish_counted().ok_or(EngineError::EmptyInput)?;
         stats.exact_evaluations = evaluations;
-        let cand = line.0;
+        let cand = line;
         let closed = exact.closed_wins();
         Ok((
             Certificate {
@@ -703,7 +681,7 @@ pub struct Outcome {
     pub open: Option<f64>,
     /// The search tree, when asked for ([`Options::proof`]) and the search finished.
     pub proof: Option<Proof>,
-    /// The lines collected ([`Options::collect_above`]), by [`canonical_key`]: each candidate
+    /// The lines collected ([`Options::collect_above`]), by [`description_key`]: each candidate
     /// (its two points and counts) once; a line through three or more points may appear once
     /// per pair of them.
     pub collected: Vec<(Candidate, Enclosure)>,
@@ -884,8 +862,8 @@ pub fn search(
         });
     }
     let mut collected = std::mem::take(&mut merged.collected);
-    collected.sort_by_key(|(c, _)| canonical_key(c));
-    collected.dedup_by_key(|(c, _)| canonical_key(c));
+    collected.sort_by_key(|(c, _)| description_key(c));
+    collected.dedup_by_key(|(c, _)| description_key(c));
     let (certificate, stats) = merged.finish()?;
     let whole = shard.is_none()
         && opts.separating.is_none()

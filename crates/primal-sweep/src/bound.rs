@@ -27,7 +27,7 @@ pub fn lines_bound(
         }
     }
     best.offer_corner_pairs(points);
-    best.into_result()
+    best.into_result(points)
 }
 
 #[cfg(test)]

@@ -72,5 +72,5 @@ pub fn naive_with_progress(
     }
     progress(total, total);
     best.offer_corner_pairs(points);
-    best.into_result()
+    best.into_result(points)
 }

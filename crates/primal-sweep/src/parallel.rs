@@ -124,7 +124,7 @@ pub fn sweep_threads_until(
         }
     }
     merged.offer_corner_pairs(points);
-    merged.into_result().map(Some)
+    merged.into_result(points).map(Some)
 }
 
 /// Pivots per chunk: at most a 64th of the `total` pivots, at most [`CHUNK_ITEMS`] items of

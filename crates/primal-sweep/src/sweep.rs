@@ -159,7 +159,7 @@ pub fn sweep(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
     let mut best = BestLine::new(set.len());
     sweep_pivots(&set, 0..set.distinct().len(), &mut best);
     best.offer_corner_pairs(points);
-    best.into_result()
+    best.into_result(points)
 }
 
 /// Offers every candidate line through the distinct points `set.distinct()[k]`, for each `k` of
@@ -185,7 +185,7 @@ pub fn sweep(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
 /// sweep_pivots(&set, m / 2..m, &mut second);
 /// first.merge(second);
 /// first.offer_corner_pairs(&pts);
-/// let merged = first.into_result().unwrap();
+/// let merged = first.into_result(&pts).unwrap();
 /// assert_eq!(merged.certificate, primal_sweep::sweep(&pts).unwrap().certificate);
 /// ```
 ///

@@ -214,7 +214,7 @@ fn measure_all(points: &[Point], n: usize, seed: u64, dual_max: usize) -> (f64, 
             let mut best = BestLine::new(set.len());
             primal_sweep::sweep_pivots(&set, idx[..s].iter().copied(), &mut best);
             best.offer_corner_pairs(points);
-            best.into_result().expect("non-empty")
+            best.into_result(points).expect("non-empty")
         });
         let v = to_f64(&r.certificate.value);
         out.push(Measure::new(format!("pivots s={s}"), "pivot subset", t, v));

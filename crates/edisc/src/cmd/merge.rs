@@ -2,8 +2,8 @@
 //!
 //! The shards cover disjoint parts of the line space (`line_bound::shard`), so the edge
 //! discrepancy is the exact maximum of their values, and the certificate the canonical line of
-//! that maximum (the smallest coordinates of the two points through it, the rule the engine
-//! itself applies), which is what one run over the whole space returns. The merge refuses
+//! that maximum (the least line by `edge_core::canonical::line_order`, the rule every engine
+//! applies), which is what one run over the whole space returns. The merge refuses
 //! inputs that are not one complete set of shards of one point file: different points hashes,
 //! point counts or shard counts, a missing or repeated shard. A shard that stopped early, or
 //! whose part stayed below its `--lower-bound`, gives a proven upper bound of its part; the
@@ -101,18 +101,14 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
             missing.join(", ")
         )));
     }
-    // The exact maximum; ties by the canonical key (the through points' coordinates).
-    let key = |c: &Certificate| {
-        let [a, b] = c.through;
-        [a.x(), a.y(), b.x(), b.y()].map(f64::to_bits)
-    };
+    // The exact maximum; ties to the least line (the engine's own rule, edge_core::canonical).
     let best = shards
         .iter()
         .max_by(|a, b| {
             a.cert
                 .value
                 .cmp(&b.cert.value)
-                .then_with(|| key(&b.cert).cmp(&key(&a.cert)))
+                .then_with(|| edge_core::canonical::line_order(b.cert.through, a.cert.through))
         })
         .expect("at least one shard");
     let value = best.cert.value.clone();
