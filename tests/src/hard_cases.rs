@@ -224,10 +224,10 @@ fn vertical_run_and_two() -> Vec<Point> {
 }
 
 fn three_exact_lines() -> Vec<Point> {
-    // 97 points on three exact lines: 50 on x = 3/16, 30 on y = 5/8, 17 on the diagonal,
+    // 197 points on three exact lines: 150 on x = 3/16, 30 on y = 5/8, 17 on the diagonal,
     // at pseudo-random dyadic positions along each.
     let along = |i: u64, k: u64| (splitmix(i * 7919 + k) >> 48) as f64 / 65536.0;
-    let mut points: Vec<Point> = (0..50).map(|i| pt(0.1875, along(i, 1))).collect();
+    let mut points: Vec<Point> = (0..150).map(|i| pt(0.1875, along(i, 1))).collect();
     points.extend((0..30).map(|i| pt(along(i, 2), 0.625)));
     points.extend((0..17).map(|i| {
         let t = along(i, 3);
@@ -512,7 +512,7 @@ pub fn hard_cases() -> Vec<HardCase> {
         ),
         c(
             "lines-three-exact",
-            "97 points on three exact lines (a vertical, a horizontal, the diagonal): long collinear runs in three directions; the search gives up for the sweep.",
+            "197 points on three exact lines (150 on a vertical, a horizontal, the diagonal): long collinear runs in three directions, leaves of over a hundred collinear points.",
             three_exact_lines(),
         ),
         c(

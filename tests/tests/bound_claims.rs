@@ -44,12 +44,11 @@ fn the_cases_that_gave_false_claims_now_give_true_ones() {
             panic!("{name}: {e}");
         }
     }
-    // The two gave up for the sweep: the stopped runs' intervals are the search's own.
-    for name in ["line-vertical-run-and-two", "lines-three-exact"] {
-        let case = hard_cases().into_iter().find(|c| c.name == name).unwrap();
-        let o = line_bound::bound_with(&case.points, &line_bound::Options::default()).unwrap();
-        assert!(o.stats.sweep_fallback, "{name} no longer gives up");
-    }
+    // This one gives up for the sweep: the stopped runs' intervals are the search's own.
+    let name = "line-vertical-run-and-two";
+    let case = hard_cases().into_iter().find(|c| c.name == name).unwrap();
+    let o = line_bound::bound_with(&case.points, &line_bound::Options::default()).unwrap();
+    assert!(o.stats.sweep_fallback, "{name} no longer gives up");
 }
 
 #[test]

@@ -150,3 +150,40 @@ fn every_engine_gives_the_same_certificate() {
         }
     }
 }
+
+#[test]
+fn shards_that_give_up_share_one_sweep_and_merge_exactly() {
+    // Every shard of a near-collinear run gives up on the probe (the same decision in each)
+    // and sweeps its share of the pivots: their lines add up to one sweep's, and the merge is
+    // the single run's value and certificate.
+    let pts = near_collinear();
+    let single = bound_with(&pts, &Options::default()).unwrap();
+    assert!(single.stats.sweep_fallback);
+    let sweep = primal_sweep::sweep(&pts).unwrap();
+    for k in [2, 8, 32] {
+        let shards: Vec<_> = (0..k)
+            .map(|i| line_bound::bound_shard(&pts, i, k, &Options::default()).unwrap())
+            .collect();
+        assert!(
+            shards
+                .iter()
+                .all(|s| s.stats.sweep_fallback && s.upper.is_none())
+        );
+        let lines: u64 = shards.iter().map(|s| s.result.stats.candidates).sum();
+        assert!(
+            lines <= sweep.stats.candidates + 50 * k as u64,
+            "{k} shards visit {lines} lines, one sweep {}",
+            sweep.stats.candidates
+        );
+        let best = shards
+            .iter()
+            .map(|s| &s.result.certificate)
+            .max_by(|a, b| {
+                a.value
+                    .cmp(&b.value)
+                    .then_with(|| edge_core::canonical::line_order(b.through, a.through))
+            })
+            .unwrap();
+        assert_eq!(best, &single.result.certificate, "{k} shards");
+    }
+}

@@ -59,15 +59,17 @@
 //!
 //! # When pruning does not pay
 //! On points on very few lines (all on one line, a handful of rows) the undecided sets stop
-//! shrinking and the leaves hold most of the points: leaf work `sum k^2` over leaves of `k`
-//! points then approaches the sweep's `N^2`. The search counts it, and once it exceeds `m^2`
-//! (`m` distinct points), or one leaf alone holds half the points (`k^2 > m^2 / 4`), it stops
-//! and runs the exact sweep ([`primal_sweep::sweep_threads`]) instead, so such inputs cost at
-//! most about two sweeps, and those with one dominant line about one
-//! ([`BoundStats::sweep_fallback`] says so). The sweep breaks ties by the same rule
-//! (`edge_core::canonical`), so the fallback's certificate is the one the search would have
-//! returned. It stops under the same rules (deadline, stop flag) between its chunks, with the
-//! interval the branch and bound had when it gave up.
+//! shrinking and the leaves hold most of the points; on very flat landscapes (the records'
+//! optimised sets) nothing prunes. The search then gives up and runs the exact sweep
+//! ([`primal_sweep::sweep_part_until`]) instead ([`BoundStats::sweep_fallback`] says so), by
+//! the rule of [`give_up`]: a probe before the search (the first leaf of the depth-first order,
+//! found without searching, holds about 41% of the points or more), or its own work passing a
+//! sixth of the sweep's plus its progress. Such runs cost about 1.2 sweeps (1.1 to 1.35
+//! measured). The sweep breaks
+//! ties by the same rule (`edge_core::canonical`), so the fallback's certificate is the one the
+//! search would have returned. It stops under the same rules (deadline, stop flag) between its
+//! chunks, with the interval the branch and bound had when it gave up. A shard gives up on the
+//! probe only, as every shard of that input does, and sweeps its share of the pivots.
 //!
 //! ```
 //! use geom_predicates::Point;
@@ -89,6 +91,7 @@
 
 pub mod cell;
 pub mod classify;
+pub mod give_up;
 pub mod leaf;
 pub mod proof;
 pub mod search;

@@ -34,6 +34,7 @@
 
 use crate::cell::{Cell, Family, Half};
 use crate::classify::{Soa, keep_not_above, keep_not_below};
+use crate::give_up;
 use crate::leaf::Leaf;
 use crate::proof::{Node, Proof, points_sha256, terminal_key, trees};
 use edge_core::discrepancy::{d_enclosure, d_enclosure_from_area};
@@ -210,10 +211,16 @@ pub struct Shared {
     /// The open bound of every task (f64 bits): its root bound before it starts, the largest
     /// bound over its stack while it runs, 0 when finished.
     open: Vec<AtomicU64>,
-    /// The leaf work so far, the sum of `k^2` over the leaves of `k` points.
-    leaf_work: AtomicU64,
-    /// The leaf work beyond which the search gives up for the sweep.
-    leaf_budget: u64,
+    /// The work so far, in classifications ([`crate::give_up`]): cells, classifications and
+    /// leaves, as each search flushes them.
+    work: AtomicU64,
+    /// The work beyond which the search may give up for the sweep (`u64::MAX`: never, on the
+    /// work; the probe may still give up), and the sweep's own ([`crate::give_up`]).
+    work_budget: u64,
+    sweep_work: u64,
+    /// The tasks' weights (their points squared): all of them, and those finished.
+    task_weight: u64,
+    task_weight_done: AtomicU64,
     /// Set when the budget is exceeded: every search stops.
     give_up: AtomicBool,
     /// [`Options::collect_above`].
@@ -221,6 +228,20 @@ pub struct Shared {
 }
 
 impl Shared {
+    /// Adds `w` to the work; gives up (and says so) by the rule of [`crate::give_up`].
+    fn add_work(&self, w: u64) -> bool {
+        let total = self.work.fetch_add(w, Ordering::Relaxed).saturating_add(w);
+        if total <= self.work_budget {
+            return false;
+        }
+        let done = self.task_weight_done.load(Ordering::Relaxed);
+        let over = give_up::gives_up(total, self.sweep_work, done, self.task_weight);
+        if over {
+            self.give_up.store(true, Ordering::Relaxed);
+        }
+        over
+    }
+
     fn new(opts: &Options) -> Shared {
         Shared {
             best_lo: AtomicU64::new(lower_bound_f64(opts).to_bits()),
@@ -232,8 +253,11 @@ impl Shared {
             last_progress: AtomicU64::new(0),
             start: Instant::now(),
             open: Vec::new(),
-            leaf_work: AtomicU64::new(0),
-            leaf_budget: u64::MAX,
+            work: AtomicU64::new(0),
+            work_budget: u64::MAX,
+            sweep_work: u64::MAX,
+            task_weight: 0,
+            task_weight_done: AtomicU64::new(0),
             give_up: AtomicBool::new(false),
             collect_above: opts.collect_above,
         }
@@ -448,6 +472,14 @@ pub struct Task {
     stall: u8,
 }
 
+impl Task {
+    /// Its share of the search's work, as the progress of the give-up rule counts it: its
+    /// points squared.
+    fn weight(&self) -> u64 {
+        self.points.len() as u64
+    }
+}
+
 /// A proven f64 upper bound of `UB(C)`: the area enclosures are outward, `k / N` is within `u`
 /// of its value (both integers are exact in f64 below 2^53), each subtraction adds at most `2u`
 /// (operands at most 2), and the final `+ 8u` covers these and its own rounding.
@@ -474,6 +506,8 @@ struct Search<'a, 's> {
     slot: Option<usize>,
     /// The terminal cells so far ([`crate::proof::terminal_key`]), when a proof is recorded.
     terminals: Option<Vec<u128>>,
+    /// The work of cells and classifications already added to [`Shared`]'s.
+    flushed: u64,
 }
 
 impl<'a, 's> Search<'a, 's> {
@@ -489,7 +523,17 @@ impl<'a, 's> Search<'a, 's> {
             tasks: Vec::new(),
             slot: None,
             terminals: opts.proof.then(Vec::new),
+            flushed: 0,
         }
+    }
+
+    /// Adds the cells and classifications since the last call to the shared work
+    /// ([`crate::give_up`]).
+    fn flush_work(&mut self) {
+        let s = &self.tracker.stats;
+        let work = give_up::CELL * s.cells + s.classifications;
+        self.tracker.shared.add_work(work - self.flushed);
+        self.flushed = work;
     }
 
     fn record(&mut self, cell: &Cell, node: Node) {
@@ -531,6 +575,7 @@ impl<'a, 's> Search<'a, 's> {
             since_check = since_check.wrapping_add(1);
             if since_check >= 256 {
                 since_check = 0;
+                self.flush_work();
                 self.stack.push(f);
                 if self.should_stop() {
                     return false;
@@ -594,15 +639,17 @@ impl<'a, 's> Search<'a, 's> {
         ) else {
             let (o, k) = (f.off, f.len);
             let shared = self.tracker.shared;
-            let work = (k * k) as u64;
-            let total = shared.leaf_work.fetch_add(work, Ordering::Relaxed) + work;
-            if total > shared.leaf_budget || 4 * work > shared.leaf_budget {
+            // A leaf that alone would cost more than the sweep is not worth it; any other is
+            // evaluated, and its lines counted as the work it was (collinear points make far
+            // fewer lines than the k (k + 9) of the estimate).
+            if give_up::leaf_cost(k as u64) > shared.sweep_work {
                 shared.give_up.store(true, Ordering::Relaxed);
                 self.stack.push(f);
                 return;
             }
             self.tracker.stats.leaves += 1;
             self.record(&f.cell, Node::Leaf);
+            let lines = self.tracker.stats.leaf_lines;
             self.leaf.evaluate(
                 &f.cell,
                 &self.arena.xs[o..o + k],
@@ -611,6 +658,8 @@ impl<'a, 's> Search<'a, 's> {
                 f.below,
                 &mut self.tracker,
             );
+            let lines = self.tracker.stats.leaf_lines - lines;
+            shared.add_work(give_up::LINE.saturating_mul(lines));
             return;
         };
         let lo = f.cell.half(along_u, Half::Low);
@@ -706,13 +755,15 @@ pub fn search(
         return Err(EngineError::EmptyInput);
     }
     let mut shared = Shared::new(opts);
-    if opts.prune && !opts.proof && opts.collect_above.is_none() {
-        // A sweep visits about m^2 lines for m distinct points; a leaf of k points costs about
-        // k^2 lines. When the leaves add up to m^2, or one leaf alone to m^2 / 4 (it holds half
-        // the points), the sweep is used.
-        let m = distinct.len() as u64;
-        shared.leaf_budget = (m * m).max(4096);
+    // When pruning does not pay, the sweep instead (crate::give_up): on the work for a whole
+    // run, on the probe alone for a shard (whose decision must be every shard's).
+    let may_give_up = opts.prune && !opts.proof && opts.collect_above.is_none();
+    let budget = give_up::budget(distinct.len() as u64);
+    if may_give_up && shard.is_none() {
+        shared.work_budget = budget;
+        shared.sweep_work = give_up::sweep_cost(distinct.len() as u64);
     }
+    let probe = may_give_up && opts.separating.is_none();
     // Phase 1: one thread, down to TASK_DEPTH.
     let (mut tracker_stats, max, first_collected, tasks, stopped_open, mut terminals) = {
         let mut first = Search::new(n, opts, &shared);
@@ -751,7 +802,22 @@ pub fn search(
             for i in 2 * k..2 * k + k2 {
                 undecided.push(pts.xs[i], pts.ys[i], pts.ws[i]);
             }
-            first.push_root(cell, &undecided, below, n as u64 - above - below, 0);
+            let und = n as u64 - above - below;
+            if probe {
+                let stats = &mut first.tracker.stats;
+                let k0 = give_up::first_leaf(
+                    cell,
+                    &undecided,
+                    (below, und),
+                    n,
+                    opts,
+                    &mut stats.classifications,
+                );
+                if give_up::probe_gives_up(k0 as u64, distinct.len() as u64) {
+                    shared.give_up.store(true, Ordering::Relaxed);
+                }
+            }
+            first.push_root(cell, &undecided, below, und, 0);
         }
         let done = first.run();
         let open = (!done).then(|| first.open_bound());
@@ -777,13 +843,18 @@ pub fn search(
         .iter()
         .map(|t| AtomicU64::new(t.ub.to_bits()))
         .collect();
+    shared.task_weight = tasks.iter().map(Task::weight).sum();
     let shared = &shared;
     let run_task = |(i, t): (usize, Task)| {
         let mut s = Search::new(n, opts, shared);
         s.slot = Some(i);
         s.push_root(t.cell, &t.points, t.below, t.und, t.stall);
+        let weight = t.weight();
         drop(t);
         let done = s.run();
+        if done {
+            shared.task_weight_done.fetch_add(weight, Ordering::Relaxed);
+        }
         let open = if done { 0.0 } else { s.open_bound() };
         (s.tracker, open, s.terminals)
     };
@@ -825,8 +896,14 @@ pub fn search(
         // Pruning does not pay on this input (points on few lines): the exact sweep instead,
         // under the same stop rules (checked after each of its chunks).
         let halt = AtomicBool::new(false);
-        let swept =
-            primal_sweep::sweep_threads_until(all, rayon_threads(opts.threads), &halt, |_, _| {
+        // A shard gives up only on the probe, as every shard does: each sweeps its share of
+        // the pivots, and the shares merge into the whole sweep (crate::give_up).
+        let swept = primal_sweep::sweep_part_until(
+            all,
+            shard,
+            rayon_threads(opts.threads),
+            &halt,
+            |_, _| {
                 if shared
                     .stop
                     .as_ref()
@@ -835,7 +912,8 @@ pub fn search(
                 {
                     halt.store(true, Ordering::Relaxed);
                 }
-            })?;
+            },
+        )?;
         let mut stats = merged.stats;
         stats.sweep_fallback = true;
         if let Some(r) = swept {

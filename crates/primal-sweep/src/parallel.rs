@@ -82,12 +82,53 @@ pub fn sweep_threads_until(
     stop: &AtomicBool,
     progress: impl Fn(usize, usize) + Sync,
 ) -> Result<Option<EdgeDiscrepancy>, EngineError> {
+    sweep_part_until(points, None, threads, stop, progress)
+}
+
+/// [`sweep_threads_until`] over part `i` of `k` of the pivots only (`part = Some((i, k))`: the
+/// distinct points whose index in [`Multiset::distinct`] is `i` modulo `k`; `None`: all):
+/// the exact maximum over the lines through those pivots and the six lines through two
+/// corners, with the canonical certificate (`edge_core::canonical`). The maximum of the `k`
+/// parts' values, ties to the least line by `edge_core::canonical::line_order`, is the whole
+/// sweep's result, certificate included; `progress` counts the part's pivots.
+///
+/// ```
+/// use std::sync::atomic::AtomicBool;
+/// let pts = sampling_patterns::uniform(60, 2);
+/// let go = AtomicBool::new(false);
+/// let part = |i| primal_sweep::sweep_part_until(&pts, Some((i, 3)), 1, &go, |_, _| {});
+/// let parts: Vec<_> = (0..3).map(|i| part(i).unwrap().unwrap().certificate).collect();
+/// let best = parts.iter().max_by(|a, b| a.value.cmp(&b.value).then_with(|| {
+///     edge_core::canonical::line_order(b.through, a.through)
+/// }));
+/// assert_eq!(best, Some(&primal_sweep::sweep(&pts).unwrap().certificate));
+/// ```
+///
+/// # Errors
+/// [`EngineError::EmptyInput`] for no points.
+///
+/// # Panics
+/// If `part` is `Some((i, k))` with `i >= k`.
+pub fn sweep_part_until(
+    points: &[Point],
+    part: Option<(usize, usize)>,
+    threads: usize,
+    stop: &AtomicBool,
+    progress: impl Fn(usize, usize) + Sync,
+) -> Result<Option<EdgeDiscrepancy>, EngineError> {
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
     EngineError::check_count(points.len())?;
     let set = Multiset::new(points);
-    let total = set.distinct().len();
+    let selected: Vec<usize> = match part {
+        None => (0..set.distinct().len()).collect(),
+        Some((i, k)) => {
+            assert!(i < k, "bug: part {i} of {k}");
+            (i..set.distinct().len()).step_by(k).collect()
+        }
+    };
+    let total = selected.len();
     let chunk = chunk_size(total, set.len());
     let chunks = total.div_ceil(chunk);
     let done = AtomicUsize::new(0);
@@ -95,17 +136,17 @@ pub fn sweep_threads_until(
         if stop.load(Ordering::Relaxed) {
             return None;
         }
-        let pivots = c * chunk..((c + 1) * chunk).min(total);
+        let pivots = &selected[c * chunk..((c + 1) * chunk).min(total)];
         let swept = pivots.len();
         let mut best = BestLine::new(set.len());
-        sweep_pivots(&set, pivots, &mut best);
+        sweep_pivots(&set, pivots.iter().copied(), &mut best);
         let d = done.fetch_add(swept, Ordering::Relaxed) + swept;
         progress(d, total);
         Some(best)
     };
     // One worker, or a sweep smaller than the pool's start-up, runs here, in order; so does a
     // pool that cannot start (no threads to be had): that changes the speed, not the answer.
-    let workers = threads.clamp(1, chunks);
+    let workers = threads.clamp(1, chunks.max(1));
     let serial = || (0..chunks).map(sweep_chunk).collect();
     let trackers: Vec<Option<BestLine>> = if workers == 1 || total * set.len() <= SERIAL_ITEMS {
         serial()

@@ -26,7 +26,7 @@ pub enum Engine {
     /// The radial sweep in plain f64 with no filter: fast and NOT exact; for measuring error.
     Float,
     /// Branch and bound over boxes of lines (the default): exact and output-sensitive (fast on
-    /// large N; where pruning fails it gives up for the sweep, at most about twice its time); with --time-limit or --gap
+    /// large N; where pruning fails it gives up for the sweep, at about 1.2 times its time); with --time-limit or --gap
     /// it may stop early with a certified interval.
     Bound,
 }
