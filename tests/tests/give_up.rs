@@ -175,15 +175,8 @@ fn shards_that_give_up_share_one_sweep_and_merge_exactly() {
             "{k} shards visit {lines} lines, one sweep {}",
             sweep.stats.candidates
         );
-        let best = shards
-            .iter()
-            .map(|s| &s.result.certificate)
-            .max_by(|a, b| {
-                a.value
-                    .cmp(&b.value)
-                    .then_with(|| edge_core::canonical::line_order(b.through, a.through))
-            })
-            .unwrap();
+        let best =
+            edge_core::canonical::best_of(shards.iter().map(|s| &s.result.certificate)).unwrap();
         assert_eq!(best, &single.result.certificate, "{k} shards");
     }
 }

@@ -45,6 +45,18 @@ pub fn line_order(a: [Point; 2], b: [Point; 2]) -> Ordering {
     line_key(a).cmp(&line_key(b))
 }
 
+/// The certificate of the best of several parts' results (shards, pivot subsets, ranges of
+/// lines of one point set): the largest exact value, ties to the least line by
+/// [`line_order`]. When the parts' candidate lines make up all of a run's, it is that run's
+/// certificate (the rule every engine applies to its own lines).
+pub fn best_of<'a>(parts: impl IntoIterator<Item = &'a Certificate>) -> Option<&'a Certificate> {
+    parts.into_iter().max_by(|a, b| {
+        a.value
+            .cmp(&b.value)
+            .then_with(|| line_order(b.through, a.through))
+    })
+}
+
 /// `(false, m, c)` for `y = m x + c`, `(true, x, 0)` for a vertical line.
 fn line_key([a, b]: [Point; 2]) -> (bool, BigRational, BigRational) {
     if a.x() == b.x() {

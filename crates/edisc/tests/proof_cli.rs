@@ -59,13 +59,20 @@ fn prove(points: &Path) -> (PathBuf, PathBuf) {
 }
 
 fn verify(points: &Path, cert: &Path, proof: &Path) -> Output {
-    edisc(&[
+    verify_with(points, cert, proof, &[])
+}
+
+/// [`verify`] with more arguments.
+fn verify_with(points: &Path, cert: &Path, proof: &Path, extra: &[&str]) -> Output {
+    let mut args = vec![
         "verify",
         points.to_str().unwrap(),
         cert.to_str().unwrap(),
         "--proof",
         proof.to_str().unwrap(),
-    ])
+    ];
+    args.extend_from_slice(extra);
+    edisc(&args)
 }
 
 #[test]
@@ -167,17 +174,7 @@ fn a_proof_over_the_replay_budget_is_refused_before_the_work() {
         .and_then(|s| s.parse().ok())
         .unwrap_or_else(|| panic!("no leaf work in {said}"));
     let p = |v: u64| v.to_string();
-    let run = |budget: &str| {
-        edisc(&[
-            "verify",
-            points.to_str().unwrap(),
-            cert.to_str().unwrap(),
-            "--proof",
-            proof.to_str().unwrap(),
-            "--max-replay",
-            budget,
-        ])
-    };
+    let run = |budget: &str| verify_with(&points, &cert, &proof, &["--max-replay", budget]);
     assert!(run(&p(work)).status.success());
     let out = run(&p(work / 2));
     assert_eq!(out.status.code(), Some(1));

@@ -112,14 +112,7 @@ fn main() {
                 .map(|i| bound_shard(&pts, i, k, &one).unwrap())
                 .collect();
             let t_shards = cpu_seconds() - t;
-            let best = parts
-                .iter()
-                .map(|s| &s.result.certificate)
-                .max_by(|a, b| {
-                    a.value
-                        .cmp(&b.value)
-                        .then_with(|| edge_core::canonical::line_order(b.through, a.through))
-                })
+            let best = edge_core::canonical::best_of(parts.iter().map(|s| &s.result.certificate))
                 .expect("k >= 1");
             let exact = parts
                 .iter()

@@ -98,9 +98,7 @@ pub fn sweep_threads_until(
 /// let go = AtomicBool::new(false);
 /// let part = |i| primal_sweep::sweep_part_until(&pts, Some((i, 3)), 1, &go, |_, _| {});
 /// let parts: Vec<_> = (0..3).map(|i| part(i).unwrap().unwrap().certificate).collect();
-/// let best = parts.iter().max_by(|a, b| a.value.cmp(&b.value).then_with(|| {
-///     edge_core::canonical::line_order(b.through, a.through)
-/// }));
+/// let best = edge_core::canonical::best_of(&parts);
 /// assert_eq!(best, Some(&primal_sweep::sweep(&pts).unwrap().certificate));
 /// ```
 ///

@@ -102,14 +102,10 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
         )));
     }
     // The exact maximum; ties to the least line (the engine's own rule, edge_core::canonical).
+    let best_cert = edge_core::canonical::best_of(shards.iter().map(|s| &s.cert));
     let best = shards
         .iter()
-        .max_by(|a, b| {
-            a.cert
-                .value
-                .cmp(&b.cert.value)
-                .then_with(|| edge_core::canonical::line_order(b.cert.through, a.cert.through))
-        })
+        .find(|s| Some(&s.cert) == best_cert)
         .expect("at least one shard");
     let value = best.cert.value.clone();
     for s in &shards {
