@@ -474,7 +474,7 @@ pub struct Task {
 
 impl Task {
     /// Its share of the search's work, as the progress of the give-up rule counts it: its
-    /// points squared.
+    /// number of undecided points.
     fn weight(&self) -> u64 {
         self.points.len() as u64
     }
