@@ -120,6 +120,9 @@ fn certificate_from(certificate: &Bound<'_, PyAny>) -> PyResult<Certificate> {
     )))
 }
 
+// The Python signature's default is a literal, so that `inspect` (and the stubs) read it.
+const _: () = assert!(edge_verify::proof::DEFAULT_MAX_LEAF_WORK == 100_000_000_000);
+
 /// Re-checks a certificate against the points with the independent exact verifier, and
 /// replays a proof of maximality if one is given.
 ///
@@ -142,7 +145,7 @@ fn certificate_from(certificate: &Bound<'_, PyAny>) -> PyResult<Certificate> {
 /// fails (another point set, another value, a truncated or damaged file), ValueError for
 /// points or a certificate that cannot be read, OSError for a proof file that cannot be.
 #[pyfunction]
-#[pyo3(signature = (points, certificate, *, proof = None, max_replay = edge_verify::proof::DEFAULT_MAX_LEAF_WORK))]
+#[pyo3(signature = (points, certificate, *, proof = None, max_replay = 100000000000))]
 pub fn verify<'py>(
     py: Python<'py>,
     points: &Bound<'py, PyAny>,
