@@ -180,3 +180,24 @@ fn shards_that_give_up_share_one_sweep_and_merge_exactly() {
         assert_eq!(best, &single.result.certificate, "{k} shards");
     }
 }
+
+#[test]
+fn a_proof_run_that_gives_up_proves_its_value_by_one_leaf_per_root() {
+    let pts = near_collinear();
+    let o = bound_with(
+        &pts,
+        &Options {
+            proof: true,
+            ..Options::default()
+        },
+    )
+    .unwrap();
+    assert!(o.stats.sweep_fallback && o.upper.is_none());
+    let proof = o
+        .proof
+        .expect("a finished run with a proof asked for has one");
+    assert_eq!(proof.cells(), 2);
+    assert_eq!(proof.value, o.result.certificate.value);
+    let r = edge_verify::proof::verify_proof(&pts, &proof.value, &proof.to_bytes());
+    assert!(r.is_ok(), "{r:?}");
+}

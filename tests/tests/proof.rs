@@ -212,29 +212,52 @@ fn a_proof_catches_a_wrong_lower_bound() {
 }
 
 #[test]
-fn a_forged_proof_of_one_huge_leaf_is_refused_before_its_work() {
-    // One leaf per family holding all 6400 points would take about 1.3e11 point tests (hours).
-    let pts = sampling_patterns::uniform(6400, 3);
-    let forged = Proof {
+fn a_proof_of_one_leaf_per_root_replays_as_a_sweep_within_its_budget() {
+    // The proof a search that gave up writes: each root one leaf, checked by a radial sweep
+    // about every point, O(k^2 log k); a budget below that is refused before the leaf's work.
+    use edge_verify::proof::{leaf_work, verify_proof_within};
+    let pts = sampling_patterns::uniform(2000, 3);
+    let d = primal_sweep::sweep(&pts).unwrap().certificate.value;
+    let one_leaf = |value: BigRational| Proof {
         n: pts.len() as u64,
         points_sha256: line_bound::proof::points_sha256(&pts),
-        value: BigRational::new(1.into(), 2.into()),
+        value,
         trees: [vec![Node::Leaf], vec![Node::Leaf]],
     };
-    let e = verify_proof(&pts, &forged.value, &forged.to_bytes()).unwrap_err();
-    match e {
-        ProofError::OverBudget {
-            points,
-            work,
-            budget,
-            ..
-        } => {
-            assert_eq!(points, 6400);
-            assert_eq!(budget, edge_verify::proof::DEFAULT_MAX_LEAF_WORK);
-            assert!(work > budget);
+    let proof = one_leaf(d.clone());
+    let stats = verify_proof(&pts, &d, &proof.to_bytes()).unwrap();
+    assert_eq!(stats.leaf_work, 2 * leaf_work(2000));
+    // A value below D does not replay: the leaf holds a line above it.
+    let below = &d * BigRational::new(99.into(), 100.into());
+    let e = verify_proof(&pts, &below, &one_leaf(below.clone()).to_bytes()).unwrap_err();
+    assert!(matches!(e, ProofError::LineAboveValue { .. }), "{e}");
+    match verify_proof_within(&pts, &d, &proof.to_bytes(), leaf_work(2000) - 1).unwrap_err() {
+        ProofError::OverBudget { points, work, .. } => {
+            assert_eq!(points, 2000);
+            assert_eq!(work, leaf_work(2000));
         }
         e => panic!("not refused for its cost: {e}"),
     }
+    // Such a proof of 120,000 points would take about an hour: the default budget refuses it
+    // before its leaf's work (this test would not end otherwise).
+    let many = sampling_patterns::uniform(120_000, 4);
+    let forged = Proof {
+        n: many.len() as u64,
+        points_sha256: line_bound::proof::points_sha256(&many),
+        value: BigRational::new(1.into(), 2.into()),
+        trees: [vec![Node::Leaf], vec![Node::Leaf]],
+    };
+    let e = verify_proof(&many, &forged.value, &forged.to_bytes()).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            ProofError::OverBudget {
+                points: 120_000,
+                ..
+            }
+        ),
+        "{e}"
+    );
 }
 
 #[test]

@@ -29,6 +29,7 @@
 //! assert!(verify(&pts, &cert).is_ok());
 //! ```
 
+mod pencil;
 pub mod proof;
 
 use edge_core::{Certificate, Side};

@@ -200,10 +200,9 @@ impl fmt::Display for ProofError {
                 budget,
             } => write!(
                 f,
-                "replaying the proof would take more than the budget of {budget} point tests in \
-                 its leaves: the leaf {cell} holds {points} points, bringing the work to {work}; \
-                 the proofs the engine writes stay far below the default, so raise the budget \
-                 (`--max-replay`) only for a proof whose cost you accept"
+                "replaying the proof would take more than the budget of {budget} units of leaf \
+                 work: the leaf {cell} holds {points} points, bringing the work to {work}; \
+                 raise the budget (`--max-replay`) for a proof whose cost you accept"
             ),
             ProofError::LineAboveValue { cell, through, d } => {
                 let [(a, b), (c, e)] = through;
@@ -238,23 +237,25 @@ pub struct ReplayStats {
     pub classifications: u64,
     /// Decisions the float filter left to rationals.
     pub exact_fallbacks: u64,
-    /// Leaf work: for each leaf of `k` points, `k (k + 8) k / 2` point tests at most (its
-    /// `k (k - 1) / 2` pairs and `8 k` lines through a point and a corner or chord end, each
-    /// counted over the `k` points), summed; what [`verify_proof_within`] budgets.
+    /// Leaf work: for each leaf of `k` points, `k (k + 8) log2(k + 8)` ([`leaf_work`]: a radial
+    /// sweep about each point over the others, the corners and its chord ends), summed; what
+    /// [`verify_proof_within`] budgets.
     pub leaf_work: u64,
 }
 
-/// The default budget of [`verify_proof_within`]: `10^11` point tests in leaves, a few minutes
-/// of replay (about 2 ns a test: the proof of 1000 points within `1e-9` of one line, the
-/// engine's worst kind of input, has leaf work `1.1e9` and replays in 2.3 s on a 2-core Intel
-/// Xeon @ 2.60 GHz). The proof of every hard case needs less than a thousandth of it
-/// (a test holds them to that); a forged proof whose one leaf holds 6400 points would need
-/// 1.3 times it, and is refused before any leaf work.
+/// The default budget of [`verify_proof_within`]: `10^11` units of leaf work, about a quarter
+/// of an hour of replay at the measured 5 to 10 ns a unit (2-core Intel Xeon @ 2.60 GHz: the
+/// proof of 1000 points within `1e-9` of one line, one leaf per root, has leaf work `2.0e7`
+/// and replays in 0.16 s; 6400 points in two tight clusters, `1.07e9` in 7.7 s). That is a
+/// proof of about 100,000 points on a few lines (one leaf per root, `3.4e11`, is refused); the
+/// proof of every hard case needs less than a thousandth of it (a test holds them to that).
 pub const DEFAULT_MAX_LEAF_WORK: u64 = 100_000_000_000;
 
 /// The leaf work of a leaf of `k` points ([`ReplayStats::leaf_work`]), saturating.
 pub fn leaf_work(k: u64) -> u64 {
-    k.saturating_mul(k.saturating_add(8)).saturating_mul(k) / 2
+    let items = k.saturating_add(8);
+    let log = u64::from(u64::BITS - items.leading_zeros());
+    k.saturating_mul(items).saturating_mul(log)
 }
 
 /// Replays the proof `bytes` for `points` and the certificate's `value`: `Ok` means no line
@@ -268,11 +269,10 @@ pub fn verify_proof(
 }
 
 /// [`verify_proof`] that refuses ([`ProofError::OverBudget`]) a proof whose leaves would take
-/// more than `max_leaf_work` point tests ([`ReplayStats::leaf_work`]), before checking the
-/// leaf that would pass it. The rest of the replay (rebuilding and classifying cells) costs
-/// at most the number of cells, which the file's size bounds (two bits each), times the
-/// points; the leaves are where a forged proof could ask for far more (cubic in a leaf's
-/// size), so the leaf work is what is bounded.
+/// more than `max_leaf_work` units ([`ReplayStats::leaf_work`]), before checking the leaf that
+/// would pass it. The rest of the replay (rebuilding and classifying cells) costs at most the
+/// number of cells, which the file's size bounds (two bits each), times the points; a leaf
+/// costs up to a radial sweep of all the points, so the leaf work is what is bounded.
 pub fn verify_proof_within(
     points: &[Point],
     value: &BigRational,
@@ -885,40 +885,65 @@ impl<'a> Replay<'a> {
             below,
             areas,
         };
-        for (k, &(x, y, _)) in ids.iter().enumerate() {
+        let total: u64 = ids.iter().map(|p| p.2).sum();
+        let mut items = Vec::with_capacity(ids.len() + 12);
+        for (k, &(x, y, w)) in ids.iter().enumerate() {
             let p = (x, y);
-            for (j, &(qx, qy, _)) in ids.iter().enumerate().skip(k + 1) {
-                self.line(&leaf, (k, p), (Some(j), (qx, qy)))?;
-            }
-            for c in corners {
-                if c != p {
-                    self.line(&leaf, (k, p), (None, c))?;
-                }
-            }
-            for end in chord_ends(p) {
-                if end != p {
-                    self.line(&leaf, (k, p), (None, end))?;
-                }
-            }
+            items.clear();
+            let others = ids.iter().enumerate().filter(|&(j, _)| j != k);
+            items.extend(others.map(|(j, &(qx, qy, qw))| crate::pencil::Item {
+                point: (qx, qy),
+                weight: qw,
+                index: Some(j),
+            }));
+            let defining = corners.into_iter().chain(chord_ends(p)).filter(|&c| c != p);
+            items.extend(defining.map(|c| crate::pencil::Item {
+                point: c,
+                weight: 0,
+                index: None,
+            }));
+            let mut exact = 0;
+            let turned = crate::pencil::turn(
+                p,
+                &mut items,
+                |a, b, c| orient(a, b, c, &mut exact),
+                |line| {
+                    // Vertical lines (in the frame) belong to the other family's tree; a line
+                    // through an earlier point of the leaf was checked from it, with the same
+                    // counts.
+                    if line.vertical || line.least_index.is_some_and(|m| m < k) {
+                        return Ok(());
+                    }
+                    // Below the line is right of the direction from its left point to its right
+                    // point: of the turn's direction when that points right, else its left.
+                    let strictly_left = line.left;
+                    let below = if line.rightward {
+                        total - w - strictly_left - line.on
+                    } else {
+                        strictly_left
+                    };
+                    let open = leaf.below + below;
+                    self.line(&leaf, p, line.through, open, open + line.on + w)
+                },
+            );
+            self.stats.exact_fallbacks += exact;
+            turned?;
             self.horizontal(&leaf, k, p.1)?;
         }
         Ok(())
     }
 
-    /// Checks the line through the leaf's point `i`, `p`, and `q` (the leaf's point `j`, or
-    /// a corner or chord end), in frame coordinates, if it lies in the leaf's closed cell;
-    /// vertical lines (in the frame) belong to the other family's tree. A line through an
-    /// earlier point `m < i` of the leaf was checked already, as the pair `(m, i)`, with the
-    /// same counts: found on the line while counting, it ends the check.
+    /// Checks the line through `p` and `q` (frame coordinates, not vertical), with `open` of
+    /// the points strictly below it and `closed` on or below, if it lies in the leaf's closed
+    /// cell.
     fn line(
         &mut self,
         leaf: &Leaf<'_>,
-        (i, p): (usize, (f64, f64)),
-        (j, q): (Option<usize>, (f64, f64)),
+        p: (f64, f64),
+        q: (f64, f64),
+        open: u64,
+        closed: u64,
     ) -> Result<(), ProofError> {
-        if p.0 == q.0 {
-            return Ok(());
-        }
         let (l, r) = if p.0 < q.0 { (p, q) } else { (q, p) };
         let ex = &mut self.stats.exact_fallbacks;
         let ([u0, u1], [v0, v1]) = (leaf.b.u, leaf.b.v);
@@ -930,26 +955,13 @@ impl<'a> Replay<'a> {
         if !inside {
             return Ok(());
         }
-        let (mut open, mut on) = (leaf.below, 0u64);
-        for (m, &(x, y, w)) in leaf.ids.iter().enumerate() {
-            if m == i || Some(m) == j {
-                on += w;
-                continue;
-            }
-            match orient(l, r, (x, y), ex) {
-                Ordering::Less => open += w,
-                Ordering::Equal if m < i => return Ok(()),
-                Ordering::Equal => on += w,
-                Ordering::Greater => {}
-            }
-        }
         // The line's own area enclosure: u, v in f64 are within 30e of the exact ones (module
         // doc), and A moves by at most half of each change; 1e-12 covers it.
         let s = (r.1 - l.1) / (r.0 - l.0);
         let u = l.1 - s * l.0;
         let (a, b) = area_below_f64(u, u + s);
         let own = (a - MARGIN, b + MARGIN);
-        self.check(leaf, own, open, open + on, [l, r], || {
+        self.check(leaf, own, open, closed, [l, r], || {
             let (lx, ly, rx, ry) = (rat(l.0), rat(l.1), rat(r.0), rat(r.1));
             let s = (&ry - &ly) / (&rx - &lx);
             let u = &ly - &s * &lx;

@@ -347,8 +347,8 @@ fn run_engine(
 /// search tree and writes it there, a proof that no line is worse than the certificate's
 /// (`edisc.verify(points, result, proof=path)` or `edisc verify POINTS CERT --proof PATH`
 /// replays it); `result.proof` describes the file. It needs the whole search: refused with
-/// `time_limit` and with the other engines. The search then never gives up for the sweep, and
-/// the tree takes a few bits per cell of memory until it is written.
+/// `time_limit` and with the other engines. The tree takes a few bits per cell of memory until
+/// it is written; a search that gives up for the sweep proves its value by one leaf per root.
 ///
 /// The GIL is released while the engine runs; Ctrl-C (KeyboardInterrupt) stops the sweep and
 /// the bound engine within a second (the other engines cannot stop early: the call returns at

@@ -133,9 +133,9 @@ const _: () = assert!(edge_verify::proof::DEFAULT_MAX_LEAF_WORK == 100_000_000_0
 /// --proof PATH` wrote, as a path (str or os.PathLike) or its contents (bytes); after the
 /// certificate holds, the search tree is replayed with the verifier's own exact arithmetic
 /// (off the GIL; Ctrl-C returns at once), proving that no line is worse, so `D == value`.
-/// `max_replay`: the most point tests the replay may spend in the proof's leaves (`edisc
-/// verify --max-replay`, default 10^11, a few minutes); a proof that needs more is refused
-/// with `ProofError` before that work.
+/// `max_replay`: the most leaf work the replay may spend (`edisc verify --max-replay`: a leaf
+/// of k points costs k (k + 8) log2(k + 8); default 10^11, about a quarter of an hour); a
+/// proof that needs more is refused with `ProofError` before that work.
 ///
 /// Returns `{"count": int, "area": Fraction, "value": Fraction, "maximal": bool, "proof":
 /// dict or None}`: the recomputed values; `maximal` True when a proof was replayed, and

@@ -295,10 +295,10 @@ enum Command {
         #[arg(long, value_name = "PROOF")]
         proof: Option<PathBuf>,
         /// With --proof: refuse (exit 1, before the work) a proof whose leaves would take more
-        /// than this many point tests to replay (the confirmation prints what a replay used).
-        /// The default, 10^11, is a few minutes of replay: far above what the engine's proofs
-        /// of ordinary sets need, and it stops a forged proof that asks for more; raise it
-        /// only for a proof whose cost you accept.
+        /// than this many units of leaf work to replay (a leaf of k points costs
+        /// k (k + 8) log2(k + 8); the confirmation prints what a replay used). The default,
+        /// 10^11, is about a quarter of an hour of replay: far above what proofs of ordinary
+        /// sets need; raise it for a proof whose cost you accept.
         #[arg(long, value_name = "TESTS", default_value_t = edge_verify::proof::DEFAULT_MAX_LEAF_WORK)]
         max_replay: u64,
     },

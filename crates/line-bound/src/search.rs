@@ -106,9 +106,10 @@ pub struct Options {
     pub target: Option<f64>,
     /// Called with the certified interval as the search runs ([`ProgressFn`]).
     pub progress: Option<ProgressFn>,
-    /// Record the search tree as a proof of maximality ([`crate::proof`]). A run with a proof
-    /// never gives up for the sweep (the proof is the tree), so it can be slower on points on
-    /// few lines; the proof is kept only when the search finishes over both whole roots.
+    /// Record the search tree as a proof of maximality ([`crate::proof`]); the proof is kept
+    /// only when the search finishes over both whole roots. A run that gives up for the sweep
+    /// ([`crate::give_up`]) proves its value by each family's root as one leaf, which the
+    /// verifier checks by a radial sweep about every point.
     pub proof: bool,
     /// Search only the lines that may separate these two points: a cell whose every line is
     /// proven to have both strictly on one side ([`Cell::separates_neither`]) is dropped.
@@ -757,7 +758,7 @@ pub fn search(
     let mut shared = Shared::new(opts);
     // When pruning does not pay, the sweep instead (crate::give_up): on the work for a whole
     // run, on the probe alone for a shard (whose decision must be every shard's).
-    let may_give_up = opts.prune && !opts.proof && opts.collect_above.is_none();
+    let may_give_up = opts.prune && opts.collect_above.is_none();
     let budget = give_up::budget(distinct.len() as u64);
     if may_give_up && shard.is_none() {
         shared.work_budget = budget;
@@ -919,11 +920,22 @@ pub fn search(
         if let Some(r) = swept {
             stats.exact_evaluations += r.stats.exact_evaluations;
             stats.offered += r.stats.candidates;
+            // A proof of a search that gave up: each family's root as one leaf, which the
+            // verifier checks by a radial sweep about every point (about two sweeps' work).
+            let whole = shard.is_none()
+                && opts.separating.is_none()
+                && roots == Family::BOTH.map(Cell::root).as_slice();
+            let proof = (opts.proof && whole).then(|| Proof {
+                n: n as u64,
+                points_sha256: points_sha256(all),
+                value: r.certificate.value.clone(),
+                trees: [vec![Node::Leaf], vec![Node::Leaf]],
+            });
             return Ok(Outcome {
                 certificate: r.certificate,
                 stats,
                 open: None,
-                proof: None,
+                proof,
                 collected: Vec::new(),
             });
         }

@@ -156,8 +156,8 @@ def verify(
     max_replay: int = 100_000_000_000,
 ) -> _Verified:
     """Re-checks a certificate with the independent exact verifier, and replays a proof of
-    maximality (a path, or the file's bytes) if one is given, within max_replay point tests
-    in its leaves."""
+    maximality (a path, or the file's bytes) if one is given, within max_replay units of leaf
+    work."""
 
 def star(
     points: _Points, measures: Union[str, Iterable[str], None] = None

@@ -11,7 +11,7 @@ use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 
 /// Verifies the JSON certificate `cert_text` for `points`, and replays the proof of
-/// maximality `(name, bytes)` if one is given, within `max_replay` point tests in its leaves
+/// maximality `(name, bytes)` if one is given, within `max_replay` units of leaf work
 /// ([`edge_verify::proof::verify_proof_within`]); the confirmation on success.
 ///
 /// # Errors
