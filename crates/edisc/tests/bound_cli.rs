@@ -522,8 +522,8 @@ fn a_shard_below_the_bound_exits_zero_and_the_merge_is_exact() {
     assert_eq!(merged["certificate"], single["certificate"]);
 }
 
-/// Merges `edge --shard i/k --json` of `f` for every `i`, with `extra` arguments.
-fn merged_shards(f: &str, k: usize, extra: &[&str], tag: &str) -> serde_json::Value {
+/// The files of `edge --shard i/k --json` of `f` for every `i`, with `extra` arguments.
+fn shard_files(f: &str, k: usize, extra: &[&str], tag: &str) -> Vec<std::path::PathBuf> {
     let mut paths = Vec::new();
     for i in 0..k {
         let shard = format!("{i}/{k}");
@@ -535,6 +535,12 @@ fn merged_shards(f: &str, k: usize, extra: &[&str], tag: &str) -> serde_json::Va
         std::fs::write(&path, &out.stdout).unwrap();
         paths.push(path);
     }
+    paths
+}
+
+/// Merges `edge --shard i/k --json` of `f` for every `i`, with `extra` arguments.
+fn merged_shards(f: &str, k: usize, extra: &[&str], tag: &str) -> serde_json::Value {
+    let paths = shard_files(f, k, extra, tag);
     let args: Vec<&str> = std::iter::once("merge")
         .chain(paths.iter().map(|p| p.to_str().unwrap()))
         .collect();
@@ -564,6 +570,22 @@ fn on_inputs_that_give_up_every_shard_split_merges_into_the_single_runs_certific
                 merged["certificate"], single["certificate"],
                 "{f}, {k} shards"
             );
+        }
+        // Shards that disagree on giving up (from other versions) are refused.
+        if file == &files[1] {
+            let one = shard_files(f, 2, &[], "mixed");
+            let mut v: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(&one[1]).unwrap()).unwrap();
+            assert_eq!(
+                v["search"]["sweep_fallback"], true,
+                "the vertical run gives up"
+            );
+            v["search"]["sweep_fallback"] = false.into();
+            std::fs::write(&one[1], v.to_string()).unwrap();
+            let args = ["merge", one[0].to_str().unwrap(), one[1].to_str().unwrap()];
+            let out = edisc(&args);
+            assert_eq!(out.status.code(), Some(2));
+            assert!(String::from_utf8_lossy(&out.stderr).contains("gave up for the sweep but"));
         }
         // With the exact value as every shard's lower bound, too.
         let value = single["value"].as_str().unwrap().to_string();

@@ -101,6 +101,20 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
             missing.join(", ")
         )));
     }
+    // A shard that gave up for the sweep covers the lines through its share of the pivots, the
+    // others the lines of their cells: only all of one kind cover every line. The engine makes
+    // that decision alike in every shard (line_bound::give_up); a mix comes from other versions.
+    let fell_back = |s: &Shard| s.json.search.as_ref().is_some_and(|x| x.sweep_fallback);
+    if let (Some(a), Some(b)) = (
+        shards.iter().find(|s| fell_back(s)),
+        shards.iter().find(|s| !fell_back(s)),
+    ) {
+        return Err(Failure::BadInput(format!(
+            "{} gave up for the sweep but {} did not: the shards come from different versions of \
+             edisc, and together they need not cover every line; rerun them with one version",
+            a.name, b.name
+        )));
+    }
     // The exact maximum; ties to the least line (the engine's own rule, edge_core::canonical).
     let best_cert = edge_core::canonical::best_of(shards.iter().map(|s| &s.cert));
     let best = shards
