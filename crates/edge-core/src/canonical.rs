@@ -20,10 +20,9 @@
 //! Exact throughout: the order compares rationals, membership on the line is an exact
 //! orientation.
 
-use crate::discrepancy::d_exact;
-use crate::{CandidateKind, Certificate, Side, count_left};
+use crate::{CandidateKind, Certificate, line_discrepancy};
 use geom_predicates::exact::rational;
-use geom_predicates::{Orientation, Point, area_left_exact, orient, special_chords};
+use geom_predicates::{Orientation, Point, orient, special_chords};
 use num_rational::BigRational;
 use std::cmp::Ordering;
 
@@ -129,33 +128,17 @@ pub fn canonical_certificate(points: &[Point], cert: &Certificate) -> Certificat
         },
     };
     let [a, b] = through;
-    let counts = count_left(points, a, b);
-    let area = area_left_exact(a, b);
-    let (value, closed_wins) = d_exact(&area, counts, points.len());
+    let line = line_discrepancy(points, a, b).expect("a certificate's points are distinct");
     assert_eq!(
-        value, cert.value,
+        line.value, cert.value,
         "bug: the canonical form of a line has another value"
     );
-    Certificate {
-        n: points.len(),
-        through,
-        side: Side::Left,
-        count: if closed_wins {
-            counts.closed
-        } else {
-            counts.open
-        },
-        counts_on_line: closed_wins,
-        area,
-        value,
-        kind,
-    }
+    line.certificate(points.len(), through, kind)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::line_discrepancy;
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y).unwrap()
@@ -164,20 +147,7 @@ mod tests {
     /// The certificate of the line through `a` and `b` as an engine would write it.
     fn described(points: &[Point], a: Point, b: Point) -> Certificate {
         let l = line_discrepancy(points, a, b).unwrap();
-        Certificate {
-            n: points.len(),
-            through: [a, b],
-            side: Side::Left,
-            count: if l.closed_wins {
-                l.counts.closed
-            } else {
-                l.counts.open
-            },
-            counts_on_line: l.closed_wins,
-            area: l.area,
-            value: l.value,
-            kind: CandidateKind::PointPair,
-        }
+        l.certificate(points.len(), [a, b], CandidateKind::PointPair)
     }
 
     #[test]

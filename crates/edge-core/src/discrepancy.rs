@@ -5,6 +5,7 @@
 //! `d(L) = max(A - C_open / N, C_closed / N - A)` (notes, section 1). The other side gives the
 //! same value.
 
+use crate::{CandidateKind, Certificate, Side};
 use geom_predicates::exact::U;
 use geom_predicates::{
     AREA_ERROR, DegenerateSegment, Enclosure, Orientation, Point, area_left_enclosure,
@@ -55,6 +56,27 @@ pub struct LineDiscrepancy {
     /// True when `C_closed / N - A` is the larger term (points on the line counted), false when
     /// `A - C_open / N` is (ties report `false`).
     pub closed_wins: bool,
+}
+
+impl LineDiscrepancy {
+    /// The certificate of this line through `through` (the two points it was computed for)
+    /// for a pattern of `n` points: its left side, with the count of the larger term.
+    pub fn certificate(self, n: usize, through: [Point; 2], kind: CandidateKind) -> Certificate {
+        Certificate {
+            n,
+            through,
+            side: Side::Left,
+            count: if self.closed_wins {
+                self.counts.closed
+            } else {
+                self.counts.open
+            },
+            counts_on_line: self.closed_wins,
+            area: self.area,
+            value: self.value,
+            kind,
+        }
+    }
 }
 
 /// `d(L)` from the exact area and the counts of `n` points.
