@@ -55,10 +55,19 @@ fn shape_text(shape: &[usize]) -> String {
     }
 }
 
-/// Reads `points` (anything `numpy.asarray` makes an `(n, 2)` array of numbers of) into
-/// validated points, exactly.
+/// Reads `points` (anything `numpy.asarray` makes an `(n, 2)` array of numbers of, or the
+/// path of a point file as a `str` or `os.PathLike`) into validated points, exactly.
 pub fn points_from(points: &Bound<'_, PyAny>) -> PyResult<Vec<Point>> {
     let py = points.py();
+    if points.is_none() {
+        return Err(PyValueError::new_err(
+            "points: None is no points; give an array of shape (n, 2), a list of (x, y) pairs, \
+             or the path of a point file",
+        ));
+    }
+    if let Some(path) = path_of(points)? {
+        return read_point_file(&path);
+    }
     let np = py.import("numpy")?;
     let arr = np.call_method1("asarray", (points,)).map_err(|e| {
         if e.is_instance_of::<PyValueError>(py) || e.is_instance_of::<PyTypeError>(py) {
@@ -118,6 +127,29 @@ pub fn points_from(points: &Bound<'_, PyAny>) -> PyResult<Vec<Point>> {
             dtype.str()?
         ))),
     }
+}
+
+/// `points` as a path, when it is a `str` or an `os.PathLike`.
+fn path_of(points: &Bound<'_, PyAny>) -> PyResult<Option<std::path::PathBuf>> {
+    let py = points.py();
+    let path_like = py.import("os")?.getattr("PathLike")?;
+    if points.is_instance_of::<pyo3::types::PyString>() || points.is_instance(&path_like)? {
+        return Ok(Some(points.extract()?));
+    }
+    Ok(None)
+}
+
+/// The points of a point file (the format of `edisc edge FILE`): `OSError` when it cannot be
+/// read, `ValueError` naming the line when it is not a point file.
+pub fn read_point_file(path: &std::path::Path) -> PyResult<Vec<Point>> {
+    let bytes = std::fs::read(path).map_err(|e| crate::proof::os_error(path, "cannot read", &e))?;
+    let name = path.display();
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let upto = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let line = upto.iter().filter(|&&b| b == b'\n').count() + 1;
+        PyValueError::new_err(format!("{name}: line {line}: not UTF-8 text"))
+    })?;
+    edisc::pointfile::parse_points(&text).map_err(|e| PyValueError::new_err(format!("{name}: {e}")))
 }
 
 fn read_rows<T: numpy::Element + Copy>(

@@ -24,40 +24,23 @@
 //! function has no `--gap` or `--shard`).
 
 use crate::convert::points_from;
+use crate::errors::to_py;
 use crate::run::{INLINE_POINTS, detached, off_the_gil};
-use clap::ValueEnum;
-use edge_core::{EdgeDiscrepancy, EngineError};
-use edisc::certjson::{EdgeJson, ProofJson, rational_string};
-use edisc::cmd::edge::Engine;
-use geom_predicates::Point;
+use edisc::certjson::rational_string;
+use edisc::edge::Outcome;
+use edisc::error::{Opt, OptionError, number};
+use edisc::{EdgeOptions, EdgeReport, Engine, Hooks, RmsOptions};
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyString};
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
-use std::time::{Duration, Instant};
 
 /// The engine names `edisc.edge` takes.
-pub const ENGINE_NAMES: [&str; 6] = ["auto", "sweep", "dual", "naive", "float", "bound"];
-
-fn parse_engine(name: &str) -> PyResult<Engine> {
-    if name == "auto" {
-        return Ok(Engine::Bound);
-    }
-    let known = ENGINE_NAMES.join(", ");
-    if let Some(e) = Engine::value_variants()
-        .iter()
-        .find(|e| e.name() == name && ENGINE_NAMES.contains(&name))
-    {
-        return Ok(*e);
-    }
-    Err(PyValueError::new_err(format!(
-        "engine '{name}' is not known; engines: {known}"
-    )))
-}
+pub const ENGINE_NAMES: [&str; 6] = edisc::ENGINE_NAMES;
 
 /// The result of `edisc.edge`: the value, its certificate (the worst line) and statistics.
 ///
@@ -69,60 +52,21 @@ fn parse_engine(name: &str) -> PyResult<Engine> {
 /// `proof` describes the proof of maximality written with `edisc.edge(..., proof=PATH)`.
 #[pyclass(frozen, module = "edisc", name = "EdgeResult")]
 pub struct EdgeResult {
-    engine: Engine,
-    outcome: Outcome,
-    seconds: f64,
-    /// The proof of maximality written with `proof=`, as in the CLI's JSON.
-    proof: Option<ProofJson>,
-}
-
-/// What an engine returned.
-enum Outcome {
-    /// An exact engine's value and certificate.
-    Exact(EdgeDiscrepancy),
-    /// The float engine's rounded value and the line it chose.
-    Float(primal_sweep::FloatLine),
-    /// The bound engine's best line and, when it stopped early, its proven upper bound; with
-    /// the name of the point multiset that its JSON carries.
-    Bound(line_bound::BoundOutcome, String),
+    report: EdgeReport,
 }
 
 impl EdgeResult {
     /// The exact engine's result (None for the float engine).
-    pub fn exact_result(&self) -> Option<&EdgeDiscrepancy> {
-        match &self.outcome {
-            Outcome::Exact(r) | Outcome::Bound(line_bound::BoundOutcome { result: r, .. }, _) => {
-                Some(r)
-            }
-            Outcome::Float(_) => None,
-        }
+    pub fn exact_result(&self) -> Option<&edge_core::EdgeDiscrepancy> {
+        self.report.result()
     }
 
     fn is_exact(&self) -> bool {
-        match &self.outcome {
-            Outcome::Exact(_) => true,
-            Outcome::Float(_) => false,
-            Outcome::Bound(o, _) => o.upper.is_none(),
-        }
+        self.report.is_exact()
     }
 
     fn exact_value(&self) -> Option<BigRational> {
-        self.exact_result().map(|r| r.certificate.value.clone())
-    }
-
-    fn json(&self) -> EdgeJson {
-        let (name, seconds) = (self.engine.name(), Some(self.seconds));
-        match &self.outcome {
-            Outcome::Exact(r) => EdgeJson::new(name, r, seconds),
-            Outcome::Float(f) => EdgeJson::inexact(name, f, seconds),
-            Outcome::Bound(o, hash) => {
-                let mut json = EdgeJson::new(name, &o.result, seconds);
-                edisc::cmd::edge::add_bound_fields(&mut json, o);
-                json.points_hash = Some(hash.clone());
-                json.proof.clone_from(&self.proof);
-                json
-            }
-        }
+        self.report.lower().cloned()
     }
 }
 
@@ -131,18 +75,13 @@ impl EdgeResult {
     /// Number of points (with multiplicity).
     #[getter]
     fn n(&self) -> usize {
-        match &self.outcome {
-            Outcome::Exact(r) | Outcome::Bound(line_bound::BoundOutcome { result: r, .. }, _) => {
-                r.certificate.n
-            }
-            Outcome::Float(f) => f.n,
-        }
+        self.report.n()
     }
 
     /// The engine that computed it (`"bound"` for `"auto"`).
     #[getter]
     fn engine(&self) -> &'static str {
-        self.engine.name()
+        self.report.engine.name()
     }
 
     /// The exact edge discrepancy as a `fractions.Fraction` in lowest terms (None for the
@@ -155,11 +94,9 @@ impl EdgeResult {
     /// The float nearest to `value` (the float engine: its own rounded result).
     #[getter]
     fn value_f64(&self) -> f64 {
-        match &self.outcome {
-            Outcome::Exact(r) | Outcome::Bound(line_bound::BoundOutcome { result: r, .. }, _) => {
-                to_f64(&r.certificate.value)
-            }
+        match &self.report.outcome {
             Outcome::Float(f) => f.value,
+            _ => self.exact_value().map_or(f64::NAN, |v| to_f64(&v)),
         }
     }
 
@@ -180,14 +117,21 @@ impl EdgeResult {
     /// nothing is proven, as for the float engine).
     #[getter]
     fn upper(&self) -> Option<BigRational> {
-        match &self.outcome {
-            Outcome::Bound(o, _) => Some(
-                o.upper
-                    .clone()
-                    .unwrap_or_else(|| o.result.certificate.value.clone()),
-            ),
-            _ => self.exact_value(),
-        }
+        self.report.upper().cloned()
+    }
+
+    /// True when the bound engine's value stayed below the `lower_bound` given: then `exact`
+    /// is False, `lower` is the best line found and `upper` a proven bound below the one
+    /// given (for a whole run, a `RuntimeWarning` says that the bound was wrong).
+    #[getter]
+    fn below_lower_bound(&self) -> bool {
+        self.report.below_lower_bound()
+    }
+
+    /// The shard `(i, k)` this result covers (None for the whole line space).
+    #[getter]
+    fn shard(&self) -> Option<(usize, usize)> {
+        self.report.shard
     }
 
     /// The worst line, with the fields of the `certificate` object of `edisc edge --json`:
@@ -241,7 +185,7 @@ impl EdgeResult {
     /// writing of a proof).
     #[getter]
     fn seconds(&self) -> f64 {
-        self.seconds
+        self.report.seconds
     }
 
     /// The proof of maximality written with `proof=`, as the `proof` object of `edisc edge
@@ -249,7 +193,7 @@ impl EdgeResult {
     /// without `proof=`.
     #[getter]
     fn proof<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
-        let Some(p) = &self.proof else {
+        let Some(p) = &self.report.proof else {
             return Ok(None);
         };
         let d = PyDict::new(py);
@@ -262,10 +206,7 @@ impl EdgeResult {
 
     /// The JSON text `edisc edge --json` prints for this result.
     fn to_json(&self) -> String {
-        let mut s =
-            serde_json::to_string_pretty(&self.json()).expect("serialising plain data cannot fail");
-        s.push('\n');
-        s
+        self.report.json_text()
     }
 
     /// The object `edisc edge --json` prints, as a dict (rationals as `"p/q"` strings).
@@ -281,81 +222,147 @@ impl EdgeResult {
         format!(
             "EdgeResult(n={}, engine='{}', value={value}, exact={})",
             self.n(),
-            self.engine.name(),
+            self.report.engine.name(),
             if self.is_exact() { "True" } else { "False" }
         )
     }
 }
 
-/// Runs one engine; `Ok(None)` only when a sweep was asked to stop. `proof`: the bound engine
-/// records its search tree.
-fn run_engine(
-    points: &[Point],
-    engine: Engine,
-    threads: usize,
-    memory_limit: Option<u64>,
-    time_limit: Option<Duration>,
-    proof: bool,
-    stop: &Arc<AtomicBool>,
-) -> Result<Option<Outcome>, EngineError> {
-    let exact = match engine {
-        Engine::Float => {
-            return primal_sweep::float_sweep(points).map(|f| Some(Outcome::Float(f)));
+/// `threads` as the run layer takes it: absent or 0 all cores; a negative count is refused.
+fn threads_from(threads: Option<i64>) -> Result<Option<usize>, OptionError> {
+    match threads {
+        None => Ok(None),
+        Some(t) if t < 0 => Err(OptionError::about(Opt::Threads)
+            .given(Opt::Threads, number(t))
+            .text(" is not a number of threads (0 or absent: all cores)")),
+        Some(t) => Ok(Some(usize::try_from(t).unwrap_or(usize::MAX))),
+    }
+}
+
+/// `shard` as `(i, k)`: a pair of ints, or the CLI's `"i/k"`.
+fn shard_from(shard: Option<&Bound<'_, PyAny>>) -> PyResult<Option<(usize, usize)>> {
+    let Some(shard) = shard else { return Ok(None) };
+    if let Ok(s) = shard.cast::<PyString>() {
+        let s = s.to_cow()?;
+        let parsed = s
+            .split_once('/')
+            .and_then(|(i, k)| Some((i.trim().parse().ok()?, k.trim().parse().ok()?)));
+        return parsed.map(Some).ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "shard='{s}': not of the form 'i/k' (or a pair (i, k))"
+            ))
+        });
+    }
+    let pair: (usize, usize) = shard.extract().map_err(|_| {
+        PyValueError::new_err(format!(
+            "shard={}: not a pair (i, k) of whole numbers (or a string 'i/k')",
+            shard.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+        ))
+    })?;
+    Ok(Some(pair))
+}
+
+/// `lower_bound` as an exact rational: a `Fraction`, an int, or the CLI's `"p/q"`.
+fn lower_bound_from(lb: Option<&Bound<'_, PyAny>>) -> PyResult<Option<BigRational>> {
+    let Some(lb) = lb else { return Ok(None) };
+    if let Ok(s) = lb.cast::<PyString>() {
+        return edisc::certjson::parse_rational("lower_bound", &s.to_cow()?)
+            .map(Some)
+            .map_err(|e| PyValueError::new_err(e.to_string()));
+    }
+    if lb.is_instance_of::<pyo3::types::PyFloat>() {
+        return Err(PyValueError::new_err(format!(
+            "lower_bound={}: give an exact rational (a Fraction, an int or 'p/q'), not a float",
+            lb.repr()?
+        )));
+    }
+    lb.extract::<BigRational>().map(Some).map_err(|_| {
+        PyValueError::new_err(format!(
+            "lower_bound: a {} is not an exact rational (a Fraction, an int or 'p/q')",
+            lb.get_type()
+                .name()
+                .map_or_else(|_| "?".into(), |n| n.to_string())
+        ))
+    })
+}
+
+/// The progress callback as the run layer's hook: called with a dict, at most ten times a
+/// second, from the engine's threads (holding the GIL for the call). An exception it
+/// raises is reported as unraisable and the run goes on.
+fn progress_hook(callback: Py<PyAny>) -> edisc::hooks::ProgressFn {
+    let last = std::sync::Mutex::new(None::<std::time::Instant>);
+    Arc::new(move |event| {
+        {
+            let mut last = last.lock().unwrap_or_else(|e| e.into_inner());
+            let now = std::time::Instant::now();
+            if last.is_some_and(|t| now.duration_since(t).as_secs_f64() < 0.1) {
+                return;
+            }
+            *last = Some(now);
         }
-        Engine::Bound => {
-            let opts = line_bound::Options {
-                deadline: time_limit.map(|d| Instant::now() + d),
-                threads,
-                // Raised on Ctrl-C: the search stops within a few hundred cells (its answer,
-                // an interval, is dropped with the call).
-                stop: Some(Arc::clone(stop)),
-                proof,
-                ..line_bound::Options::default()
+        Python::attach(|py| {
+            let d = PyDict::new(py);
+            let set = || -> PyResult<()> {
+                match event {
+                    edisc::Progress::Work { phase, done, total } => {
+                        d.set_item("phase", phase.label())?;
+                        d.set_item("unit", phase.unit())?;
+                        d.set_item("done", done)?;
+                        d.set_item("total", total)?;
+                    }
+                    edisc::Progress::Interval { lower, upper } => {
+                        d.set_item("phase", "bound search")?;
+                        d.set_item("lower", lower)?;
+                        d.set_item("upper", upper)?;
+                    }
+                }
+                callback.call1(py, (&d,))?;
+                Ok(())
             };
-            return line_bound::bound_with(points, &opts).map(|o| {
-                let hash = line_bound::shard::points_hash(points);
-                Some(Outcome::Bound(o, hash))
-            });
-        }
-        Engine::Sweep => primal_sweep::sweep_threads_until(points, threads, stop, |_, _| {}),
-        Engine::Naive => primal_sweep::naive(points).map(Some),
-        Engine::Dual => dual_arrangement::edge_discrepancy_with(
-            points,
-            &dual_arrangement::Options { memory_limit },
-        )
-        .map(Some),
-    };
-    exact.map(|r| r.map(Outcome::Exact))
+            if let Err(e) = set() {
+                e.write_unraisable(py, None);
+            }
+        });
+    })
 }
 
 /// The exact edge (half-plane) discrepancy of a point set in the unit square.
 ///
 /// `points`: anything numpy reads as an array of shape (n, 2) (numpy arrays of any memory
 /// order or strides, float64 or float32, lists of (x, y) pairs), every coordinate finite and
-/// in [0, 1]; duplicates count with their multiplicity. `engine`: `"auto"` (the bound
-/// engine, the CLI's default), `"bound"` (branch and bound over the space of lines: exact,
-/// output-sensitive, fast at 10^5 points and more, and never much slower than the sweep),
-/// `"sweep"` (O(N^2 log N) time, O(N) memory: the cross-check), `"dual"` (the O(N^2) dual
-/// arrangement, O(N^2) memory, refused above `memory_limit_mib`, default half the machine's
-/// memory), `"naive"` (O(N^3), the reference) or `"float"` (plain f64, fast and NOT exact: no
-/// value or certificate, only `value_f64` and `line_found`).
-/// `threads`: the sweep's or the bound engine's threads (default all cores; the answer does
-/// not depend on it). `time_limit`: seconds, for the bound engine only (`"auto"`
-/// included): stopped early, the result has `exact=False` and a proven interval
-/// `lower <= D <= upper`.
-/// `proof`: a path (str or os.PathLike); the bound engine (`"auto"` included) records its
-/// search tree and writes it there, a proof that no line is worse than the certificate's
-/// (`edisc.verify(points, result, proof=path)` or `edisc verify POINTS CERT --proof PATH`
-/// replays it); `result.proof` describes the file. It needs the whole search: refused with
-/// `time_limit` and with the other engines. The tree takes a few bits per cell of memory until
-/// it is written; a search that gives up for the sweep proves its value by one leaf per root.
+/// in [0, 1], or the path of a point file (str or os.PathLike, the format of `edisc edge
+/// FILE`); duplicates count with their multiplicity.
+///
+/// `engine`: `"auto"` (the bound engine, the default), `"bound"` (branch and bound over the
+/// space of lines: exact, output-sensitive, fast at 10^5 points and more, and never much
+/// slower than the sweep), `"sweep"` (O(N^2 log N) time, O(N) memory: the cross-check),
+/// `"dual"` (the O(N^2) dual arrangement, O(N^2) memory, refused above `memory_limit_mib`,
+/// default half the machine's memory), `"naive"` (O(N^3), the reference) or `"float"` (plain
+/// f64, fast and NOT exact: no value or certificate, only `value_f64` and `line_found`).
+///
+/// The other arguments are those of `edisc edge`, checked by the same rules with the same
+/// messages: `threads` (the sweep's and the bound engine's; absent or 0: all cores; the answer
+/// does not depend on it); `time_limit` and `gap` (the bound engine stops after that many
+/// seconds, or once its proven interval is at most that wide: the result has `exact=False`
+/// and `lower <= D <= upper`); `shard` (`(i, k)` or `"i/k"`: only part i of k of the line
+/// space, for `edisc merge`); `lower_bound` (a Fraction, int or `"p/q"` to prune with: if D
+/// is below it the result says so, `below_lower_bound=True`, with a RuntimeWarning);
+/// `proof` (a path: the bound engine writes its search tree there, a proof that no line is
+/// worse, replayed by `edisc.verify(points, result, proof=path)`; it needs the whole search,
+/// so it is refused with `time_limit`, `gap` and `shard`); `rms`, `rms_lines`, `rms_seed`
+/// (the Monte Carlo RMS error over random lines, in `to_dict()["rms"]`); `progress` (a
+/// callable, called from the engine's threads at most ten times a second with a dict:
+/// `phase`, and `done`/`total` or the bound engine's `lower`/`upper`).
 ///
 /// The GIL is released while the engine runs; Ctrl-C (KeyboardInterrupt) stops the sweep and
 /// the bound engine within a second (the other engines cannot stop early: the call returns at
 /// once, and the engine finishes on its own thread). Raises ValueError for bad input, naming
-/// the row, and OSError when the proof cannot be written.
+/// the row or the argument, and OSError when a file cannot be read or written.
 #[pyfunction]
-#[pyo3(signature = (points, engine = "auto", threads = None, time_limit = None, *, memory_limit_mib = None, proof = None))]
+#[pyo3(signature = (points, engine = "auto", threads = None, time_limit = None, *,
+    memory_limit_mib = None, gap = None, shard = None, lower_bound = None, proof = None,
+    rms = false, rms_lines = 100000, rms_seed = 1, progress = None))]
+#[allow(clippy::too_many_arguments)] // The arguments of `edisc edge`, one for one.
 pub fn edge(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
@@ -363,106 +370,58 @@ pub fn edge(
     threads: Option<i64>,
     time_limit: Option<f64>,
     memory_limit_mib: Option<u64>,
+    gap: Option<f64>,
+    shard: Option<&Bound<'_, PyAny>>,
+    lower_bound: Option<&Bound<'_, PyAny>>,
     proof: Option<PathBuf>,
+    rms: bool,
+    rms_lines: u64,
+    rms_seed: u64,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<EdgeResult> {
-    let engine = parse_engine(engine)?;
-    if let Some(path) = &proof {
-        if engine != Engine::Bound {
-            return Err(PyValueError::new_err(format!(
-                "proof={:?}: only the 'bound' engine (and 'auto', which is it) writes a proof \
-                 of maximality, not '{}'",
-                path.display().to_string(),
-                engine.name()
-            )));
-        }
-        if let Some(limit) = time_limit {
-            return Err(PyValueError::new_err(format!(
-                "proof={:?}: a proof needs the whole search to finish: it cannot be combined \
-                 with time_limit={limit}",
-                path.display().to_string()
-            )));
-        }
-    }
-    let threads = match threads {
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        Some(t) if !matches!(engine, Engine::Sweep | Engine::Bound) => {
-            return Err(PyValueError::new_err(format!(
-                "threads={t}: only the sweep and bound engines run on several threads, not '{}'",
-                engine.name()
-            )));
-        }
-        Some(t) if t < 1 => {
-            return Err(PyValueError::new_err(format!(
-                "threads={t}: at least one thread"
-            )));
-        }
-        Some(t) => usize::try_from(t).unwrap_or(usize::MAX),
+    let bad = |e: OptionError| PyValueError::new_err(e.render(edisc::Front::Python));
+    let opts = EdgeOptions {
+        engine: Some(Engine::parse(engine).map_err(bad)?),
+        threads: threads_from(threads).map_err(bad)?,
+        memory_limit_mib,
+        time_limit,
+        gap,
+        shard: shard_from(shard)?,
+        lower_bound: lower_bound_from(lower_bound)?,
+        proof,
+        svg: None,
+        rms: rms.then_some(RmsOptions {
+            lines: rms_lines,
+            seed: rms_seed,
+        }),
     };
-    let time_limit = match time_limit {
-        None => None,
-        Some(limit) if engine != Engine::Bound => {
-            return Err(PyValueError::new_err(format!(
-                "time_limit={limit}: engine '{}' cannot stop early with proven bounds, it runs \
-                 to the exact value; only the 'bound' engine (and 'auto', which is it) takes a \
-                 time limit",
-                engine.name()
-            )));
-        }
-        Some(limit) if limit.is_finite() && (0.0..=1e9).contains(&limit) => {
-            Some(Duration::from_secs_f64(limit))
-        }
-        Some(limit) => {
-            return Err(PyValueError::new_err(format!(
-                "time_limit={limit}: give a number of seconds between 0 and 1e9"
-            )));
-        }
-    };
-    let memory_limit =
-        match memory_limit_mib {
-            Some(m) => Some(m.checked_mul(1 << 20).ok_or_else(|| {
-                PyValueError::new_err(format!("memory_limit_mib={m} is too large"))
-            })?),
-            None => None,
-        };
+    // The options are checked before the points are read, as by the CLI.
+    opts.validate(0).map_err(bad)?;
     let pts = points_from(points)?;
-    let pts_len = pts.len();
     let stop = Arc::new(AtomicBool::new(false));
-    let flag = Arc::clone(&stop);
-    let cancellable = matches!(engine, Engine::Sweep | Engine::Bound).then_some(stop);
-    let job = move || {
-        let t = Instant::now();
-        let mut r = run_engine(
-            &pts,
-            engine,
-            threads,
-            memory_limit,
-            time_limit,
-            proof.is_some(),
-            &flag,
-        );
-        let seconds = t.elapsed().as_secs_f64();
-        // Written here, off the GIL; the tree is freed once written.
-        let written = match (&proof, &mut r) {
-            (Some(path), Ok(Some(Outcome::Bound(o, _)))) => Some(crate::proof::write(path, o)),
-            _ => None,
-        };
-        (r, seconds, written)
+    let engine = opts.engine();
+    let cancellable = matches!(engine, Engine::Sweep | Engine::Bound).then(|| Arc::clone(&stop));
+    let hooks = Hooks {
+        progress: progress.map(progress_hook),
+        notes: None,
+        stop: Some(stop),
     };
-    let (r, seconds, written) = if pts_len <= INLINE_POINTS {
+    let inline = pts.len() <= INLINE_POINTS;
+    let job = move || edisc::edge(&pts, &opts, &hooks);
+    let report = if inline {
         detached(py, job)?
     } else {
         off_the_gil(py, cancellable, job)?
-    };
-    match r {
-        Ok(Some(outcome)) => Ok(EdgeResult {
-            engine,
-            outcome,
-            seconds,
-            proof: written.transpose()?,
-        }),
-        Ok(None) => Err(PyRuntimeError::new_err(
-            "the sweep stopped without a signal: this is a bug in edisc, please report it",
-        )),
-        Err(e) => Err(PyValueError::new_err(dual_arrangement::describe_error(&e))),
     }
+    .map_err(|e| to_py(py, e))?;
+    if let Some(note) = report.refutation() {
+        let warning = py.get_type::<pyo3::exceptions::PyRuntimeWarning>();
+        PyErr::warn(
+            py,
+            &warning,
+            &std::ffi::CString::new(note.render(edisc::Front::Python)).unwrap_or_default(),
+            1,
+        )?;
+    }
+    Ok(EdgeResult { report })
 }

@@ -22,6 +22,7 @@
 
 pub mod convert;
 pub mod edge;
+pub mod errors;
 pub mod generate;
 pub mod proof;
 pub mod run;
@@ -38,9 +39,9 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<edge::EdgeResult>()?;
     m.add(
         "VerificationError",
-        py.get_type::<verify::VerificationError>(),
+        py.get_type::<errors::VerificationError>(),
     )?;
-    m.add("ProofError", py.get_type::<verify::ProofError>())?;
+    m.add("ProofError", py.get_type::<errors::ProofError>())?;
     m.add_function(wrap_pyfunction!(edge::edge, m)?)?;
     m.add_function(wrap_pyfunction!(verify::verify, m)?)?;
     m.add_function(wrap_pyfunction!(star::star, m)?)?;

@@ -6,12 +6,10 @@
 //! turns a failed read or write into the `OSError` subclass of its errno (`FileNotFoundError`,
 //! `PermissionError`, ...) with the path as `filename`.
 
-use edisc::certjson::ProofJson;
-use pyo3::exceptions::{PyOSError, PyRuntimeError, PyTypeError};
+use pyo3::exceptions::{PyOSError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyByteArray, PyBytes};
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 /// The `OSError` of a failed read or write of `path`: `OSError(errno, "{what}: {reason}",
 /// path)`, which Python makes the subclass of the errno.
@@ -27,27 +25,6 @@ pub fn os_error(path: &Path, what: &str, e: &std::io::Error) -> PyErr {
         Some(errno) => PyOSError::new_err((errno, message, file)),
         None => PyOSError::new_err(format!("{file}: {message}")),
     }
-}
-
-/// Writes the search tree of a finished bound run to `path` (as `edisc edge --proof` does) and
-/// frees it; the JSON object that describes the file.
-pub fn write(path: &Path, o: &mut line_bound::BoundOutcome) -> PyResult<ProofJson> {
-    let t = Instant::now();
-    let proof = o.proof.take().ok_or_else(|| {
-        PyRuntimeError::new_err(
-            "the bound search finished without its proof: this is a bug in edisc, please \
-             report it",
-        )
-    })?;
-    let (bytes, cells) = (proof.to_bytes(), proof.cells() as u64);
-    drop(proof);
-    std::fs::write(path, &bytes).map_err(|e| os_error(path, "cannot write the proof", &e))?;
-    Ok(ProofJson {
-        file: path.display().to_string(),
-        bytes: bytes.len() as u64,
-        cells,
-        write_seconds: t.elapsed().as_secs_f64(),
-    })
 }
 
 /// A proof given to `edisc.verify`, read into memory: its name in messages (the path, or

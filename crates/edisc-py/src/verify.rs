@@ -12,32 +12,16 @@
 
 use crate::convert::points_from;
 use crate::edge::EdgeResult;
+use crate::errors::to_py;
 use crate::run::off_the_gil;
-use edge_core::Certificate;
-use edisc::certjson::{CertError, EdgeJson, parse_certificate, rational_string};
+use edisc::certjson::EdgeJson;
+use edisc::verify::{Claim, ProofInput};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyMapping, PyString, PyTuple};
 use serde_json::{Map, Number, Value};
 
-pyo3::create_exception!(
-    edisc,
-    VerificationError,
-    PyValueError,
-    "A certificate that does not hold for the points; `mismatches` lists what differs."
-);
-
-pyo3::create_exception!(
-    edisc,
-    ProofError,
-    VerificationError,
-    "A proof of maximality that does not hold for the points and the certificate's value (a \
-     VerificationError; `mismatches` holds the one reason)."
-);
-
-fn cert_error(e: CertError) -> PyErr {
-    PyValueError::new_err(format!("certificate: {e}"))
-}
+pub use crate::errors::{ProofError, VerificationError};
 
 /// A Python value as JSON; Fractions (anything else with `numerator`/`denominator`) become
 /// `"p/q"` strings, numpy scalars their Python values.
@@ -95,27 +79,43 @@ fn to_json_value(v: &Bound<'_, PyAny>, path: &str) -> PyResult<Value> {
     Err(bad(&v.get_type().name()?.to_string()))
 }
 
-fn certificate_from(certificate: &Bound<'_, PyAny>) -> PyResult<Certificate> {
+/// The claim a Python certificate makes: an `EdgeResult` (no `value_f64` to check), the
+/// JSON text of `edisc edge --json`, the path of such a file (`str` not starting with `{`, or
+/// `os.PathLike`), or that object as a dict.
+fn claim_from(py: Python<'_>, certificate: &Bound<'_, PyAny>) -> PyResult<Claim> {
+    let name = "certificate";
     if let Ok(r) = certificate.cast::<EdgeResult>() {
         return match r.get().exact_result() {
-            Some(r) => Ok(r.certificate.clone()),
+            Some(r) => Ok(Claim {
+                certificate: r.certificate.clone(),
+                value_f64: None,
+            }),
             None => Err(PyValueError::new_err(
                 "certificate: the float engine's result has no certificate (it is not exact)",
             )),
         };
     }
-    if let Ok(s) = certificate.cast::<PyString>() {
-        return parse_certificate(&s.to_cow()?).map_err(cert_error);
+    let path_like = py.import("os")?.getattr("PathLike")?;
+    let path: Option<std::path::PathBuf> = match certificate.cast::<PyString>() {
+        Ok(s) if !s.to_cow()?.trim_start().starts_with('{') => Some(certificate.extract()?),
+        Ok(s) => return Claim::from_json_text(&s.to_cow()?, name).map_err(|e| to_py(py, e)),
+        Err(_) if certificate.is_instance(&path_like)? => Some(certificate.extract()?),
+        Err(_) => None,
+    };
+    if let Some(path) = path {
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| crate::proof::os_error(&path, "cannot read the certificate", &e))?;
+        return Claim::from_json_text(&text, &path.display().to_string()).map_err(|e| to_py(py, e));
     }
     if certificate.cast::<PyMapping>().is_ok() {
-        let value = to_json_value(certificate, "certificate")?;
+        let value = to_json_value(certificate, name)?;
         let json: EdgeJson = serde_json::from_value(value)
-            .map_err(|e| cert_error(CertError::Json(e.to_string())))?;
-        return json.to_certificate().map_err(cert_error);
+            .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+        return Claim::from_json(json, name).map_err(|e| to_py(py, e));
     }
     Err(PyValueError::new_err(format!(
         "certificate: a {} is not a certificate; give an EdgeResult, the JSON text of \
-         `edisc edge --json`, or that object as a dict",
+         `edisc edge --json`, the path of such a file, or that object as a dict",
         certificate.get_type().name()?
     )))
 }
@@ -154,73 +154,43 @@ pub fn verify<'py>(
     max_replay: u64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = points_from(points)?;
-    let cert = certificate_from(certificate)?;
+    let claim = claim_from(py, certificate)?;
     let proof = proof.map(crate::proof::read).transpose()?;
-    let checked = py.detach(|| edge_verify::verify(&pts, &cert));
-    match checked {
-        Ok(re) => {
-            let d = PyDict::new(py);
-            d.set_item("count", re.count)?;
-            d.set_item("area", re.area)?;
-            d.set_item("value", re.value)?;
-            let replayed = match proof {
-                Some((name, bytes)) => Some(replay(py, pts, cert.value, &name, bytes, max_replay)?),
-                None => None,
-            };
-            d.set_item("maximal", replayed.is_some())?;
-            d.set_item("proof", replayed)?;
-            Ok(d)
-        }
-        Err(wrong) => {
-            let list: Vec<String> = wrong.iter().map(|m| m.to_string()).collect();
-            let err = VerificationError::new_err(format!(
-                "certificate does not verify (value {}):\n  {}",
-                rational_string(&cert.value),
-                list.join("\n  ")
-            ));
-            err.value(py).setattr("mismatches", list)?;
-            Err(err)
-        }
-    }
-}
-
-/// Replays the proof `bytes` (called `name` in messages) for the points and the certificate's
-/// value on a thread of its own, the GIL released; its work as a dict.
-fn replay<'py>(
-    py: Python<'py>,
-    points: Vec<geom_predicates::Point>,
-    value: num_rational::BigRational,
-    name: &str,
-    bytes: Vec<u8>,
-    max_replay: u64,
-) -> PyResult<Bound<'py, PyDict>> {
-    let (replayed, seconds) = off_the_gil(py, None, move || {
+    let (report, seconds) = off_the_gil(py, None, move || {
         let t = std::time::Instant::now();
-        let r = edge_verify::proof::verify_proof_within(&points, &value, &bytes, max_replay);
+        let r = edisc::verify(
+            &pts,
+            &claim,
+            proof.as_ref().map(|(name, bytes)| ProofInput {
+                name,
+                bytes,
+                max_replay,
+            }),
+        );
         (r, t.elapsed().as_secs_f64())
     })?;
-    match replayed {
-        Ok(stats) => {
-            let d = PyDict::new(py);
-            d.set_item("cells", stats.cells)?;
-            d.set_item("dropped", stats.dropped)?;
-            d.set_item("leaves", stats.leaves)?;
-            d.set_item("leaf_lines", stats.leaf_lines)?;
-            d.set_item("classifications", stats.classifications)?;
-            d.set_item("exact_fallbacks", stats.exact_fallbacks)?;
-            d.set_item("leaf_work", stats.leaf_work)?;
-            d.set_item("seconds", seconds)?;
-            Ok(d)
+    let report = report.map_err(|e| to_py(py, e))?;
+    let d = PyDict::new(py);
+    d.set_item("count", report.verified.count)?;
+    d.set_item("area", report.verified.area)?;
+    d.set_item("value", report.verified.value)?;
+    d.set_item("maximal", report.replay.is_some())?;
+    let replayed = match &report.replay {
+        None => None,
+        Some(p) => {
+            let r = PyDict::new(py);
+            let s = &p.stats;
+            r.set_item("cells", s.cells)?;
+            r.set_item("dropped", s.dropped)?;
+            r.set_item("leaves", s.leaves)?;
+            r.set_item("leaf_lines", s.leaf_lines)?;
+            r.set_item("classifications", s.classifications)?;
+            r.set_item("exact_fallbacks", s.exact_fallbacks)?;
+            r.set_item("leaf_work", s.leaf_work)?;
+            r.set_item("seconds", p.seconds.min(seconds))?;
+            Some(r)
         }
-        Err(e) => {
-            let reason = e.to_string();
-            let verdict = match e {
-                edge_verify::proof::ProofError::OverBudget { .. } => "not replayed",
-                _ => "the proof does not hold",
-            };
-            let err = ProofError::new_err(format!("proof {name}: {verdict}: {reason}"));
-            err.value(py).setattr("mismatches", vec![reason])?;
-            Err(err)
-        }
-    }
+    };
+    d.set_item("proof", replayed)?;
+    Ok(d)
 }

@@ -26,7 +26,7 @@ def cli():
     exe = _find_cli()
     if exe is None or not exe.exists():
         pytest.fail(
-            "the edisc binary is not built: run `cargo build --release -p edisc` "
+            "the edisc binary is not built: run `cargo build --release -p edisc-cli` "
             "(or set EDISC_BIN)"
         )
 

@@ -95,7 +95,7 @@ def test_a_bad_coordinate_is_named_by_row_and_axis(value, problem, axis):
         ([[Fraction(1, 3), Fraction(1, 2)]], "dtype object"),
         ([["0.5", "0.5"]], "is not a number type"),
         (np.array([[0.5 + 1j, 0.5]]), "is not a number type"),
-        (None, r"got shape \(\)"),
+        (None, "None is no points"),
     ],
 )
 def test_malformed_input_is_a_clear_value_error(bad, message):
@@ -112,7 +112,7 @@ def test_garbage_never_crashes_the_interpreter():
     for j in junk:
         try:
             edisc.edge(j)
-        except ValueError:
+        except (ValueError, OSError):  # a str is the path of a point file
             pass
 
 
@@ -125,14 +125,18 @@ def test_the_dual_engine_memory_guard_refuses_a_huge_array():
 
 
 def test_bad_options_are_value_errors():
-    with pytest.raises(ValueError, match="threads=0"):
-        edisc.edge(PTS, threads=0)
-    with pytest.raises(ValueError, match="only the sweep and bound engines"):
+    # 0 means all cores, as in the CLI; a negative count is no count.
+    assert edisc.edge(PTS, threads=0).exact
+    with pytest.raises(ValueError, match="threads=-1"):
+        edisc.edge(PTS, threads=-1)
+    with pytest.raises(ValueError, match="threads applies only to the sweep and bound engines"):
         edisc.edge(PTS, engine="naive", threads=2)
-    with pytest.raises(ValueError, match="engine 'fast' is not known"):
+    with pytest.raises(ValueError, match="engine='fast' is not known"):
         edisc.edge(PTS, engine="fast")
     for engine in ("sweep", "dual", "naive", "float"):
-        with pytest.raises(ValueError, match="time_limit=.*cannot stop early"):
+        with pytest.raises(
+            ValueError, match=f"time_limit applies only to the bound engine, not to engine='{engine}'"
+        ):
             edisc.edge(PTS, engine=engine, time_limit=1.0)
     # "auto" is the bound engine, which takes one.
     assert edisc.edge(PTS, time_limit=1.0).engine == "bound"
@@ -150,11 +154,11 @@ def test_generate_refuses_what_gives_no_pattern():
         edisc.generate("grid", 15)
     with pytest.raises(ValueError, match="generator"):
         edisc.generate("rank1", 8)
-    with pytest.raises(ValueError, match="option 'radius' applies to pattern 'dart' only"):
+    with pytest.raises(ValueError, match="radius applies only to the dart pattern"):
         edisc.generate("uniform", 8, radius=0.5)
     with pytest.raises(ValueError, match="option 'radious' is not known"):
         edisc.generate("dart", 8, radious=0.5)
-    with pytest.raises(ValueError, match="option 'generator'"):
+    with pytest.raises(ValueError, match="generator: give the generating vector"):
         edisc.generate("rank1", 8, generator=(1, 2, 3))
 
 

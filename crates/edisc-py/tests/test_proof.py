@@ -107,7 +107,7 @@ def test_an_unwritable_proof_path_is_an_os_error(pts, tmp_path):
 @pytest.mark.parametrize("engine", ["sweep", "dual", "naive", "float"])
 def test_a_proof_is_refused_with_other_engines(pts, tmp_path, engine):
     out = tmp_path / "d.proof"
-    with pytest.raises(ValueError, match=f"only the 'bound' engine .* not '{engine}'"):
+    with pytest.raises(ValueError, match=f"proof applies only to the bound engine, not to engine='{engine}'"):
         edisc.edge(pts, engine=engine, proof=out)
     assert not out.exists()
 

@@ -128,6 +128,51 @@ pub struct EdgeJson {
     /// The proof of maximality written with `--proof` (bound engine only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub proof: Option<ProofJson>,
+    /// The Monte Carlo RMS error over random lines (`--rms`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rms: Option<RmsJson>,
+}
+
+/// The Monte Carlo RMS error over random lines crossing the square, in JSON.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RmsJson {
+    /// The estimate of the RMS error.
+    pub estimate: f64,
+    /// Its 95% confidence interval.
+    pub ci95: [f64; 2],
+    /// The estimate of the mean square error.
+    pub mean_square: f64,
+    /// The standard error of the mean square.
+    pub standard_error_of_mean_square: f64,
+    /// Random lines sampled.
+    pub lines: u64,
+    /// Their seed.
+    pub seed: u64,
+    /// The measure the lines are drawn from.
+    pub measure: String,
+}
+
+impl RmsJson {
+    /// The JSON of an estimate drawn with `seed`.
+    pub fn new(r: &primal_sweep::rms::RmsEstimate, seed: u64) -> RmsJson {
+        RmsJson {
+            estimate: r.rms,
+            ci95: [r.low, r.high],
+            mean_square: r.mean_square,
+            standard_error_of_mean_square: r.standard_error,
+            lines: r.lines,
+            seed,
+            measure: "motion-invariant (dp dtheta) lines meeting the unit square".into(),
+        }
+    }
+}
+
+/// Every JSON document the run layer prints, as text: pretty, with a final newline. The one
+/// place output JSON is serialized.
+pub fn to_text<T: Serialize>(value: &T) -> String {
+    let mut s = serde_json::to_string_pretty(value).expect("serialising plain data cannot fail");
+    s.push('\n');
+    s
 }
 
 /// The proof file a bound result wrote, in JSON.
@@ -342,6 +387,7 @@ impl EdgeJson {
             points_hash: None,
             shard: None,
             proof: None,
+            rms: None,
         }
     }
 
@@ -371,6 +417,7 @@ impl EdgeJson {
             points_hash: None,
             shard: None,
             proof: None,
+            rms: None,
         }
     }
 

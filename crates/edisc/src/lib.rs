@@ -1,11 +1,61 @@
-//! The library half of the `edisc` command: the point-file format, the JSON certificate format
-//! and the commands themselves, so that tests and fuzz targets exercise exactly what the binary
-//! runs.
+//! The run layer of edisc: what both front ends (the `edisc` command, package `edisc-cli`,
+//! and the Python module, `edisc-py`) call, and what a Rust user links to run an engine the
+//! way they do.
+//!
+//! Each run is options in, a typed report out:
+//! - [`edge()`]: the edge discrepancy with its certificate ([`EdgeOptions`] ->
+//!   [`EdgeReport`]), on any engine, with progress and stopping through [`Hooks`], the proof of
+//!   maximality written when asked ([`proof`]) and the RMS estimate beside it ([`rms`]);
+//! - [`verify()`]: a certificate re-checked, and a proof of maximality replayed, by the
+//!   independent verifier;
+//! - [`merge()`]: shard results combined exactly;
+//! - [`generate()`]: the sampling patterns;
+//! - [`star`]: the star and L2 discrepancies.
+//!
+//! Every option rule lives in one `validate()` ([`EdgeOptions::validate`],
+//! [`generate::PatternOptions::validate`]), and every failure is one [`Error`] whose message
+//! names options as the front end it is shown in does ([`Error::render`], [`Front`]). The
+//! JSON model is [`certjson`], serialized in one place ([`certjson::to_text`]); points are read
+//! by [`input`] in the format of [`pointfile`].
+//!
+//! ```
+//! use edisc::{EdgeOptions, Engine, Hooks};
+//! let points = edisc::input::default_pattern();
+//! let opts = EdgeOptions { engine: Some(Engine::Sweep), ..EdgeOptions::default() };
+//! let report = edisc::edge(&points, &opts, &Hooks::default()).unwrap();
+//! let bound = edisc::edge(&points, &EdgeOptions::default(), &Hooks::default()).unwrap();
+//! // Every exact engine gives the same value and the same certificate.
+//! assert_eq!(report.result().unwrap().certificate, bound.result().unwrap().certificate);
+//! ```
 
 pub mod certjson;
-mod clip;
-pub mod cmd;
-pub mod plot;
+pub mod edge;
+pub mod engine;
+pub mod error;
+pub mod estimate;
+pub mod generate;
+pub mod hooks;
+pub mod input;
+pub mod merge;
 pub mod pointfile;
-pub mod progress;
-pub mod svg;
+pub mod proof;
+pub mod rms;
+pub mod threads;
+pub mod verify;
+
+pub use edge::{EdgeOptions, EdgeReport, RmsOptions, edge};
+pub use engine::{ENGINE_NAMES, Engine};
+pub use error::{Error, Front, Note, Opt, OptionError};
+pub use generate::generate;
+pub use hooks::{Hooks, Phase, Progress};
+pub use merge::merge;
+pub use verify::verify;
+
+/// `"1 point"`, `"3 points"`: a count with its noun, plural unless it is one.
+pub fn plural(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}

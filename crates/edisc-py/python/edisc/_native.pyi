@@ -1,7 +1,7 @@
 """Type stubs of the native module ``edisc._native`` (re-exported by ``edisc``)."""
 
 import os
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from fractions import Fraction
 from typing import Any, Literal, Optional, TypedDict, Union, final
 
@@ -31,8 +31,8 @@ PATTERNS: list[str]
 STAR_MEASURES: list[str]
 """The measures ``star`` computes in this build."""
 
-_Points = Union[npt.ArrayLike, Sequence[Sequence[float]]]
-"""Anything numpy reads as an (n, 2) array of coordinates in [0, 1]."""
+_Points = Union[npt.ArrayLike, Sequence[Sequence[float]], str, os.PathLike[str]]
+"""Anything numpy reads as an (n, 2) array of coordinates in [0, 1], or a point file's path."""
 
 _Engine = Literal["auto", "sweep", "dual", "naive", "float", "bound"]
 
@@ -128,6 +128,12 @@ class EdgeResult:
     def seconds(self) -> float:
         """Wall-clock seconds of the engine."""
     @property
+    def below_lower_bound(self) -> bool:
+        """True when the value stayed below the ``lower_bound`` given."""
+    @property
+    def shard(self) -> Optional[tuple[int, int]]:
+        """The shard ``(i, k)`` this result covers (None for the whole line space)."""
+    @property
     def proof(self) -> Optional[_ProofFile]:
         """The proof of maximality written with ``proof=`` (None without it)."""
     def to_json(self) -> str:
@@ -142,15 +148,22 @@ def edge(
     time_limit: Optional[float] = None,
     *,
     memory_limit_mib: Optional[int] = None,
+    gap: Optional[float] = None,
+    shard: Union[tuple[int, int], str, None] = None,
+    lower_bound: Union[Fraction, int, str, None] = None,
     proof: Union[str, os.PathLike[str], None] = None,
+    rms: bool = False,
+    rms_lines: int = 100000,
+    rms_seed: int = 1,
+    progress: Optional[Callable[[dict[str, Any]], object]] = None,
 ) -> EdgeResult:
     """The exact edge (half-plane) discrepancy of a point set in the unit square
-    (``engine="auto"``: the bound engine, the CLI's default); with ``proof`` the bound engine
-    writes its proof of maximality there."""
+    (``engine="auto"``: the bound engine, the CLI's default); the other arguments are those of
+    ``edisc edge``, checked by the same rules with the same messages."""
 
 def verify(
     points: _Points,
-    certificate: Union[EdgeResult, str, Mapping[str, Any]],
+    certificate: Union[EdgeResult, str, os.PathLike[str], Mapping[str, Any]],
     *,
     proof: Union[str, os.PathLike[str], bytes, bytearray, None] = None,
     max_replay: int = 100_000_000_000,

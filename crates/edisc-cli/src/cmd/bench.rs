@@ -20,9 +20,9 @@
 //! so on a loaded machine the CPU time is the work; a time limit is wall-clock).
 
 use super::Failure;
-use super::generate::{Pattern, PatternOptions, generate};
 use crate::plot::{Series, loglog_svg};
 use edge_core::BestLine;
+use edisc::generate::{Pattern, PatternOptions, generate};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;

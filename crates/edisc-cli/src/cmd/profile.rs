@@ -3,7 +3,7 @@
 //! this module only formats it.
 
 use super::Failure;
-use crate::certjson::rational_string;
+use edisc::certjson::rational_string;
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use plotters::prelude::*;
@@ -83,9 +83,7 @@ pub fn run(points: &[Point], opts: &ProfileOptions) -> Result<String, Failure> {
                 })
                 .collect(),
         };
-        let mut s = serde_json::to_string_pretty(&json).expect("plain data");
-        s.push('\n');
-        return Ok(s);
+        return Ok(edisc::certjson::to_text(&json));
     }
     let mut s = String::new();
     let _ = writeln!(

@@ -4,8 +4,8 @@
 //! Drawing is the only place where rounded geometry is fine: nothing is decided from it. Which
 //! points are on the line, and which corners lie on the counted side, are still exact.
 
-use crate::certjson::rational_string;
 use edge_core::{Certificate, Side};
+use edisc::certjson::rational_string;
 use geom_predicates::area::left_polygon_f64;
 use geom_predicates::exact::to_f64;
 use geom_predicates::{Orientation, Point, orient};
@@ -128,7 +128,7 @@ pub fn worst_line_svg(points: &[Point], cert: &Certificate, title: &str) -> Stri
         text(
             &format!(
                 "{} on the line (red); shaded area {:.9}",
-                crate::cmd::plural(on_line, "point"),
+                edisc::plural(on_line, "point"),
                 to_f64(&cert.area)
             ),
             16,
@@ -144,7 +144,7 @@ pub fn worst_line_svg(points: &[Point], cert: &Certificate, title: &str) -> Stri
 
 /// "k of n points", with the noun in the singular for one.
 fn points_phrase(k: usize, n: usize) -> String {
-    format!("{k} of {}", crate::cmd::plural(n, "point"))
+    format!("{k} of {}", edisc::plural(n, "point"))
 }
 
 #[cfg(test)]

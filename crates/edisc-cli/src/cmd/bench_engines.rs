@@ -6,9 +6,23 @@
 //! both engines return the same exact rational.
 
 use super::Failure;
-use super::generate::{Pattern, PatternOptions, generate};
+use edisc::generate::{Pattern, PatternOptions, generate};
 use std::fmt::Write as _;
 use std::time::Instant;
+
+/// The patterns benchmarked by default.
+pub const DEFAULT_PATTERNS: [super::gen_cmd::PatternArg; 7] = {
+    use super::gen_cmd::PatternArg as P;
+    [
+        P(Pattern::Uniform),
+        P(Pattern::Jittered),
+        P(Pattern::Halton),
+        P(Pattern::Sobol),
+        P(Pattern::Zaremba),
+        P(Pattern::Dart),
+        P(Pattern::Grid),
+    ]
+};
 
 /// Options of the engine benchmark.
 #[derive(Clone, Debug)]
@@ -38,13 +52,6 @@ pub fn engines(opts: &EnginesOptions) -> Result<String, Failure> {
     let mut out = String::from(
         "| pattern | N | bound wall s | bound CPU s | sweep CPU s | speed-up (CPU) | cells | classifications | leaves | leaf lines | exact evaluations | fallback |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
-    let popts = PatternOptions {
-        radius: sampling_patterns::DEFAULT_RELATIVE_RADIUS,
-        max_attempts: 100_000_000,
-        generator: None,
-        candidates: 10,
-        iterations: 0,
-    };
     for &n in &opts.sizes {
         for &pattern in &opts.patterns {
             let n = if pattern == Pattern::Grid {
@@ -53,8 +60,12 @@ pub fn engines(opts: &EnginesOptions) -> Result<String, Failure> {
             } else {
                 n
             };
+            let popts = PatternOptions {
+                max_attempts: (pattern == Pattern::Dart).then_some(100_000_000),
+                ..PatternOptions::default()
+            };
             let points = generate(pattern, n, opts.seed, &popts)?;
-            let name = format!("{pattern:?}").to_lowercase();
+            let name = pattern.name().to_string();
             if opts.progress {
                 eprintln!("bench engines: {name} N = {n}");
             }

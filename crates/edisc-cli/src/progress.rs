@@ -87,6 +87,11 @@ impl TermLike for RawStderr {
     }
 }
 
+/// Whether a display asked for with `show` is drawn.
+fn draws(show: bool) -> bool {
+    show && (forced() || std::io::stderr().is_terminal())
+}
+
 fn target(show: bool) -> ProgressDrawTarget {
     if show && forced() {
         ProgressDrawTarget::term_like_with_hz(Box::new(RawStderr), 4)
@@ -107,16 +112,6 @@ impl Progress {
                 "{label}: {{pos}}/{{len}} {unit} [{{elapsed_precise}}, ETA {{eta}}] {{wide_bar}}"
             ))
             .expect("a valid template"),
-        );
-        Progress::register(bar)
-    }
-
-    /// A spinner with the elapsed time, for work whose size is not known as it runs.
-    pub fn spinner(label: &str, show: bool) -> Progress {
-        let bar = ProgressBar::with_draw_target(None, target(show));
-        bar.set_style(
-            ProgressStyle::with_template(&format!("{label}: {{spinner}} {{elapsed_precise}}"))
-                .expect("a valid template"),
         );
         Progress::register(bar)
     }
@@ -147,20 +142,9 @@ impl Progress {
         Progress::register(bar)
     }
 
-    /// The bound engine's progress callback that shows its interval on this display, or `None`
-    /// when the display is hidden (then the search need not report).
-    pub fn interval_callback(&self) -> Option<line_bound::search::ProgressFn> {
-        if self.bar.is_hidden() {
-            return None;
-        }
-        Some(self.interval_callback_always())
-    }
-
-    fn interval_callback_always(&self) -> line_bound::search::ProgressFn {
-        let bar = self.bar.clone();
-        line_bound::search::ProgressFn(Arc::new(move |lower, upper| {
-            bar.set_message(interval_message(lower, upper));
-        }))
+    /// Shows the certified interval `D in [lower, upper]` (on an [`Progress::interval`]).
+    pub fn set_interval(&self, lower: f64, upper: f64) {
+        self.bar.set_message(interval_message(lower, upper));
     }
 
     fn register(bar: ProgressBar) -> Progress {
@@ -254,6 +238,84 @@ pub fn budget_bar(elapsed: Duration, budget: Duration, width: usize) -> String {
     s
 }
 
+/// What a display shows now: a phase's bar, or the bound engine's interval (`None`).
+type Shown = Option<(Option<edisc::Phase>, Progress)>;
+
+/// The progress of one engine run: the run layer's [`edisc::Progress`] events drawn as bars
+/// (one per phase, in its units) or, for the bound engine, as its shrinking interval. The
+/// first display is drawn before the run starts, so a run that ends before reporting is still
+/// seen.
+#[derive(Debug)]
+pub struct RunDisplay {
+    current: Arc<Mutex<Shown>>,
+    show: bool,
+    hidden: bool,
+}
+
+impl RunDisplay {
+    /// The display for `engine` (with the time `budget` of a bound run), shown if `show`.
+    pub fn new(engine: edisc::Engine, budget: Option<Duration>, show: bool) -> RunDisplay {
+        use edisc::{Engine, Phase};
+        let phase = |p: Phase| Some((Some(p), Progress::bar(p.label(), p.unit(), 0, show)));
+        let first = match engine {
+            Engine::Bound => Some((None, Progress::interval("bound search", budget, show))),
+            // One bar per phase, each in its own units, drawn as the phases begin.
+            Engine::Dual => None,
+            Engine::Sweep => phase(Phase::SweepPivots),
+            Engine::Naive => phase(Phase::NaiveLines),
+            Engine::Float => phase(Phase::FloatPivots),
+        };
+        RunDisplay {
+            current: Arc::new(Mutex::new(first)),
+            show,
+            hidden: !draws(show),
+        }
+    }
+
+    /// The hook that draws the run's events, or `None` when nothing would be drawn (then the
+    /// engines need not report).
+    pub fn hook(&self) -> Option<edisc::hooks::ProgressFn> {
+        (!self.hidden).then(|| self.hook_always())
+    }
+
+    fn hook_always(&self) -> edisc::hooks::ProgressFn {
+        let current = Arc::clone(&self.current);
+        let show = self.show;
+        Arc::new(move |event| {
+            let mut shown = current.lock().unwrap_or_else(|e| e.into_inner());
+            match event {
+                edisc::Progress::Interval { lower, upper } => {
+                    if let Some((None, bar)) = shown.as_ref() {
+                        bar.set_interval(lower, upper);
+                    }
+                }
+                edisc::Progress::Work { phase, done, total } => {
+                    if shown.as_ref().map(|(p, _)| *p) != Some(Some(phase)) {
+                        // Clears the previous phase's bar before the next one is drawn.
+                        drop(shown.take());
+                        let bar = Progress::bar(phase.label(), phase.unit(), total, show);
+                        *shown = Some((Some(phase), bar));
+                    }
+                    if let Some((_, bar)) = shown.as_ref() {
+                        bar.set_length(total);
+                        bar.set(done);
+                    }
+                }
+            }
+        })
+    }
+
+    /// Clears the display.
+    pub fn finish(self) {
+        drop(
+            self.current
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .take(),
+        );
+    }
+}
+
 /// Installs the Ctrl-C handler: clears the progress display, says so on stderr and exits
 /// with 130 (128 + SIGINT), as a shell expects. Call once, at start.
 pub fn clear_on_interrupt() {
@@ -305,16 +367,36 @@ mod tests {
     }
 
     #[test]
-    fn the_callback_shows_the_interval_it_is_given() {
-        let bar = Progress::interval("bound search", None, false);
-        // Hidden (not asked for): no callback, the search need not report.
-        assert!(bar.interval_callback().is_none());
-        assert_eq!(bar.bar.message(), interval_message(0.0, 1.0));
-        let f = bar.interval_callback_always();
-        (f.0)(0.00390625, 0.375);
-        assert_eq!(bar.bar.message(), "D in [3.906e-3, 3.750e-1], gap 3.711e-1");
+    fn the_hook_shows_the_interval_it_is_given() {
+        let display = RunDisplay::new(edisc::Engine::Bound, None, false);
+        // Hidden (not asked for): no hook, the search need not report.
+        assert!(display.hook().is_none());
+        let f = display.hook_always();
+        f(edisc::Progress::Interval {
+            lower: 0.00390625,
+            upper: 0.375,
+        });
+        let message = || {
+            display
+                .current
+                .lock()
+                .unwrap()
+                .as_ref()
+                .unwrap()
+                .1
+                .bar
+                .message()
+        };
+        assert_eq!(message(), "D in [3.906e-3, 3.750e-1], gap 3.711e-1");
         // From another thread, as the search's workers call it.
-        std::thread::spawn(move || (f.0)(0.25, 0.5)).join().unwrap();
-        assert_eq!(bar.bar.message(), "D in [2.500e-1, 5.000e-1], gap 2.500e-1");
+        std::thread::spawn(move || {
+            f(edisc::Progress::Interval {
+                lower: 0.25,
+                upper: 0.5,
+            })
+        })
+        .join()
+        .unwrap();
+        assert_eq!(message(), "D in [2.500e-1, 5.000e-1], gap 2.500e-1");
     }
 }

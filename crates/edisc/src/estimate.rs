@@ -7,7 +7,8 @@
 //! 0.45 us per vertex (18.6 s at N = 6400). They are orders of magnitude, not promises: the
 //! point is to warn before an hour-long run, not to time it.
 
-use super::edge::Engine;
+use crate::engine::Engine;
+use crate::error::{Note, Opt};
 
 /// Estimated seconds for `engine` on `n` points with `threads` threads (the sweep is the only
 /// engine that uses more than one).
@@ -42,7 +43,7 @@ pub fn human(seconds: f64) -> String {
 /// The warning for a run estimated above a minute, or `None`. It names the default exact
 /// engine, `bound`, which is usually far faster (its time does not follow from N), and the
 /// sweep's estimate, which bounds it up to a factor of about two.
-pub fn warning(engine: Engine, n: usize, threads: usize) -> Option<String> {
+pub fn warning(engine: Engine, n: usize, threads: usize) -> Option<Note> {
     let t = seconds(engine, n, threads);
     // The bound engine's estimate is only an upper bound: no warning from it.
     if t < 60.0 || engine == Engine::Bound {
@@ -57,17 +58,17 @@ pub fn warning(engine: Engine, n: usize, threads: usize) -> Option<String> {
     // (Engine::Bound never gets here.)
     s.push_str("; the bound engine (the default) computes the exact value, usually far faster");
     if engine != Engine::Sweep && engine != Engine::Float {
-        let cores = super::flags::cores();
+        let cores = crate::threads::cores();
         let _ = std::fmt::Write::write_fmt(
             &mut s,
             format_args!(
                 ", and the sweep engine in about {} on {}",
                 human(seconds(Engine::Sweep, n, cores)),
-                super::plural(cores, "thread")
+                crate::plural(cores, "thread")
             ),
         );
     }
-    Some(s)
+    Some(Note::about(Opt::Engine).text(s))
 }
 
 #[cfg(test)]
@@ -78,14 +79,14 @@ mod tests {
     fn long_runs_are_announced_and_short_ones_are_not() {
         assert!(warning(Engine::Sweep, 6400, 1).is_none());
         assert!(warning(Engine::Naive, 1600, 1).is_none());
-        let naive = warning(Engine::Naive, 100_000, 1).unwrap();
+        let naive = warning(Engine::Naive, 100_000, 1).unwrap().to_string();
         assert!(
             naive.contains("days")
                 && naive.contains("the bound engine (the default) computes the exact value")
                 && naive.contains("and the sweep engine in about"),
             "{naive}"
         );
-        let sweep = warning(Engine::Sweep, 10_000_000, 2).unwrap();
+        let sweep = warning(Engine::Sweep, 10_000_000, 2).unwrap().to_string();
         assert!(
             sweep.contains("days") && sweep.contains("bound engine"),
             "{sweep}"

@@ -1,4 +1,4 @@
-//! `edisc merge`: shard results of `edge --engine bound --shard I/K --json` combined exactly.
+//! Merging shard results of `edge --engine bound --shard I/K --json` combined exactly.
 //!
 //! The shards cover disjoint parts of the line space (`line_bound::shard`), so the edge
 //! discrepancy is the exact maximum of their values, and the certificate the canonical line of
@@ -11,8 +11,8 @@
 //! value, and exact otherwise. When a shard pruned with a `--lower-bound` above the merged
 //! value, that bound was wrong and the merge says so (exit 1).
 
-use super::Failure;
 use crate::certjson::{EdgeJson, SearchStatsJson, StatsJson, parse_rational, rational_string};
+use crate::error::Error;
 use edge_core::Certificate;
 use num_rational::BigRational;
 
@@ -24,9 +24,17 @@ struct Shard {
     index: usize,
 }
 
-/// Merges the shard results `(file name, JSON text)` into the JSON text of one result.
-pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
-    let bad = |name: &str, m: String| Failure::BadInput(format!("{name}: {m}"));
+/// Merges the shard results `(file name, JSON text)` into one result, the object one run
+/// over the whole line space prints.
+///
+/// # Errors
+/// [`Error::Input`] for inputs that are not one complete set of shards of one point file;
+/// [`Error::Rejected`] when a shard pruned with a lower bound above the merged value.
+pub fn merge(files: &[(String, String)]) -> Result<EdgeJson, Error> {
+    let bad = |name: &str, m: String| Error::Input(format!("{name}: {m}"));
+    if files.is_empty() {
+        return Err(Error::Input("no shard results to merge".into()));
+    }
     let mut shards = Vec::new();
     for (name, text) in files {
         let json: EdgeJson = serde_json::from_str(text)
@@ -55,7 +63,7 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
     for s in &shards[1..] {
         let same_points = s.json.points_hash == first.json.points_hash && s.json.n == first.json.n;
         if !same_points {
-            return Err(Failure::BadInput(format!(
+            return Err(Error::Input(format!(
                 "{} and {} are results for different point files (points hash {} with {} points, {} with {})",
                 first.name,
                 s.name,
@@ -67,7 +75,7 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
         }
         let k = s.json.shard.as_ref().map_or(0, |s| s.count);
         if k != count {
-            return Err(Failure::BadInput(format!(
+            return Err(Error::Input(format!(
                 "{} is a shard of {count} but {} of {k}",
                 first.name, s.name
             )));
@@ -83,7 +91,7 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
                 ));
             }
             Some(Some(other)) => {
-                return Err(Failure::BadInput(format!(
+                return Err(Error::Input(format!(
                     "shard {} of {count} is given twice: {other} and {}",
                     s.index, s.name
                 )));
@@ -96,7 +104,7 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
         .map(|i| i.to_string())
         .collect();
     if !missing.is_empty() {
-        return Err(Failure::BadInput(format!(
+        return Err(Error::Input(format!(
             "missing shard(s) {} of {count}",
             missing.join(", ")
         )));
@@ -109,7 +117,7 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
         shards.iter().find(|s| fell_back(s)),
         shards.iter().find(|s| !fell_back(s)),
     ) {
-        return Err(Failure::BadInput(format!(
+        return Err(Error::Input(format!(
             "{} gave up for the sweep but {} did not: the shards come from different versions of \
              edisc, and together they need not cover every line; rerun them with one version",
             a.name, b.name
@@ -127,7 +135,7 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
             let lb =
                 parse_rational("shard.lower_bound", lb).map_err(|e| bad(&s.name, e.to_string()))?;
             if lb > value {
-                return Err(Failure::Rejected(format!(
+                return Err(Error::Rejected(format!(
                     "{} pruned with --lower-bound {} but the merged value is {}: the bound was above the edge discrepancy, so the shards may have dropped its line; rerun without it",
                     s.name,
                     rational_string(&lb),
@@ -184,7 +192,5 @@ pub fn merge(files: &[(String, String)]) -> Result<String, Failure> {
             .iter()
             .any(|s| s.json.search.as_ref().is_some_and(|x| x.sweep_fallback)),
     });
-    let mut s = serde_json::to_string_pretty(&out).expect("serialising plain data cannot fail");
-    s.push('\n');
-    Ok(s)
+    Ok(out)
 }

@@ -1,7 +1,13 @@
 //! `edisc`: the exact edge discrepancy of sample points in the unit square.
 
 use clap::{Parser, Subcommand};
-use edisc::cmd::{self, Failure, edge::EdgeOptions};
+mod clip;
+mod cmd;
+mod plot;
+mod progress;
+mod svg;
+
+use cmd::Failure;
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -29,77 +35,13 @@ enum Command {
     /// reads standard input. Exit code 2 on bad input, with the line and the problem on stderr;
     /// exit code 3 when a --lower-bound turns out above the edge discrepancy (the answer, an
     /// interval below the bound, is printed all the same, with a note on stderr).
-    Edge {
-        /// The point file, or `-` for standard input; omit for the built-in default pattern.
-        file: Option<PathBuf>,
-        /// The engine: all but `float` compute the same exact value; `bound` (the default) is
-        /// the fastest from a few hundred points on, the sweep its cross-check.
-        #[arg(long, value_enum, default_value_t = cmd::edge::Engine::Bound)]
-        engine: cmd::edge::Engine,
-        /// Print one JSON object (value, certificate, statistics) instead of text.
-        #[arg(long)]
-        json: bool,
-        /// No progress display on stderr.
-        #[arg(long, short)]
-        quiet: bool,
-        /// Also draw the points and the worst line (counted side shaded) into this SVG file.
-        #[arg(long, value_name = "OUT.svg")]
-        svg: Option<PathBuf>,
-        /// Memory limit of the dual engine in MiB (default: half of the machine's memory or
-        /// of the cgroup's `memory.max`, whichever is less). The dual arrangement's 32-bit
-        /// handles cap it at 65535 MiB whatever the limit. Refused with other engines.
-        #[arg(long, value_name = "MIB")]
-        memory_limit: Option<u64>,
-        /// Threads of the sweep and bound engines (default or 0: all cores; more than the cores
-        /// is capped, with a note); the answer and the certificate do not depend on it. Refused
-        /// with other engines, which run on one thread.
-        #[arg(long)]
-        threads: Option<usize>,
-        /// Bound engine: stop after SECONDS with a certified interval `D in [lower, upper]`
-        /// (JSON `"exact": false`, `"lower"`, `"upper"`) unless the search finishes first.
-        #[arg(long, value_name = "SECONDS")]
-        time_limit: Option<f64>,
-        /// Bound engine: stop once the proven interval is at most G wide.
-        #[arg(long, value_name = "G")]
-        gap: Option<f64>,
-        /// Bound engine: solve only part I of K of the line space (I from 0 to K-1, K at most
-        /// 128); combine the K results with `edisc merge`.
-        #[arg(long, value_name = "I/K", value_parser = cmd::edge::parse_shard)]
-        shard: Option<(usize, usize)>,
-        /// Bound engine: a known lower bound p/q of the edge discrepancy (for example from a
-        /// faster run) to prune with. If D >= p/q the result is D exactly; if not, the run
-        /// says so: `"exact": false`, `"below_lower_bound": true`, the best line found as
-        /// `lower`, a proven `upper` below p/q, a note on stderr and exit code 3. A shard whose
-        /// part stays below the bound exits 0 (another part may reach it); `edisc merge`
-        /// refuses a bound above the merged value.
-        #[arg(long, value_name = "p/q", value_parser = parse_lower_bound)]
-        lower_bound: Option<num_rational::BigRational>,
-        /// Bound engine: write the search tree to OUT as a proof that no line is worse than
-        /// the certificate's (a few bits per cell); `edisc verify POINTS CERT --proof OUT`
-        /// replays it. Needs the whole search to finish (no --time-limit, --gap, --shard).
-        #[arg(long, value_name = "OUT")]
-        proof: Option<PathBuf>,
-        /// Also estimate the RMS error over random lines crossing the square (seeded Monte
-        /// Carlo with a 95% confidence interval).
-        #[arg(long)]
-        rms: bool,
-        /// With --rms: random lines to sample.
-        #[arg(long, default_value_t = 100_000, value_name = "LINES")]
-        rms_lines: u64,
-        /// With --rms: the seed of the random lines.
-        #[arg(long, default_value_t = 1)]
-        rms_seed: u64,
-    },
+    Edge(cmd::edge::EdgeArgs),
     /// Combine `edge --engine bound --shard I/K --json` results into one `edge --json` result.
     ///
     /// Every shard 0..K-1 of one point file must be given once; the value is the exact maximum
     /// of theirs, with the certificate a single run would give (check it with `edisc verify`).
     /// Results of different point files (by the points hash they record) are refused.
-    Merge {
-        /// The shard results (JSON files).
-        #[arg(required = true)]
-        shards: Vec<PathBuf>,
-    },
+    Merge(cmd::merge::MergeArgs),
     /// Build the dual arrangement of a point file and print its counts and level range.
     ///
     /// The arrangement of the N dual lines b = y - x m and the four boundary lines, with
@@ -121,34 +63,7 @@ enum Command {
     /// Coordinates are printed with the shortest decimal that reads back to the same binary64
     /// value. Seeded patterns are reproducible across platforms and versions (PCG-64 seeded by
     /// SplitMix64, pinned by golden tests); the deterministic patterns ignore the seed.
-    Gen {
-        /// The pattern.
-        #[arg(value_enum)]
-        pattern: cmd::generate::Pattern,
-        /// Number of points (at least 1; a square for `grid`, a Fibonacci number for
-        /// `fibonacci`).
-        #[arg(short = 'n', long = "count", value_name = "N", allow_negative_numbers = true,
-              value_parser = cmd::flags::parse_count)]
-        n: usize,
-        /// Seed of the random patterns.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Dart throwing: the minimum distance relative to the densest packing, in (0, 1].
-        #[arg(long, default_value_t = sampling_patterns::DEFAULT_RELATIVE_RADIUS)]
-        radius: f64,
-        /// Dart throwing: the most candidates to draw before giving up.
-        #[arg(long, default_value_t = 10_000_000)]
-        max_attempts: u64,
-        /// Rank-1 lattice: the generating vector `G1,G2`.
-        #[arg(long, value_parser = parse_generator)]
-        generator: Option<[u64; 2]>,
-        /// On-line search: candidates per point M (a k-point pattern tries M k candidates).
-        #[arg(long, default_value_t = 10)]
-        candidates: u32,
-        /// Off-line search: replacement trials.
-        #[arg(long, default_value_t = 100_000)]
-        iterations: u64,
-    },
+    Gen(cmd::gen_cmd::GenArgs),
     /// The star discrepancies of a point file: L2-star, exact L-inf star (the paper's
     /// section 3), and SciPy's centered, wrap-around and mixture L2 discrepancies.
     ///
@@ -285,23 +200,7 @@ enum Command {
     /// exact engine (`edge --engine naive` or `dual`). Exit code 0 and a confirmation if all
     /// match, 1 naming each mismatch, 2 if a file cannot be read or holds no certificate (the
     /// float engine's output has none).
-    Verify {
-        /// The point file (`-` for standard input).
-        points: PathBuf,
-        /// The certificate JSON file.
-        cert: PathBuf,
-        /// A proof of maximality (`edge --engine bound --proof OUT`): replayed with the
-        /// independent verifier, it shows that no line is worse, so D equals the value.
-        #[arg(long, value_name = "PROOF")]
-        proof: Option<PathBuf>,
-        /// With --proof: refuse (exit 1, before the work) a proof whose leaves would take more
-        /// than this many units of leaf work to replay (a leaf of k points costs
-        /// k (k + 8) log2(k + 8); the confirmation prints what a replay used). The default,
-        /// 10^11, is about a quarter of an hour of replay: far above what proofs of ordinary
-        /// sets need; raise it for a proof whose cost you accept.
-        #[arg(long, value_name = "TESTS", default_value_t = edge_verify::proof::DEFAULT_MAX_LEAF_WORK)]
-        max_replay: u64,
-    },
+    Verify(cmd::verify::VerifyArgs),
 }
 
 #[derive(Subcommand, Debug)]
@@ -314,11 +213,8 @@ enum BenchCommand {
         sizes: Vec<usize>,
         /// Patterns (comma-separated).
         #[arg(long, value_delimiter = ',', value_enum,
-              default_values_t = [cmd::generate::Pattern::Uniform, cmd::generate::Pattern::Jittered,
-                  cmd::generate::Pattern::Halton, cmd::generate::Pattern::Sobol,
-                  cmd::generate::Pattern::Zaremba, cmd::generate::Pattern::Dart,
-                  cmd::generate::Pattern::Grid])]
-        patterns: Vec<cmd::generate::Pattern>,
+              default_values_t = cmd::bench_engines::DEFAULT_PATTERNS)]
+        patterns: Vec<cmd::gen_cmd::PatternArg>,
         /// Threads of the bound engine (default 1; 0 for all cores).
         #[arg(long, default_value_t = 1)]
         threads: usize,
@@ -354,131 +250,17 @@ enum BenchCommand {
     },
 }
 
-fn parse_lower_bound(s: &str) -> Result<num_rational::BigRational, String> {
-    edisc::certjson::parse_rational("--lower-bound", s).map_err(|e| e.to_string())
-}
-
-fn parse_generator(s: &str) -> Result<[u64; 2], String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    match parts.as_slice() {
-        [a, b] => match (a.parse(), b.parse()) {
-            (Ok(a), Ok(b)) => Ok([a, b]),
-            _ => Err(format!("`{s}` is not two whole numbers `G1,G2`")),
-        },
-        _ => Err(format!("`{s}` is not of the form `G1,G2`")),
-    }
-}
-
 fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
-        Command::Edge {
-            file,
-            engine,
-            json,
-            quiet,
-            svg,
-            memory_limit,
-            threads,
-            time_limit,
-            gap,
-            shard,
-            lower_bound,
-            proof,
-            rms,
-            rms_lines,
-            rms_seed,
-        } => {
-            use cmd::edge::Engine::{Bound, Dual, Naive, Sweep};
-            use cmd::flags::FlagUse;
-            cmd::flags::refuse_inapplicable(
-                engine,
-                &[
-                    FlagUse {
-                        name: "--memory-limit",
-                        given: memory_limit.is_some(),
-                        engines: &[Dual],
-                    },
-                    FlagUse {
-                        name: "--threads",
-                        given: threads.is_some(),
-                        engines: &[Sweep, Bound],
-                    },
-                    FlagUse {
-                        name: "--svg",
-                        given: svg.is_some(),
-                        engines: &[Sweep, Naive, Dual, Bound],
-                    },
-                    FlagUse {
-                        name: "--time-limit",
-                        given: time_limit.is_some(),
-                        engines: &[Bound],
-                    },
-                    FlagUse {
-                        name: "--gap",
-                        given: gap.is_some(),
-                        engines: &[Bound],
-                    },
-                    FlagUse {
-                        name: "--proof",
-                        given: proof.is_some(),
-                        engines: &[Bound],
-                    },
-                    FlagUse {
-                        name: "--shard",
-                        given: shard.is_some(),
-                        engines: &[Bound],
-                    },
-                    FlagUse {
-                        name: "--lower-bound",
-                        given: lower_bound.is_some(),
-                        engines: &[Bound],
-                    },
-                ],
-            )?;
-            let memory_limit = cmd::flags::memory_limit(memory_limit)?;
-            let threads = cmd::flags::threads(threads);
-            let points = cmd::points_or_default(file.as_deref())?;
-            let rms = rms
-                .then(|| cmd::rms::estimate(&points, rms_lines, rms_seed))
-                .transpose()?;
-            let out = cmd::edge::edge(
-                &points,
-                &EdgeOptions {
-                    engine,
-                    json,
-                    progress: !quiet,
-                    svg,
-                    memory_limit,
-                    threads,
-                    time_limit,
-                    gap,
-                    shard,
-                    lower_bound,
-                    proof,
-                    title: cmd::input_title(file.as_deref()),
-                },
-            );
-            let with_rms = |out: String| match &rms {
-                Some(r) => cmd::rms::with_rms(out, r, rms_seed, json),
-                None => Ok(out),
-            };
-            match out {
-                Ok(out) => with_rms(out),
-                Err(Failure::Refuted { output, message }) => Err(Failure::Refuted {
-                    output: with_rms(output)?,
-                    message,
-                }),
-                Err(f) => Err(f),
-            }
-        }
+        Command::Edge(args) => cmd::edge::run(&args),
         Command::Profile {
             file,
             directions,
             json,
             svg,
         } => {
-            let points = cmd::points_or_default(file.as_deref())?;
-            let title = cmd::input_title(file.as_deref());
+            let points = edisc::input::points_or_default(file.as_deref())?;
+            let title = edisc::input::input_title(file.as_deref());
             cmd::profile::run(
                 &points,
                 &cmd::profile::ProfileOptions {
@@ -489,34 +271,14 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 },
             )
         }
-        Command::Gen {
-            pattern,
-            n,
-            seed,
-            radius,
-            max_attempts,
-            generator,
-            candidates,
-            iterations,
-        } => cmd::generate::gen_text(
-            pattern,
-            n,
-            seed,
-            &cmd::generate::PatternOptions {
-                radius,
-                max_attempts,
-                generator,
-                candidates,
-                iterations,
-            },
-        ),
+        Command::Gen(args) => cmd::gen_cmd::run(&args),
         Command::Arrangement {
             file,
             json,
             memory_limit,
         } => {
-            let memory_limit = cmd::flags::memory_limit(memory_limit)?;
-            let points = cmd::points_or_default(file.as_deref())?;
+            let memory_limit = cmd::arrangement::memory_limit(memory_limit)?;
+            let points = edisc::input::points_or_default(file.as_deref())?;
             cmd::arrangement::arrangement(&points, memory_limit, json)
         }
         Command::Star {
@@ -525,7 +287,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             json,
             quiet,
         } => {
-            let points = cmd::points_or_default(file.as_deref())?;
+            let points = edisc::input::points_or_default(file.as_deref())?;
             cmd::star::star(&points, &measure, json, !quiet)
         }
         Command::Reproduce {
@@ -596,19 +358,13 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 },
         } => cmd::bench_engines::engines(&cmd::bench_engines::EnginesOptions {
             sizes,
-            patterns,
+            patterns: patterns.into_iter().map(|p| p.0).collect(),
             threads,
             sweep_max,
             seed,
             progress: !quiet,
         }),
-        Command::Merge { shards } => {
-            let mut texts = Vec::new();
-            for path in &shards {
-                texts.push((path.display().to_string(), cmd::read_text(path)?));
-            }
-            cmd::merge::merge(&texts)
-        }
+        Command::Merge(args) => cmd::merge::run(&args),
         Command::Records {
             dir,
             verify,
@@ -638,36 +394,12 @@ fn run(cli: Cli) -> Result<String, Failure> {
             }),
             threads: cmd::flags::threads(threads),
         }),
-        Command::Verify {
-            points,
-            cert,
-            proof,
-            max_replay,
-        } => {
-            let pts = cmd::read_points(&points)?;
-            let text = cmd::read_text(&cert)?;
-            let proof = match &proof {
-                Some(path) => Some((
-                    path.display().to_string(),
-                    std::fs::read(path).map_err(|e| {
-                        Failure::BadInput(format!("{}: cannot read: {e}", path.display()))
-                    })?,
-                )),
-                None => None,
-            };
-            cmd::verify::verify(
-                &pts,
-                &text,
-                &cert.display().to_string(),
-                proof.as_ref(),
-                max_replay,
-            )
-        }
+        Command::Verify(args) => cmd::verify::run(&args),
     }
 }
 
 fn main() -> ExitCode {
-    edisc::progress::clear_on_interrupt();
+    progress::clear_on_interrupt();
     let cli = Cli::parse();
     match run(cli) {
         Ok(out) => {

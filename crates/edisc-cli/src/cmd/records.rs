@@ -19,8 +19,8 @@
 //! budget given on the command line are stored with it.
 
 use super::Failure;
-use crate::certjson::{EdgeJson, parse_certificate, parse_rational, rational_string};
-use crate::pointfile::{format_points, parse_points};
+use edisc::certjson::{EdgeJson, parse_certificate, parse_rational, rational_string};
+use edisc::pointfile::{format_points, parse_points};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
@@ -144,7 +144,7 @@ pub fn read_index(dir: &Path, missing_ok: bool) -> Result<Vec<RecordEntry>, Fail
     if missing_ok && !path.exists() {
         return Ok(Vec::new());
     }
-    let text = super::read_text(&path)?;
+    let text = edisc::input::read_text(&path)?;
     let mut entries: Vec<RecordEntry> = serde_json::from_str(&text)
         .map_err(|e| bad(format!("{}: not a records index: {e}", path.display())))?;
     entries.sort_by_key(|e| e.n);
@@ -276,7 +276,8 @@ fn check_entry(dir: &Path, e: &RecordEntry, threads: usize) -> Vec<String> {
         ));
     }
     let pts_path = dir.join(&e.file);
-    let points = match super::read_text(&pts_path)
+    let points = match edisc::input::read_text(&pts_path)
+        .map_err(Failure::from)
         .and_then(|t| parse_points(&t).map_err(|err| bad(format!("{}: {err}", e.file))))
     {
         Ok(p) => p,
@@ -294,7 +295,8 @@ fn check_entry(dir: &Path, e: &RecordEntry, threads: usize) -> Vec<String> {
         ));
         return wrong;
     }
-    match super::read_text(&dir.join(&e.certificate))
+    match edisc::input::read_text(&dir.join(&e.certificate))
+        .map_err(Failure::from)
         .and_then(|t| parse_certificate(&t).map_err(|err| bad(format!("{}: {err}", e.certificate))))
     {
         Err(f) => wrong.push(f.to_string()),
@@ -397,9 +399,7 @@ pub fn records(opts: &RecordsOptions) -> Result<String, Failure> {
                 best_library_pattern: b.clone(),
             })
             .collect();
-        let mut s = serde_json::to_string_pretty(&rows).expect("plain data");
-        s.push('\n');
-        return Ok(s);
+        return Ok(edisc::certjson::to_text(&rows));
     }
     Ok(table(
         &opts.dir,
@@ -497,18 +497,11 @@ pub struct LibraryBest {
 /// The best library pattern at `n`: every deterministic pattern defined at `n`, and every
 /// seeded one over seeds `1..=seeds` (the Monte Carlo searches are not library patterns).
 pub fn best_library_pattern(n: usize, seeds: u64, threads: usize) -> Result<LibraryBest, Failure> {
-    use super::generate::{Pattern, PatternOptions, generate};
-    use clap::ValueEnum;
-    let opts = PatternOptions {
-        radius: sampling_patterns::DEFAULT_RELATIVE_RADIUS,
-        max_attempts: 10_000_000,
-        generator: None,
-        candidates: 10,
-        iterations: 0,
-    };
+    use edisc::generate::{Pattern, PatternOptions, generate};
+    let opts = PatternOptions::default();
     let mut best: Option<(BigRational, Baseline)> = None;
     let mut by_pattern = Vec::new();
-    for &pattern in Pattern::value_variants() {
+    for pattern in Pattern::ALL {
         if matches!(
             pattern,
             Pattern::Online | Pattern::Offline | Pattern::Rank1 | Pattern::Poisson
@@ -520,9 +513,7 @@ pub fn best_library_pattern(n: usize, seeds: u64, threads: usize) -> Result<Libr
         } else {
             vec![None]
         };
-        let name = pattern
-            .to_possible_value()
-            .map_or("?".to_string(), |p| p.get_name().to_string());
+        let name = pattern.name().to_string();
         let mut own: Option<BigRational> = None;
         for seed in seed_list {
             let Ok(points) = generate(pattern, n, seed.unwrap_or(1), &opts) else {
@@ -621,7 +612,7 @@ fn plot(entries: &[RecordEntry], baselines: &[Option<Baseline>]) -> String {
 
 /// Offers `sub` for the table in `dir`.
 fn submit(dir: &Path, sub: &Submission, threads: usize) -> Result<String, Failure> {
-    let points = super::read_points(&sub.file)?;
+    let points = edisc::input::read_points(&sub.file)?;
     let n = points.len();
     let r =
         exact_value(&points, threads).map_err(|m| bad(format!("{}: {m}", sub.file.display())))?;
@@ -660,9 +651,7 @@ fn submit(dir: &Path, sub: &Submission, threads: usize) -> Result<String, Failur
         sub.seed
     );
     text.push_str(&format_points(&points));
-    let mut cert =
-        serde_json::to_string_pretty(&EdgeJson::new(engine_name(n), &r, None)).expect("plain data");
-    cert.push('\n');
+    let cert = edisc::certjson::to_text(&EdgeJson::new(engine_name(n), &r, None));
     let write = |name: &str, body: &str| {
         std::fs::write(dir.join(name), body)
             .map_err(|e| bad(format!("{}: cannot write: {e}", dir.join(name).display())))
@@ -686,8 +675,7 @@ fn submit(dir: &Path, sub: &Submission, threads: usize) -> Result<String, Failur
         evaluations: sub.evaluations,
     });
     entries.sort_by_key(|e| e.n);
-    let mut index = serde_json::to_string_pretty(&entries).expect("plain data");
-    index.push('\n');
+    let index = edisc::certjson::to_text(&entries);
     write(INDEX, &index)?;
     Ok(format!(
         "new record for N = {n}: D = {} ~ {:.6e}{} -> {}\n",

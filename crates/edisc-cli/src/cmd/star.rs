@@ -3,12 +3,12 @@
 //! mixture L2 discrepancies, every square exact.
 
 use super::Failure;
-use crate::certjson::rational_string;
 use crate::progress::Progress;
 use box_discrepancy::{
     BoxKind, L2Discrepancy, L2Kind, StarDiscrepancy, l2_discrepancy, l2_family, l2_star,
     star_discrepancy_with_progress,
 };
+use edisc::certjson::rational_string;
 use geom_predicates::Point;
 use serde::Serialize;
 
@@ -190,9 +190,7 @@ pub fn star(
         *square = Some(sq);
     }
     if json {
-        let mut s = serde_json::to_string_pretty(&out).expect("plain data serialises");
-        s.push('\n');
-        return Ok(s);
+        return Ok(edisc::certjson::to_text(&out));
     }
     Ok(text)
 }

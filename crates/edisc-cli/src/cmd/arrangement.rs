@@ -18,6 +18,21 @@ struct ArrangementJson {
     valid: bool,
 }
 
+/// `--memory-limit` in MiB as bytes, by the dual engine's rule
+/// ([`edisc::EdgeOptions::validate`]), its notes on stderr.
+pub fn memory_limit(mib: Option<u64>) -> Result<Option<u64>, Failure> {
+    let plan = edisc::EdgeOptions {
+        engine: Some(edisc::Engine::Dual),
+        memory_limit_mib: mib,
+        ..edisc::EdgeOptions::default()
+    }
+    .validate(0)?;
+    for n in &plan.notes {
+        super::flags::note(&n.to_string());
+    }
+    Ok(plan.memory_limit)
+}
+
 /// Builds the arrangement, validates it, and reports its counts and level range.
 pub fn arrangement(
     points: &[Point],
@@ -42,9 +57,7 @@ pub fn arrangement(
             level_max: hi,
             valid: valid.is_ok(),
         };
-        let mut s = serde_json::to_string_pretty(&j).expect("plain data serialises");
-        s.push('\n');
-        s
+        edisc::certjson::to_text(&j)
     } else {
         format!(
             "dual arrangement of {} points: {} distinct lines (4 boundary lines included)\n  \

@@ -6,8 +6,8 @@
 //! the results do not depend on the number of threads.
 
 use super::Failure;
-use super::generate::{Pattern, PatternOptions, generate};
 use crate::plot::{Reference, Series, loglog_svg};
+use edisc::generate::{Pattern, PatternOptions, generate};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use rayon::prelude::*;
@@ -97,7 +97,7 @@ pub fn par_map<T: Send>(count: usize, threads: usize, f: impl Fn(usize) -> T + S
 const SIZES: [usize; 3] = [16, 256, 1600];
 
 fn pattern_points(p: Pattern, n: usize, seed: u64) -> Result<Vec<Point>, Failure> {
-    generate(p, n, seed, &PatternOptions::default())
+    Ok(generate(p, n, seed, &PatternOptions::default())?)
 }
 
 fn edge_value(points: &[Point]) -> f64 {

@@ -1,0 +1,343 @@
+//! `edisc edge`: the arguments, mapped onto [`edisc::EdgeOptions`]; the run; the report
+//! rendered as text or JSON.
+
+use super::Failure;
+use crate::progress::RunDisplay;
+use edisc::certjson::{rational_display, rational_string};
+use edisc::edge::Outcome;
+use edisc::{EdgeOptions, EdgeReport, Engine, Hooks, RmsOptions};
+use geom_predicates::exact::to_f64;
+use num_rational::BigRational;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::time::Duration;
+
+/// An engine as `--engine` takes it: the run layer's names, `auto` included.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EngineArg(pub Option<Engine>);
+
+impl clap::ValueEnum for EngineArg {
+    fn value_variants<'a>() -> &'a [Self] {
+        const ALL: [EngineArg; 6] = [
+            EngineArg(Some(Engine::Bound)),
+            EngineArg(None),
+            EngineArg(Some(Engine::Sweep)),
+            EngineArg(Some(Engine::Naive)),
+            EngineArg(Some(Engine::Dual)),
+            EngineArg(Some(Engine::Float)),
+        ];
+        &ALL
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(match self.0 {
+            Some(e) => clap::builder::PossibleValue::new(e.name()).help(e.summary()),
+            None => clap::builder::PossibleValue::new("auto").help("The default engine (bound)."),
+        })
+    }
+}
+
+/// The arguments of `edisc edge`.
+#[derive(clap::Args, Debug)]
+pub struct EdgeArgs {
+    /// The point file, or `-` for standard input; omit for the built-in default pattern.
+    file: Option<PathBuf>,
+    /// The engine: all but `float` compute the same exact value; `bound` (the default) is
+    /// the fastest from a few hundred points on, the sweep its cross-check.
+    #[arg(long, value_enum, default_value_t = EngineArg(Some(Engine::Bound)))]
+    engine: EngineArg,
+    /// Print one JSON object (value, certificate, statistics) instead of text.
+    #[arg(long)]
+    json: bool,
+    /// No progress display on stderr.
+    #[arg(long, short)]
+    quiet: bool,
+    /// Also draw the points and the worst line (counted side shaded) into this SVG file.
+    #[arg(long, value_name = "OUT.svg")]
+    svg: Option<PathBuf>,
+    /// Memory limit of the dual engine in MiB (default: half of the machine's memory or
+    /// of the cgroup's `memory.max`, whichever is less). The dual arrangement's 32-bit
+    /// handles cap it at 65535 MiB whatever the limit. Refused with other engines.
+    #[arg(long, value_name = "MIB")]
+    memory_limit: Option<u64>,
+    /// Threads of the sweep and bound engines (default or 0: all cores; more than the cores
+    /// is capped, with a note); the answer and the certificate do not depend on it. Refused
+    /// with other engines, which run on one thread.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Bound engine: stop after SECONDS with a certified interval `D in [lower, upper]`
+    /// (JSON `"exact": false`, `"lower"`, `"upper"`) unless the search finishes first.
+    #[arg(long, value_name = "SECONDS")]
+    time_limit: Option<f64>,
+    /// Bound engine: stop once the proven interval is at most G wide.
+    #[arg(long, value_name = "G")]
+    gap: Option<f64>,
+    /// Bound engine: solve only part I of K of the line space (I from 0 to K-1, K at most
+    /// 128); combine the K results with `edisc merge`.
+    #[arg(long, value_name = "I/K", value_parser = super::flags::parse_shard)]
+    shard: Option<(usize, usize)>,
+    /// Bound engine: a known lower bound p/q of the edge discrepancy (for example from a
+    /// faster run) to prune with. If D >= p/q the result is D exactly; if not, the run
+    /// says so: `"exact": false`, `"below_lower_bound": true`, the best line found as
+    /// `lower`, a proven `upper` below p/q, a note on stderr and exit code 3. A shard whose
+    /// part stays below the bound exits 0 (another part may reach it); `edisc merge`
+    /// refuses a bound above the merged value.
+    #[arg(long, value_name = "p/q", value_parser = super::flags::parse_lower_bound)]
+    lower_bound: Option<BigRational>,
+    /// Bound engine: write the search tree to OUT as a proof that no line is worse than
+    /// the certificate's (a few bits per cell); `edisc verify POINTS CERT --proof OUT`
+    /// replays it. Needs the whole search to finish (no --time-limit, --gap, --shard).
+    #[arg(long, value_name = "OUT")]
+    proof: Option<PathBuf>,
+    /// Also estimate the RMS error over random lines crossing the square (seeded Monte
+    /// Carlo with a 95% confidence interval).
+    #[arg(long)]
+    rms: bool,
+    /// With --rms: random lines to sample.
+    #[arg(long, default_value_t = RmsOptions::default().lines, value_name = "LINES")]
+    rms_lines: u64,
+    /// With --rms: the seed of the random lines.
+    #[arg(long, default_value_t = RmsOptions::default().seed)]
+    rms_seed: u64,
+}
+
+impl EdgeArgs {
+    /// The run layer's options for these arguments.
+    pub fn options(&self) -> EdgeOptions {
+        EdgeOptions {
+            engine: self.engine.0,
+            threads: self.threads,
+            memory_limit_mib: self.memory_limit,
+            time_limit: self.time_limit,
+            gap: self.gap,
+            shard: self.shard,
+            lower_bound: self.lower_bound.clone(),
+            proof: self.proof.clone(),
+            svg: self.svg.clone(),
+            rms: self.rms.then_some(RmsOptions {
+                lines: self.rms_lines,
+                seed: self.rms_seed,
+            }),
+        }
+    }
+}
+
+/// Runs `edisc edge`: its output, or the failure (with the output, for a refuted
+/// `--lower-bound`).
+pub fn run(args: &EdgeArgs) -> Result<String, Failure> {
+    let opts = args.options();
+    // Options are checked before the points are read, so a refused option is said first.
+    opts.validate(0)?;
+    let points = edisc::input::points_or_default(args.file.as_deref())?;
+    let display = RunDisplay::new(
+        opts.engine(),
+        opts.time_limit.map(Duration::from_secs_f64),
+        !args.quiet,
+    );
+    let all_notes = super::flags::note_hook();
+    let quiet = args.quiet;
+    let hooks = Hooks {
+        progress: display.hook(),
+        // Adjustments are always said; the estimate of a long run (a note about the engine)
+        // goes with the progress display.
+        notes: Some(std::sync::Arc::new(move |n: &edisc::Note| {
+            if !(quiet && n.option == edisc::Opt::Engine) {
+                all_notes(n);
+            }
+        })),
+        stop: None,
+    };
+    let report = edisc::edge(&points, &opts, &hooks);
+    display.finish();
+    let report = report?;
+    if let (Some(path), Some(r)) = (&args.svg, report.result()) {
+        let title = format!(
+            "{} ({} engine)",
+            edisc::input::input_title(args.file.as_deref()),
+            report.engine.name()
+        );
+        let picture = crate::svg::worst_line_svg(&points, &r.certificate, &title);
+        super::write_file(path, &picture)?;
+    }
+    let output = if args.json {
+        report.json_text()
+    } else {
+        text(&report)
+    };
+    match report.refutation() {
+        None => Ok(output),
+        Some(note) => {
+            let mut message = note.to_string();
+            if opts.proof.is_some() {
+                message.push_str("; no proof was written");
+            }
+            Err(Failure::Refuted { output, message })
+        }
+    }
+}
+
+/// The human-readable report.
+pub fn text(report: &EdgeReport) -> String {
+    let mut s = match (&report.outcome, report.result()) {
+        (Outcome::Float(f), _) => float_text(f, report.seconds),
+        (_, Some(r)) => exact_text(report, r),
+        (_, None) => String::new(),
+    };
+    if let Some(o) = report.bound() {
+        s.push_str(&bound_text(o));
+    }
+    if let Some(p) = &report.proof {
+        let _ = writeln!(
+            s,
+            "  proof of maximality: {} ({} bytes, {} cells, written in {:.3} s); replay it with \
+             `edisc verify POINTS CERT.json --proof {}`",
+            p.file, p.bytes, p.cells, p.write_seconds, p.file
+        );
+    }
+    if let Some((r, o)) = &report.rms {
+        let _ = writeln!(
+            s,
+            "  RMS error over random lines crossing the square: {:.6e} (95% CI {:.6e} .. {:.6e}; \
+             Monte Carlo, {} lines, seed {})",
+            r.rms, r.low, r.high, r.lines, o.seed
+        );
+    }
+    s
+}
+
+/// An exact engine's value and certificate (the lower end, for an interval).
+fn exact_text(report: &EdgeReport, r: &edge_core::EdgeDiscrepancy) -> String {
+    let c = &r.certificate;
+    let mut s = String::new();
+    let [a, b] = c.through;
+    let _ = writeln!(
+        s,
+        "edge discrepancy of {} (engine: {})",
+        edisc::plural(c.n, "point"),
+        report.engine.name()
+    );
+    if let Some((i, k)) = report.shard {
+        let _ = writeln!(
+            s,
+            "  shard {i} of {k}: the maximum over its part of the line space"
+        );
+    }
+    // Not the exact value: the line found proves a lower bound.
+    let relation = if report.is_exact() { "=" } else { ">=" };
+    let _ = writeln!(s, "  D {relation} {}", rational_display(&c.value));
+    let _ = writeln!(s, "    ~ {:.12e}", to_f64(&c.value));
+    let _ = writeln!(
+        s,
+        "  worst line: through ({:?}, {:?}) and ({:?}, {:?}) [{}]",
+        a.x(),
+        a.y(),
+        b.x(),
+        b.y(),
+        c.kind.name()
+    );
+    let _ = writeln!(
+        s,
+        "  counted: {} of {} {} of the direction from the first point to the second, {}",
+        c.count,
+        edisc::plural(c.n, "point"),
+        c.side.name(),
+        on_line(c.counts_on_line)
+    );
+    let _ = writeln!(
+        s,
+        "  area on that side: {} ~ {:.12}",
+        rational_display(&c.area),
+        to_f64(&c.area)
+    );
+    let _ = writeln!(
+        s,
+        "  D = |area - count/n|; `edisc verify POINTS CERT.json` re-checks that this line has \
+         this value (so D is at least it)"
+    );
+    let _ = writeln!(
+        s,
+        "  {} candidate lines, {} exact evaluations, {:.3} s",
+        r.stats.candidates, r.stats.exact_evaluations, report.seconds
+    );
+    s
+}
+
+fn on_line(counts_on_line: bool) -> &'static str {
+    if counts_on_line {
+        "points on the line included"
+    } else {
+        "points on the line excluded"
+    }
+}
+
+/// The float engine: its f64 value and the line it found, labelled as neither exact nor a
+/// certificate.
+fn float_text(f: &primal_sweep::FloatLine, seconds: f64) -> String {
+    let mut s = String::new();
+    let [a, b] = f.through;
+    let points = edisc::plural(f.n, "point");
+    let _ = writeln!(s, "edge discrepancy of {points} (engine: float, NOT exact)");
+    let _ = writeln!(s, "  D ~ {:.12e} (the float engine's f64 value)", f.value);
+    let _ = writeln!(
+        s,
+        "  line found: through ({:?}, {:?}) and ({:?}, {:?}) [{}]",
+        a.x(),
+        a.y(),
+        b.x(),
+        b.y(),
+        f.kind.name()
+    );
+    let _ = writeln!(
+        s,
+        "  its count: {} of {points} left of the direction from the first point to the second, \
+         {}; its area {:.12}",
+        f.count,
+        on_line(f.counts_on_line),
+        f.area
+    );
+    let _ = writeln!(
+        s,
+        "  float engine: the value, count and area are its rounded f64 results, not exact, \
+         and the line is no certificate; leave out --engine float for the exact value"
+    );
+    let _ = writeln!(s, "  {seconds:.3} s");
+    s
+}
+
+/// The bound engine's interval (when it stopped early) and work, as text.
+fn bound_text(o: &line_bound::BoundOutcome) -> String {
+    let mut s = String::new();
+    let st = o.stats;
+    if let Some(up) = &o.upper {
+        let lo = &o.result.certificate.value;
+        let why = if o.below_lower_bound {
+            "below --lower-bound"
+        } else {
+            "stopped early"
+        };
+        let _ = writeln!(
+            s,
+            "  {why}: D in [{}, {}] ~ [{:.12e}, {:.12e}]",
+            rational_string(lo),
+            rational_string(up),
+            to_f64(lo),
+            to_f64(up)
+        );
+        let _ = writeln!(
+            s,
+            "    (the worst line found proves the lower end; the search's bound over the lines \
+             it did not evaluate the upper)"
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "  exact: the search visited every part of the line space"
+        );
+    }
+    let _ = writeln!(
+        s,
+        "  search: {} cells, {} point classifications, {} leaves, {} leaf lines",
+        st.cells, st.classifications, st.leaves, st.leaf_lines
+    );
+    s
+}

@@ -1,0 +1,85 @@
+//! `edisc gen`: the arguments, mapped onto the run layer's pattern catalogue
+//! ([`edisc::generate`]); the point file on stdout.
+
+use super::Failure;
+use edisc::generate::{Pattern, PatternOptions, gen_text};
+
+/// A pattern as `edisc gen` takes it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PatternArg(pub Pattern);
+
+impl clap::ValueEnum for PatternArg {
+    fn value_variants<'a>() -> &'a [Self] {
+        const ALL: [PatternArg; 15] = {
+            let mut all = [PatternArg(Pattern::Uniform); 15];
+            let mut i = 0;
+            while i < 15 {
+                all[i] = PatternArg(Pattern::ALL[i]);
+                i += 1;
+            }
+            all
+        };
+        &ALL
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(self.0.name()).help(self.0.summary()))
+    }
+}
+
+/// The arguments of `edisc gen`.
+#[derive(clap::Args, Debug)]
+pub struct GenArgs {
+    /// The pattern.
+    #[arg(value_enum)]
+    pattern: PatternArg,
+    /// Number of points (at least 1; a square for `grid`, a Fibonacci number for
+    /// `fibonacci`).
+    #[arg(short = 'n', long = "count", value_name = "N", allow_negative_numbers = true,
+          value_parser = super::flags::parse_count)]
+    n: usize,
+    /// Seed of the random patterns.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Dart throwing: the minimum distance relative to the densest packing, in (0, 1]
+    /// [default: 0.7].
+    #[arg(long)]
+    radius: Option<f64>,
+    /// Dart throwing: the most candidates to draw before giving up [default: 10000000].
+    #[arg(long)]
+    max_attempts: Option<u64>,
+    /// Rank-1 lattice: the generating vector `G1,G2`.
+    #[arg(long, value_parser = super::flags::parse_generator)]
+    generator: Option<[u64; 2]>,
+    /// On-line search: candidates per point M (a k-point pattern tries M k candidates)
+    /// [default: 10].
+    #[arg(long)]
+    candidates: Option<u32>,
+    /// Off-line search: replacement trials [default: 100000].
+    #[arg(long)]
+    iterations: Option<u64>,
+}
+
+/// Runs `edisc gen`: the point file text.
+pub fn run(args: &GenArgs) -> Result<String, Failure> {
+    let opts = PatternOptions {
+        radius: args.radius,
+        max_attempts: args.max_attempts,
+        generator: args.generator,
+        candidates: args.candidates,
+        iterations: args.iterations,
+    };
+    Ok(gen_text(args.pattern.0, args.n, args.seed, &opts)?)
+}
+
+#[cfg(test)]
+mod tests {
+    /// The defaults that `edisc gen --help` states in words.
+    #[test]
+    fn the_defaults_in_the_help_are_the_run_layers() {
+        assert_eq!(sampling_patterns::DEFAULT_RELATIVE_RADIUS, 0.7);
+        assert_eq!(edisc::generate::DEFAULT_MAX_ATTEMPTS, 10_000_000);
+        assert_eq!(edisc::generate::DEFAULT_CANDIDATES, 10);
+        assert_eq!(edisc::generate::DEFAULT_ITERATIONS, 100_000);
+    }
+}

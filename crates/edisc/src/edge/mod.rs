@@ -1,0 +1,131 @@
+//! The edge discrepancy of a point set: [`edge`] runs the engine the options choose and
+//! returns an [`EdgeReport`], a typed value that front ends render (text) or serialize
+//! ([`EdgeReport::to_json`], the `edisc edge --json` object).
+
+mod options;
+mod report;
+
+pub use options::{EdgeOptions, MAX_TIME_LIMIT, Plan, RmsOptions};
+pub use report::{EdgeReport, Outcome};
+
+use crate::engine::Engine;
+use crate::error::Error;
+use crate::hooks::{Hooks, Phase};
+use edge_core::{EdgeDiscrepancy, EngineError};
+use geom_predicates::Point;
+use std::time::Instant;
+
+/// Computes the edge discrepancy of `points` as `opts` say (checked first by
+/// [`EdgeOptions::validate`], whose notes go to [`Hooks::note`]), writing the proof of
+/// maximality when asked. Progress and stopping go through `hooks`.
+///
+/// ```
+/// use edisc::{EdgeOptions, Hooks};
+/// use geom_predicates::Point;
+/// let pts = [Point::new(0.25, 0.25).unwrap(), Point::new(0.75, 0.5).unwrap()];
+/// let r = edisc::edge(&pts, &EdgeOptions::default(), &Hooks::default()).unwrap();
+/// assert!(r.is_exact());
+/// assert_eq!(r.to_json().engine, "bound");
+/// ```
+///
+/// # Errors
+/// [`Error::Option`] for options refused, [`Error::Engine`] when the engine refuses the points,
+/// [`Error::Write`] when the proof cannot be written. A `lower_bound` above the value is not
+/// an error: the report says so ([`EdgeReport::refutation`]).
+pub fn edge(points: &[Point], opts: &EdgeOptions, hooks: &Hooks) -> Result<EdgeReport, Error> {
+    let plan = opts.validate(points.len())?;
+    for note in &plan.notes {
+        hooks.note(note);
+    }
+    let t = Instant::now();
+    let outcome = run_engine(points, opts, &plan, hooks)?;
+    let seconds = t.elapsed().as_secs_f64();
+    let mut report = EdgeReport {
+        engine: plan.engine,
+        outcome,
+        seconds,
+        shard: opts.shard,
+        lower_bound: opts.lower_bound.clone(),
+        proof: None,
+        rms: None,
+    };
+    if let Some(path) = &opts.proof
+        && report.refutation().is_none()
+        && let Outcome::Bound { outcome, .. } = &mut report.outcome
+    {
+        report.proof = Some(crate::proof::write(path, outcome)?);
+    }
+    if let Some(rms) = &opts.rms {
+        report.rms = Some((crate::rms::estimate(points, rms)?, *rms));
+    }
+    Ok(report)
+}
+
+/// Runs the engine of `plan`.
+fn run_engine(
+    points: &[Point],
+    opts: &EdgeOptions,
+    plan: &Plan,
+    hooks: &Hooks,
+) -> Result<Outcome, Error> {
+    let exact = |r: Result<EdgeDiscrepancy, EngineError>| Ok(Outcome::Exact(r?));
+    match plan.engine {
+        Engine::Naive => exact(primal_sweep::naive_with_progress(points, |done, total| {
+            hooks.work(Phase::NaiveLines, done, total);
+        })),
+        Engine::Dual => exact(dual_arrangement::edge_discrepancy_with_progress(
+            points,
+            &dual_arrangement::Options {
+                memory_limit: plan.memory_limit,
+            },
+            |phase, done, total| {
+                let phase = match phase {
+                    dual_arrangement::Phase::Build => Phase::DualBuild,
+                    dual_arrangement::Phase::Evaluate => Phase::DualEvaluate,
+                };
+                hooks.work(phase, done, total);
+            },
+        )),
+        Engine::Sweep => {
+            let progress = |done: usize, total: usize| {
+                hooks.work(Phase::SweepPivots, done as u64, total as u64);
+            };
+            let r = match &hooks.stop {
+                None => primal_sweep::sweep_threads(points, plan.threads, progress).map(Some),
+                Some(stop) => {
+                    primal_sweep::sweep_threads_until(points, plan.threads, stop, progress)
+                }
+            };
+            r?.map(Outcome::Exact).ok_or(Error::Stopped)
+        }
+        Engine::Float => Ok(Outcome::Float(primal_sweep::float_sweep_with_progress(
+            points,
+            |done, total| hooks.work(Phase::FloatPivots, done, total),
+        )?)),
+        Engine::Bound => {
+            let o = line_bound::Options {
+                deadline: plan.time_limit.map(|d| Instant::now() + d),
+                gap: opts.gap,
+                threads: plan.threads,
+                lower_bound: opts.lower_bound.clone(),
+                proof: opts.proof.is_some(),
+                progress: hooks.interval_fn(),
+                stop: hooks.stop.clone(),
+                ..line_bound::Options::default()
+            };
+            let outcome = match opts.shard {
+                None => line_bound::bound_with(points, &o)?,
+                Some((i, k)) => line_bound::bound_shard(points, i, k, &o).map_err(|e| match e {
+                    line_bound::ShardOrEngineError::Engine(e) => Error::Engine(e),
+                    line_bound::ShardOrEngineError::Shard(e) => {
+                        unreachable!("bug: shard {i}/{k} passed validate: {e}")
+                    }
+                })?,
+            };
+            Ok(Outcome::Bound {
+                outcome: Box::new(outcome),
+                points_hash: line_bound::shard::points_hash(points),
+            })
+        }
+    }
+}
