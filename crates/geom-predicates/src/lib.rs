@@ -52,6 +52,6 @@ pub use area::{
 };
 pub use chords::{special_chords, vertical_chord};
 pub use corner_sides::CornerSides;
-pub use orient::{Orientation, orient, orient_exact};
+pub use orient::{Orientation, orient, orient_exact, orient_to};
 pub use point::{Point, PointError, WELL_SCALED_MIN};
 pub use slope::{DegenerateSegment, Line, Slope, compare_slopes};

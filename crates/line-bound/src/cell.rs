@@ -24,9 +24,7 @@
 //! (a multiple of `2^-44` below 4 in size needs 46 bits).
 
 use crate::classify::MARGIN;
-use geom_predicates::Point;
-use geom_predicates::exact::to_common_scale;
-use num_traits::Signed;
+use geom_predicates::{Orientation, Point, orient_to};
 
 /// The deepest halving along one axis; a cell that cannot be split further is a leaf.
 pub const MAX_DEPTH: u8 = 44;
@@ -162,8 +160,8 @@ impl Cell {
     ///
     /// A float filter decides most lines: [`line_uv`] gives `u`, `v` within [`UV_ERROR`]; a
     /// line further than that outside (inside) every side is out (in). Otherwise the height at
-    /// `x = 0` is at least `u0` iff `(0, u0)` is on or below the line, an exact orientation
-    /// test; likewise the other three sides.
+    /// `x = 0` is at least `u0` iff `(0, u0)` is on or below the line, the kernel's exact
+    /// orientation of a point off the square ([`orient_to`]); likewise the other three sides.
     pub fn contains_line(&self, l: Point, r: Point) -> bool {
         debug_assert!(l.x() < r.x(), "bug: a line of the family is not vertical");
         if let Some((u, v)) = line_uv(l, r) {
@@ -177,12 +175,13 @@ impl Cell {
                 return true;
             }
         }
-        // Sign of the orientation of (l, r, (cx, cy)): positive when the point is above.
-        let side = |cx: f64, cy: f64| orient_any(l, r, cx, cy);
-        side(0.0, self.u[0]) <= 0
-            && side(0.0, self.u[1]) >= 0
-            && side(1.0, self.v[0]) <= 0
-            && side(1.0, self.v[1]) >= 0
+        // The side of a corner height (x, h) of the cell: left of `l -> r` (counter-clockwise)
+        // when it is above the line. The corners lie outside the square, in [-1, 2].
+        let side = |x: f64, h: f64| orient_to(l, r, x, h);
+        side(0.0, self.u[0]) != Orientation::CounterClockwise
+            && side(0.0, self.u[1]) != Orientation::Clockwise
+            && side(1.0, self.v[0]) != Orientation::CounterClockwise
+            && side(1.0, self.v[1]) != Orientation::Clockwise
     }
 }
 
@@ -206,38 +205,6 @@ pub fn line_uv(l: Point, r: Point) -> Option<(f64, f64)> {
     }
     let u = l.y() - l.x() * m;
     Some((u, u + m))
-}
-
-/// The exact sign of the orientation of `a`, `b` and the point `(cx, cy)` (any finite values of
-/// size at most 2, zero or at least `2^-300` apart from the points): `+1` when the point is left
-/// of `a -> b`. robust's adaptive predicate is exact when nothing underflows, which holds when
-/// every nonzero input is at least `2^-300` in size (as for the kernel's `orient`) and the
-/// corners of a cell (multiples of `2^-44`) are; otherwise big integers decide.
-fn orient_any(a: Point, b: Point, cx: f64, cy: f64) -> i32 {
-    let ok = |v: f64| v == 0.0 || v.abs() >= geom_predicates::WELL_SCALED_MIN;
-    if a.is_well_scaled() && b.is_well_scaled() && ok(cx) && ok(cy) {
-        let d = robust::orient2d(
-            robust::Coord { x: a.x(), y: a.y() },
-            robust::Coord { x: b.x(), y: b.y() },
-            robust::Coord { x: cx, y: cy },
-        );
-        return if d > 0.0 {
-            1
-        } else if d < 0.0 {
-            -1
-        } else {
-            0
-        };
-    }
-    let (v, _) = to_common_scale(&[a.x(), a.y(), b.x(), b.y(), cx, cy]);
-    let det = (&v[2] - &v[0]) * (&v[5] - &v[1]) - (&v[3] - &v[1]) * (&v[4] - &v[0]);
-    if det.is_positive() {
-        1
-    } else if det.is_negative() {
-        -1
-    } else {
-        0
-    }
 }
 
 #[cfg(test)]
