@@ -80,13 +80,11 @@ impl fmt::Display for EngineError {
 impl std::error::Error for EngineError {}
 
 impl BestLine {
-    /// Offers the six lines through two corners (the four edges and the two diagonals), counted
-    /// directly in O(N) each. Pivot-based engines never see them, since their pivots are data
-    /// points.
+    /// Offers the six lines through two corners ([`Point::CORNER_PAIRS`]: the four edges and the
+    /// two diagonals), counted directly in O(N) each. Pivot-based engines never see them, since
+    /// their pivots are data points.
     pub fn offer_corner_pairs(&mut self, points: &[Point]) {
-        let c = Point::CORNERS;
-        for (i, j) in [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)] {
-            let (a, b) = (c[i], c[j]);
+        for [a, b] in Point::CORNER_PAIRS {
             self.offer(Candidate {
                 through: [a, b],
                 counts: count_left(points, a, b),

@@ -559,7 +559,9 @@ fn d_exact(area: &BigRational, open: u64, closed: u64, n: u64) -> BigRational {
     a.max(b)
 }
 
-/// The six lines through two corners, counted over all points.
+/// The six lines through two corners, counted over all points. The verifier lists them itself
+/// rather than taking the engines' `Point::CORNER_PAIRS`: it shares no enumeration of candidate
+/// lines with what it checks.
 fn corner_lines(points: &[Point], value: &BigRational) -> Result<(), ProofError> {
     let c = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
     let mut exact = 0;

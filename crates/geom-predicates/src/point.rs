@@ -117,6 +117,31 @@ impl Point {
         Point { x: 0.0, y: 1.0 },
     ];
 
+    /// The six lines through two corners of the square, as directed pairs of
+    /// [`CORNERS`](Point::CORNERS): the four edges counter-clockwise (`0 -> 1`, `1 -> 2`,
+    /// `2 -> 3`, `3 -> 0`, the square on their left), then the diagonals `0 -> 2` and `1 -> 3`.
+    ///
+    /// Invariant: every unordered pair of distinct corners appears exactly once. These are the
+    /// candidate lines of kind corner pair (notes, section 2), the ones no pivot-based engine
+    /// sees; every engine and search offers them from this list, in this order.
+    ///
+    /// ```
+    /// use geom_predicates::Point;
+    /// let [a, b] = Point::CORNER_PAIRS[4];
+    /// assert_eq!((a.to_pair(), b.to_pair()), ((0.0, 0.0), (1.0, 1.0)));
+    /// ```
+    pub const CORNER_PAIRS: [[Point; 2]; 6] = {
+        let c = Point::CORNERS;
+        [
+            [c[0], c[1]],
+            [c[1], c[2]],
+            [c[2], c[3]],
+            [c[3], c[0]],
+            [c[0], c[2]],
+            [c[1], c[3]],
+        ]
+    };
+
     /// Validates a coordinate pair.
     pub fn new(x: f64, y: f64) -> Result<Point, PointError> {
         Ok(Point {
@@ -154,6 +179,22 @@ impl Point {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn corner_pairs_are_every_pair_of_distinct_corners_once() {
+        let mut seen = Vec::new();
+        for [a, b] in Point::CORNER_PAIRS {
+            assert_ne!(a, b);
+            let (i, j) = (
+                Point::CORNERS.iter().position(|&c| c == a).unwrap(),
+                Point::CORNERS.iter().position(|&c| c == b).unwrap(),
+            );
+            seen.push((i.min(j), i.max(j)));
+        }
+        seen.sort_unstable();
+        seen.dedup();
+        assert_eq!(seen, [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]);
+    }
 
     #[test]
     fn rejects_bad_coordinates_with_their_reason() {

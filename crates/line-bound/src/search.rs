@@ -769,9 +769,7 @@ pub fn search(
     let (mut tracker_stats, max, first_collected, tasks, stopped_open, mut terminals) = {
         let mut first = Search::new(n, opts, &shared);
         first.emit_depth = Some(TASK_DEPTH);
-        let c = Point::CORNERS;
-        for (i, j) in [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)] {
-            let (a, b) = (c[i], c[j]);
+        for [a, b] in Point::CORNER_PAIRS {
             first
                 .tracker
                 .offer_always([a, b], count_left(all, a, b), CandidateKind::CornerPair);

@@ -92,8 +92,6 @@ pub(crate) struct LineTable {
     sweep: PivotSweep,
 }
 
-const CORNER_PAIRS: [(usize, usize); 6] = [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)];
-
 impl LineTable {
     /// The table of `points`, from scratch: one pivot sweep per point, O(N^2 log N).
     pub fn build(points: &[Point]) -> LineTable {
@@ -101,8 +99,7 @@ impl LineTable {
             lines: Vec::with_capacity(points.len() * (points.len() + 13) / 2 + 6),
             sweep: PivotSweep::default(),
         };
-        for (a, b) in CORNER_PAIRS {
-            let (a, b) = (Point::CORNERS[a], Point::CORNERS[b]);
+        for [a, b] in Point::CORNER_PAIRS {
             let c = count_left(points, a, b);
             t.lines.push(Line {
                 a,

@@ -187,9 +187,7 @@ pub fn float_sweep_with_progress(
         progress(k as u64 + 1, pivots);
     }
     // The four edges and two diagonals, counted with the float cross product.
-    let c = Point::CORNERS;
-    for (i, j) in [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)] {
-        let (a, b) = (c[i], c[j]);
+    for [a, b] in Point::CORNER_PAIRS {
         let (mut open, mut on) = (0, 0);
         for &p in points {
             let cross = (b.x() - a.x()) * (p.y() - a.y()) - (b.y() - a.y()) * (p.x() - a.x());
