@@ -22,7 +22,7 @@ use edge_core::{CandidateKind, SideCounts};
 use geom_predicates::Enclosure;
 use geom_predicates::Point;
 use geom_predicates::area_uv::area_below_uv_enclosure;
-use primal_sweep::{NOT_DATA, PivotSweep};
+use primal_sweep::PivotSweep;
 use std::ops::ControlFlow;
 
 /// Reusable buffers of the leaf evaluation.
@@ -66,8 +66,8 @@ impl Leaf {
                     // Vertical in the frame: a line of the other family.
                     return ControlFlow::Continue(());
                 }
-                let mut tags = line.items.iter().map(|it| it.payload().tag());
-                if tags.any(|t| t != NOT_DATA && (t as usize) < i) {
+                let mut tags = line.items.iter().filter_map(|it| it.payload().tag());
+                if tags.any(|t| (t as usize) < i) {
                     return ControlFlow::Continue(());
                 }
                 tracker.stats.leaf_lines += 1;

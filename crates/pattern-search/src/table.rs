@@ -8,8 +8,8 @@
 //! - for each pair of indices `i < j` with `points[i] != points[j]`, the line through them,
 //!   owned by `[i, j]`;
 //! - for each index `i`, the lines through `points[i]` and each corner, its special-slope
-//!   chords and its vertical (one line per distinct direction), owned by `[i, NONE]`;
-//! - the six lines through two corners, owned by `[NONE, NONE]`.
+//!   chords and its vertical (one line per distinct direction), owned by `[i, none]`;
+//! - the six lines through two corners ([`Point::CORNER_PAIRS`]), owned by `[none, none]`.
 //!
 //! That is every candidate line of the notes (section 2), some of them several times (a line
 //! through three collinear points appears once per pair); repeats only cost time. Since every
@@ -34,8 +34,36 @@ use geom_predicates::{
 };
 #[cfg(test)]
 use num_rational::BigRational;
-use primal_sweep::{NOT_DATA as NONE, PivotSweep};
+use primal_sweep::PivotSweep;
+use std::num::NonZeroU32;
 use std::ops::ControlFlow;
+
+/// The index of a point that owns a line (the line passes through it), stored as `index + 1`
+/// so that `Option<Owner>` (`None`: a corner or a point that only defines a line) takes 4
+/// bytes and a [`Line`] stays 64.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Owner(NonZeroU32);
+
+impl Owner {
+    /// The owner of index `i`.
+    ///
+    /// # Panics
+    /// If `i` is `u32::MAX` (a pattern has fewer points than that).
+    #[inline]
+    fn new(i: u32) -> Owner {
+        Owner(
+            i.checked_add(1)
+                .and_then(NonZeroU32::new)
+                .expect("bug: a point index of u32::MAX"),
+        )
+    }
+
+    /// The point's index.
+    #[cfg(test)]
+    fn index(self) -> usize {
+        (self.0.get() - 1) as usize
+    }
+}
 
 /// One line of the table (64 bytes).
 #[derive(Clone, Copy, Debug)]
@@ -45,8 +73,10 @@ pub(crate) struct Line {
     pub area: Enclosure,
     pub open: u32,
     pub closed: u32,
-    pub owners: [u32; 2],
+    pub owners: [Option<Owner>; 2],
 }
+
+const _: () = assert!(std::mem::size_of::<Line>() == 64);
 
 impl Line {
     #[inline]
@@ -107,7 +137,7 @@ impl LineTable {
                 area: area_left_enclosure(a, b),
                 open: c.open as u32,
                 closed: c.closed as u32,
-                owners: [NONE, NONE],
+                owners: [None, None],
             });
         }
         for k in 0..points.len() {
@@ -120,6 +150,7 @@ impl LineTable {
     /// lines only towards larger indices (the others are there already).
     fn add_lines_through(&mut self, points: &[Point], k: usize, only_later: bool) {
         let owner = k as u32;
+        let me = Some(Owner::new(owner));
         let lines = &mut self.lines;
         let _ = self
             .sweep
@@ -128,26 +159,26 @@ impl LineTable {
                 let mut area_of = || {
                     *area.get_or_insert_with(|| area_left_enclosure_with_sides(line.corner_sides))
                 };
-                let mut push = |other_owner: u32| {
+                let mut push = |other_owner: Option<Owner>| {
                     lines.push(Line {
                         a: line.through[0],
                         b: line.through[1],
                         area: area_of(),
                         open: line.counts.open as u32,
                         closed: line.counts.closed as u32,
-                        owners: [owner, other_owner],
+                        owners: [me, other_owner],
                     });
                 };
                 let mut other = false;
                 for it in line.items {
-                    if it.payload().tag() == NONE {
-                        other = true;
-                    } else if !only_later || it.payload().tag() > owner {
-                        push(it.payload().tag());
+                    match it.payload().tag() {
+                        None => other = true,
+                        Some(tag) if !only_later || tag > owner => push(Some(Owner::new(tag))),
+                        Some(_) => {}
                     }
                 }
                 if other {
-                    push(NONE);
+                    push(None);
                 }
                 ControlFlow::Continue(())
             });
@@ -181,7 +212,7 @@ impl LineTable {
         mut visit: impl FnMut(u32, &Line),
     ) {
         let q = points[i];
-        let owner = i as u32;
+        let owner = Some(Owner::new(i as u32));
         let mut w = 0;
         for k in 0..self.lines.len() {
             let mut l = self.lines[k];
@@ -222,10 +253,8 @@ impl LineTable {
         for l in &self.lines {
             let c = count_left(points, l.a, l.b);
             assert_eq!(l.counts(), c, "line {l:?}");
-            for o in l.owners {
-                if o != NONE {
-                    assert_eq!(orient(l.a, l.b, points[o as usize]), Orientation::Collinear);
-                }
+            for o in l.owners.into_iter().flatten() {
+                assert_eq!(orient(l.a, l.b, points[o.index()]), Orientation::Collinear);
             }
         }
     }

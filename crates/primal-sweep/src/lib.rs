@@ -44,4 +44,4 @@ pub use float::{FloatLine, float_sweep, float_sweep_with_progress};
 pub use multiset::Multiset;
 pub use naive::{naive, naive_with_progress};
 pub use parallel::{CHUNK_ITEMS, sweep_part_until, sweep_threads, sweep_threads_until};
-pub use sweep::{Item, NOT_DATA, PivotLine, PivotSweep, sweep, sweep_pivots};
+pub use sweep::{Item, PivotLine, PivotSweep, sweep, sweep_pivots};

@@ -47,7 +47,7 @@
 //! assert!(p.directions.windows(2).all(|w| w[0].theta <= w[1].theta));
 //! ```
 
-use crate::sweep::{NOT_DATA, PivotSweep};
+use crate::sweep::PivotSweep;
 use edge_core::EngineError;
 use edge_core::discrepancy::d_enclosure;
 use geom_predicates::Point;
@@ -294,8 +294,8 @@ pub fn profile(points: &[Point], k: usize) -> Result<Profile, EngineError> {
                 || line
                     .items
                     .iter()
-                    .map(|it| it.payload().tag())
-                    .any(|t| t != NOT_DATA && t < i as u32)
+                    .filter_map(|it| it.payload().tag())
+                    .any(|t| t < i as u32)
             {
                 // A line through an earlier point was seen from that point.
                 return ControlFlow::Continue(());

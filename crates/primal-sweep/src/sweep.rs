@@ -34,17 +34,22 @@ use geom_predicates::pencil::{Pencil, Ray};
 use geom_predicates::{CornerSides, Point, special_chords};
 use std::ops::ControlFlow;
 
-/// The tag of an item that is not a data point (a corner, a chord end, the vertical).
-pub const NOT_DATA: u32 = u32::MAX;
-
 /// What the sweep attaches to each ray of its pencil: a data point's weight (multiplicity) and
-/// the caller's tag, or weight 0 and tag [`NOT_DATA`] for a point that only defines a line.
+/// the caller's tag, or weight 0 and no tag for a point that only defines a line (a corner, a
+/// chord end, the vertical's end).
+///
+/// Invariant: an item is a data point exactly when its kind is [`CandidateKind::PointPair`]
+/// (the others are the kinds of the line-only points), so the tag needs no sentinel and the
+/// item stays 12 bytes.
 #[derive(Clone, Copy, Debug)]
 pub struct Item {
     weight: u32,
+    /// The caller's tag when `kind` is `PointPair`; 0, and never read, otherwise.
     tag: u32,
     kind: CandidateKind,
 }
+
+const _: () = assert!(std::mem::size_of::<Item>() == 12);
 
 impl Item {
     /// Its weight (multiplicity; 0 for points that only define lines).
@@ -52,9 +57,10 @@ impl Item {
         self.weight
     }
 
-    /// The caller's tag of a data point, [`NOT_DATA`] otherwise.
-    pub fn tag(&self) -> u32 {
-        self.tag
+    /// The caller's tag of a data point; `None` for a point that only defines a line.
+    #[inline]
+    pub fn tag(&self) -> Option<u32> {
+        (self.kind == CandidateKind::PointPair).then_some(self.tag)
     }
 
     /// What makes its line a candidate.
@@ -89,7 +95,7 @@ pub struct PivotLine<'a> {
 /// let mut sweep = PivotSweep::new();
 /// // About the centre, with one other point (weight 1, tag 7): find the line through both.
 /// let found = sweep.run(p(0.5, 0.5), 1, [(p(0.75, 0.75), 1, 7)], |line| {
-///     if line.items.iter().any(|it| it.payload().tag() == 7) {
+///     if line.items.iter().any(|it| it.payload().tag() == Some(7)) {
 ///         // The pivot and the other point are on it: the closed count holds both.
 ///         ControlFlow::Break(line.counts.closed)
 ///     } else {
@@ -124,10 +130,16 @@ impl PivotSweep {
         let pencil = &mut self.pencil;
         pencil.reset(p);
         let mut mult = u64::from(pivot_weight);
-        let line_only = |kind| Item {
-            weight: 0,
-            tag: NOT_DATA,
-            kind,
+        let line_only = |kind| {
+            debug_assert!(
+                kind != CandidateKind::PointPair,
+                "bug: a line-only data item"
+            );
+            Item {
+                weight: 0,
+                tag: 0,
+                kind,
+            }
         };
         for (q, weight, tag) in others {
             let kind = CandidateKind::PointPair;
