@@ -18,6 +18,12 @@
 //! `x_i y_j - x_j y_i` is within `32u`, the five terms within `160u`, and the four additions (of
 //! partial sums at most 10) add `40u`: the doubled area is within `200u + O(u^2)` and the area
 //! within `100u + O(u^2) < AREA_ERROR = 128u`.
+//!
+//! # The closed form, unproven
+//! [`area_left_closed_form_f64`] is the other way to the same number: the slope-intercept closed
+//! form of the notes (section 4) in plain f64, with no filter and no bound. It is what a float
+//! program would write, kept for the float engine (`primal_sweep::float_sweep`, which exists to
+//! be measured) and for estimates; no decision may rest on it.
 
 use crate::exact::U;
 use crate::exact::{to_common_scale, to_f64};
@@ -191,6 +197,53 @@ fn area_left_f64_with_sides(a: Point, b: Point, sides: [Orientation; 4]) -> f64 
     0.5 * twice
 }
 
+/// The area strictly left of `a -> b` by the slope-intercept closed form of the notes
+/// (section 4), evaluated in plain f64: with `m = dy / dx` and `c = a_y - m a_x` (both rounded),
+/// the area below `y = m x + c` is `(h(m + c) - h(c)) / m`, where `h(t) = 0, t^2/2, t - 1/2` on
+/// `t < 0`, `[0, 1]`, `t > 1` (`clamp(c, 0, 1)` for `m = 0`), and a vertical line leaves `a_x`
+/// or `1 - a_x` on its left.
+///
+/// **Inexact, with no proven bound**: the difference `h(m + c) - h(c)` cancels for small slopes
+/// and is then divided by `m` (the error grows like `u / |m|`), and `m`, `c` are themselves
+/// rounded. It is an estimate for code that takes no decision on it (the float engine, which
+/// reports what plain floats give); filters use [`area_left_f64`] (within [`AREA_ERROR`]) or
+/// [`area_left_enclosure`]. For `a == b` (no line) the number means nothing.
+///
+/// ```
+/// use geom_predicates::{area::area_left_closed_form_f64, Point};
+/// let p = |x, y| Point::new(x, y).unwrap();
+/// assert_eq!(area_left_closed_form_f64(p(0.0, 0.0), p(1.0, 1.0)), 0.5);
+/// assert_eq!(area_left_closed_form_f64(p(0.25, 1.0), p(0.25, 0.0)), 0.75);
+/// ```
+pub fn area_left_closed_form_f64(a: Point, b: Point) -> f64 {
+    let (dx, dy) = (b.x() - a.x(), b.y() - a.y());
+    if dx == 0.0 {
+        return if dy > 0.0 { a.x() } else { 1.0 - a.x() };
+    }
+    let m = dy / dx;
+    let below = area_below_closed_form_f64(m, a.y() - m * a.x());
+    if dx > 0.0 { 1.0 - below } else { below }
+}
+
+/// The f64 area of the square below `y = m x + c` by the closed form (see
+/// [`area_left_closed_form_f64`]; no bound).
+fn area_below_closed_form_f64(m: f64, c: f64) -> f64 {
+    let h = |t: f64| {
+        if t < 0.0 {
+            0.0
+        } else if t <= 1.0 {
+            t * t / 2.0
+        } else {
+            t - 0.5
+        }
+    };
+    if m == 0.0 {
+        c.clamp(0.0, 1.0)
+    } else {
+        (h(m + c) - h(c)) / m
+    }
+}
+
 /// The vertices (counter-clockwise) of the part of the square left of or on `a -> b`, for
 /// drawing: which corners are kept is exact, the crossing points are rounded (within `7u` for
 /// well-scaled points). Empty or degenerate when nothing of the square is left of the line.
@@ -262,6 +315,16 @@ mod tests {
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y).unwrap()
+    }
+
+    #[test]
+    fn closed_form_matches_exact_area_on_simple_lines() {
+        assert_eq!(area_left_closed_form_f64(p(0.0, 0.0), p(1.0, 1.0)), 0.5);
+        assert_eq!(area_left_closed_form_f64(p(0.25, 0.0), p(0.25, 1.0)), 0.25);
+        assert_eq!(area_left_closed_form_f64(p(1.0, 0.75), p(0.0, 0.25)), 0.5);
+        // Horizontal: the clamp; and a corner triangle.
+        assert_eq!(area_left_closed_form_f64(p(1.0, 0.25), p(0.0, 0.25)), 0.25);
+        assert_eq!(area_left_closed_form_f64(p(0.0, 0.5), p(0.5, 1.0)), 0.125);
     }
 
     fn q(n: i64, d: i64) -> BigRational {

@@ -33,7 +33,9 @@
 //! [`area_left_exact`], [`area_left_f64`], [`area_left_enclosure`],
 //! [`area_left_enclosure_with_sides`], [`Enclosure`] and [`AREA_ERROR`] (so
 //! `geom_predicates::area_left_exact` and `geom_predicates::area::area_left_exact` are the same
-//! function; use the first). [`area::left_polygon_f64`], for drawing, stays in its module.
+//! function; use the first). [`area::left_polygon_f64`], for drawing, and
+//! [`area::area_left_closed_form_f64`], the unproven closed form for estimates, stay in their
+//! module.
 
 pub mod area;
 pub mod area_uv;

@@ -5,12 +5,14 @@
 //! What differs from the exact sweep: directions are ordered by `atan2` of the rounded vector and
 //! grouped only when the rounded angles are equal (so collinear points whose angles round apart
 //! are counted on the wrong side of each other); the area comes from the slope-intercept closed
-//! form `(h(m + b) - h(b)) / m` evaluated in `f64` (which loses accuracy for tiny and huge
-//! slopes); and the maximum is taken on the rounded values. The result is an f64 value and the
-//! line it chose; its count is the engine's own claim, which may be wrong.
+//! form `(h(m + b) - h(b)) / m` evaluated in `f64` (the kernel's unproven
+//! [`area_left_closed_form_f64`], which loses accuracy for tiny and huge slopes); and the maximum
+//! is taken on the rounded values. The result is an f64 value and the line it chose; its count
+//! is the engine's own claim, which may be wrong.
 
 use crate::Multiset;
 use edge_core::{CandidateKind, EngineError};
+use geom_predicates::area::area_left_closed_form_f64;
 use geom_predicates::{Point, special_chords};
 
 /// What the float engine returns: its value, the line it chose, and its own (unverified) claims.
@@ -31,35 +33,6 @@ pub struct FloatLine {
     pub area: f64,
     /// The candidate kind.
     pub kind: CandidateKind,
-}
-
-/// The float area below `y = m x + b` in the unit square, by the closed form of the notes.
-fn area_below(m: f64, b: f64) -> f64 {
-    let h = |u: f64| {
-        if u < 0.0 {
-            0.0
-        } else if u <= 1.0 {
-            u * u / 2.0
-        } else {
-            u - 0.5
-        }
-    };
-    if m == 0.0 {
-        b.clamp(0.0, 1.0)
-    } else {
-        (h(m + b) - h(b)) / m
-    }
-}
-
-/// The float area left of `a -> b`.
-fn area_left(a: Point, b: Point) -> f64 {
-    let (dx, dy) = (b.x() - a.x(), b.y() - a.y());
-    if dx == 0.0 {
-        return if dy > 0.0 { a.x() } else { 1.0 - a.x() };
-    }
-    let m = dy / dx;
-    let below = area_below(m, a.y() - m * a.x());
-    if dx > 0.0 { 1.0 - below } else { below }
 }
 
 struct Dir {
@@ -106,7 +79,7 @@ pub fn float_sweep_with_progress(
     let nf = n as f64;
     let mut best: Option<FloatLine> = None;
     let mut consider = |through: [Point; 2], open: usize, closed: usize, kind| {
-        let area = area_left(through[0], through[1]);
+        let area = area_left_closed_form_f64(through[0], through[1]);
         let (lo, hi) = (area - open as f64 / nf, closed as f64 / nf - area);
         let (value, count, counts_on_line) = if hi > lo {
             (hi, closed, true)
@@ -235,13 +208,5 @@ mod tests {
         assert!(reports.windows(2).all(|w| w[0].0 < w[1].0));
         assert_eq!(reports.iter().filter(|&&(d, t)| d == t).count(), 1);
         assert_eq!(reports.last(), Some(&(60, 60)));
-    }
-
-    #[test]
-    fn float_area_matches_exact_area_on_simple_lines() {
-        let p = |x, y| Point::new(x, y).unwrap();
-        assert_eq!(area_left(p(0.0, 0.0), p(1.0, 1.0)), 0.5);
-        assert_eq!(area_left(p(0.25, 0.0), p(0.25, 1.0)), 0.25);
-        assert_eq!(area_left(p(1.0, 0.75), p(0.0, 0.25)), 0.5);
     }
 }
