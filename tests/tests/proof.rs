@@ -220,7 +220,7 @@ fn a_proof_of_one_leaf_per_root_replays_as_a_sweep_within_its_budget() {
     let d = primal_sweep::sweep(&pts).unwrap().certificate.value;
     let one_leaf = |value: BigRational| Proof {
         n: pts.len() as u64,
-        points_sha256: line_bound::proof::points_sha256(&pts),
+        points_sha256: line_bound::hash::points_sha256(&pts),
         value,
         trees: [vec![Node::Leaf], vec![Node::Leaf]],
     };
@@ -243,7 +243,7 @@ fn a_proof_of_one_leaf_per_root_replays_as_a_sweep_within_its_budget() {
     let many = sampling_patterns::uniform(120_000, 4);
     let forged = Proof {
         n: many.len() as u64,
-        points_sha256: line_bound::proof::points_sha256(&many),
+        points_sha256: line_bound::hash::points_sha256(&many),
         value: BigRational::new(1.into(), 2.into()),
         trees: [vec![Node::Leaf], vec![Node::Leaf]],
     };

@@ -87,11 +87,14 @@
 //! the leaves, the search, the shards) and hold their items, each at its module path, with
 //! one deliberate exception: the search's [`Options`] and [`BoundStats`], which every caller of
 //! [`bound_with`] needs, are also re-exported at the root (`line_bound::Options` is
-//! `line_bound::search::Options`; use the first).
+//! `line_bound::search::Options`; use the first). [`hash::points_hash`] is also at
+//! `shard::points_hash`, the path shard writers named it by before [`hash`] held both names
+//! of a point set; new code uses `hash::points_hash`.
 
 pub mod cell;
 pub mod classify;
 pub mod give_up;
+pub mod hash;
 pub mod leaf;
 pub mod proof;
 pub mod search;

@@ -15,7 +15,7 @@
 //! | 8 | `EDISCPRF` |
 //! | 4 | version, `1` |
 //! | 8 | `N`, the number of points |
-//! | 32 | SHA-256 of the points ([`points_sha256`]) |
+//! | 32 | SHA-256 of the points ([`points_sha256`](crate::hash::points_sha256)) |
 //! | 4 + L | `L`, then the value as ASCII `p/q` in lowest terms |
 //! | 8 + ceil(M/4) | per family (`|slope| <= 1`, then `>= 1`): `M`, then `M` codes |
 //!
@@ -29,9 +29,7 @@
 //! `x = u (1 - y) + v y`.
 
 use crate::cell::{Cell, Family, MAX_DEPTH};
-use geom_predicates::Point;
 use num_rational::BigRational;
-use sha2::{Digest, Sha256};
 use std::io::{self, Write};
 
 /// The file's first eight bytes.
@@ -56,7 +54,7 @@ pub enum Node {
 pub struct Proof {
     /// The number of points (with multiplicity).
     pub n: u64,
-    /// [`points_sha256`] of the points searched.
+    /// [`points_sha256`](crate::hash::points_sha256) of the points searched.
     pub points_sha256: [u8; 32],
     /// The edge discrepancy the search found.
     pub value: BigRational,
@@ -97,24 +95,6 @@ impl Proof {
     pub fn cells(&self) -> usize {
         self.trees.iter().map(Vec::len).sum()
     }
-}
-
-/// SHA-256 of a point multiset, independent of the order: the count (`u64`), then every
-/// point's `x` and `y` bits (`u64` each), points in increasing order of `(x bits, y bits)`
-/// (the numeric order: coordinates are non-negative and never `-0.0`). All little-endian.
-pub fn points_sha256(points: &[Point]) -> [u8; 32] {
-    let mut bits: Vec<(u64, u64)> = points
-        .iter()
-        .map(|p| (p.x().to_bits(), p.y().to_bits()))
-        .collect();
-    bits.sort_unstable();
-    let mut h = Sha256::new();
-    h.update((points.len() as u64).to_le_bytes());
-    for (x, y) in bits {
-        h.update(x.to_le_bytes());
-        h.update(y.to_le_bytes());
-    }
-    h.finalize().into()
 }
 
 /// The bit of the family in a [`terminal_key`].
@@ -303,13 +283,5 @@ mod tests {
         assert_eq!(&b[t + 9..t + 17], &1u64.to_le_bytes());
         assert_eq!(b[t + 17], 0b10);
         assert_eq!(b.len(), t + 18);
-    }
-
-    #[test]
-    fn the_hash_names_the_multiset() {
-        let p = |x, y| Point::new(x, y).unwrap();
-        let a = points_sha256(&[p(0.1, 0.2), p(0.3, 0.4)]);
-        assert_eq!(a, points_sha256(&[p(0.3, 0.4), p(0.1, 0.2)]));
-        assert_ne!(a, points_sha256(&[p(0.1, 0.2), p(0.3, 0.4), p(0.3, 0.4)]));
     }
 }

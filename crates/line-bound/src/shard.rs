@@ -1,4 +1,5 @@
-//! Disjoint parts of the line space for many machines, and a hash that names a point set.
+//! Disjoint parts of the line space for many machines (with the point set's name, [`points_hash`],
+//! that a merge compares).
 //!
 //! The line space is cut into the cells at depth [`SHARD_DEPTH`] per side of both roots
 //! (`2 * 8 * 8 = 128` cells, in the order family, `u` index, `v` index); shard `I` of `K`
@@ -12,8 +13,11 @@
 //! choice among equal lines) is the edge discrepancy, with the certificate a single run gives.
 
 use crate::cell::{Cell, Family};
-use geom_predicates::Point;
 use std::fmt;
+
+/// The name shard results record for their point set: [`crate::hash::points_hash`], the one
+/// definition, re-exported at the path the shard writers have used so far.
+pub use crate::hash::points_hash;
 
 /// Halvings of each side of a root for the shard cells: `8 x 8` cells per family.
 pub const SHARD_DEPTH: u8 = 3;
@@ -116,37 +120,6 @@ pub fn shard_of(cell: &Cell, count: usize) -> Option<usize> {
         Family::Steep => 1,
     };
     Some(((f * side + i) * side + j) % count)
-}
-
-/// A 128-bit name of a point multiset (32 hex digits): two FNV-1a hashes (different offsets)
-/// of the count and the sorted coordinates' bits. Equal multisets have equal hashes; it
-/// guards against merging results of different point files, it is not a cryptographic hash.
-///
-/// ```
-/// use geom_predicates::Point;
-/// use line_bound::shard::points_hash;
-/// let p = |x, y| Point::new(x, y).unwrap();
-/// assert_eq!(points_hash(&[p(0.1, 0.2), p(0.3, 0.4)]), points_hash(&[p(0.3, 0.4), p(0.1, 0.2)]));
-/// assert_ne!(points_hash(&[p(0.1, 0.2)]), points_hash(&[p(0.1, 0.25)]));
-/// ```
-pub fn points_hash(points: &[Point]) -> String {
-    let mut sorted = points.to_vec();
-    sorted.sort_unstable();
-    let mut h = [0xcbf2_9ce4_8422_2325u64, 0x6c62_272e_07bb_0142u64];
-    let mut feed = |v: u64| {
-        for byte in v.to_le_bytes() {
-            for x in &mut h {
-                *x ^= u64::from(byte);
-                *x = x.wrapping_mul(0x0000_0100_0000_01b3);
-            }
-        }
-    };
-    feed(points.len() as u64);
-    for p in &sorted {
-        feed(p.x().to_bits());
-        feed(p.y().to_bits());
-    }
-    format!("{:016x}{:016x}", h[0], h[1])
 }
 
 #[cfg(test)]
