@@ -15,9 +15,10 @@
 //!
 //! # Threads
 //! A first search (one thread) descends to [`TASK_DEPTH`] halvings and hands out the cells it
-//! reaches as [`Task`]s, each with a copy of its points; `rayon` runs one search per task
-//! (work stealing), all sharing the proven lower bound through an atomic. Each search keeps its
-//! own [`Tracker`]; they are merged at the end.
+//! reaches as [`Task`]s, each with a copy of its points; a rayon pool
+//! ([`primal_sweep::threads::map_in_order`]) runs one search per task (work stealing), all
+//! sharing the proven lower bound through an atomic. Each search keeps its own [`Tracker`];
+//! they are merged at the end, in task order.
 //!
 //! # The canonical line
 //! The value is the exact maximum whatever the order. The certificate is made independent of
@@ -35,8 +36,8 @@
 use crate::cell::{Cell, Family, Half};
 use crate::classify::{Soa, keep_not_above, keep_not_below};
 use crate::give_up;
-use crate::leaf::Leaf;
 use crate::hash::points_sha256;
+use crate::leaf::Leaf;
 use crate::proof::{Node, Proof, terminal_key, trees};
 use edge_core::discrepancy::{d_enclosure, d_enclosure_from_area};
 use edge_core::{Candidate, CandidateKind, Certificate, EngineError, Side, SideCounts, count_left};
@@ -44,6 +45,7 @@ use geom_predicates::area_uv::area_below_uv_enclosure;
 use geom_predicates::exact::U;
 use geom_predicates::filtered_max::FilteredMax;
 use geom_predicates::{Enclosure, Point};
+use primal_sweep::threads::map_in_order;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::{Duration, Instant};
@@ -85,8 +87,9 @@ pub struct Options {
     pub deadline: Option<Instant>,
     /// Stop once the proven upper bound is within this of the best value found.
     pub gap: Option<f64>,
-    /// Worker threads (`0`: rayon's default, all cores). Neither the value nor the
-    /// certificate depends on it.
+    /// Worker threads: `0` all available cores, `1` the calling thread, `n` a pool of `n`
+    /// ([`primal_sweep::threads`], the meaning every engine gives it; the sweep it falls back
+    /// to runs on as many). Neither the value nor the certificate depends on it.
     pub threads: usize,
     /// A lower bound `t` of the value believed in advance (for example another shard's
     /// result), used to drop cells from the start: every cell whose bound is below the largest
@@ -858,23 +861,11 @@ pub fn search(
         let open = if done { 0.0 } else { s.open_bound() };
         (s.tracker, open, s.terminals)
     };
-    // A pool that cannot start (no threads to be had) changes the speed, not the answer: the
-    // tasks then run here, in order, as on one thread.
-    let pool = (opts.threads != 1)
-        .then(|| {
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(opts.threads)
-                .build()
-                .ok()
-        })
-        .flatten();
-    let results: Vec<(Tracker<'_>, f64, Option<Vec<u128>>)> = match pool {
-        Some(pool) => {
-            use rayon::prelude::*;
-            pool.install(|| tasks.into_par_iter().enumerate().map(run_task).collect())
-        }
-        None => tasks.into_iter().enumerate().map(run_task).collect(),
-    };
+    // In task order whatever the threads; a pool that cannot start runs the tasks here, in
+    // order, as on one thread (primal_sweep::threads).
+    let tasks: Vec<(usize, Task)> = tasks.into_iter().enumerate().collect();
+    let results: Vec<(Tracker<'_>, f64, Option<Vec<u128>>)> =
+        map_in_order(opts.threads, tasks, run_task);
     let mut merged = Tracker::new(n, shared);
     merged.max = max;
     merged.collected = first_collected;
@@ -898,22 +889,16 @@ pub fn search(
         let halt = AtomicBool::new(false);
         // A shard gives up only on the probe, as every shard does: each sweeps its share of
         // the pivots, and the shares merge into the whole sweep (crate::give_up).
-        let swept = primal_sweep::sweep_part_until(
-            all,
-            shard,
-            rayon_threads(opts.threads),
-            &halt,
-            |_, _| {
-                if shared
-                    .stop
-                    .as_ref()
-                    .is_some_and(|s| s.load(Ordering::Relaxed))
-                    || shared.deadline.is_some_and(|d| Instant::now() >= d)
-                {
-                    halt.store(true, Ordering::Relaxed);
-                }
-            },
-        )?;
+        let swept = primal_sweep::sweep_part_until(all, shard, opts.threads, &halt, |_, _| {
+            if shared
+                .stop
+                .as_ref()
+                .is_some_and(|s| s.load(Ordering::Relaxed))
+                || shared.deadline.is_some_and(|d| Instant::now() >= d)
+            {
+                halt.store(true, Ordering::Relaxed);
+            }
+        })?;
         let mut stats = merged.stats;
         stats.sweep_fallback = true;
         if let Some(r) = swept {
@@ -979,15 +964,6 @@ pub fn lower_bound_f64(opts: &Options) -> f64 {
         .as_ref()
         .map_or(0.0, geom_predicates::exact::f64_at_most)
         .max(0.0)
-}
-
-/// The thread count `0` (all cores) made explicit.
-fn rayon_threads(threads: usize) -> usize {
-    if threads == 0 {
-        std::thread::available_parallelism().map_or(1, |n| n.get())
-    } else {
-        threads
-    }
 }
 
 /// A total order of cells for ties: family, then corners.

@@ -28,7 +28,8 @@
 //! # Paths
 //!
 //! Each item has one path: the engines and the pivot sweep at the crate root (their modules are
-//! private), the items of [`profile`] and [`rms`] in those modules only.
+//! private), the items of [`profile`], [`rms`] and [`threads`] (what a `threads` option means,
+//! and the pool every parallel engine runs on) in those modules only.
 
 mod bound;
 mod float;
@@ -38,6 +39,7 @@ mod parallel;
 pub mod profile;
 pub mod rms;
 mod sweep;
+pub mod threads;
 
 pub use bound::lines_bound;
 pub use float::{FloatLine, float_sweep, float_sweep_with_progress};

@@ -1,11 +1,12 @@
 //! The sweep on several threads: pivot chunks on a rayon pool, merged exactly in chunk order.
 //!
 //! The distinct pivots are cut into at most 64 chunks of consecutive pivots; each chunk feeds
-//! its own [`BestLine`] on a worker of a rayon pool of the requested size. The trackers come
-//! back in chunk order (an indexed parallel `collect` keeps order whatever the scheduling) and
-//! are merged in that order; a merge replaces the held line only by a strictly larger one. So
-//! the result is the one a single thread visiting the chunks in order would hold: the same
-//! rational and the same certificate, whatever the number of threads.
+//! its own [`BestLine`] on a worker of a rayon pool of the requested size
+//! ([`map_in_order`](crate::threads::map_in_order), which also says what `threads` means). The
+//! trackers come back in chunk order whatever the scheduling and are merged in that order; a
+//! merge replaces the held line only by a strictly larger one. So the result is the one a single
+//! thread visiting the chunks in order would hold: the same rational and the same certificate,
+//! whatever the number of threads.
 //!
 //! Chunks hold at most about [`CHUNK_ITEMS`] items (pivots times points), so a chunk takes a
 //! fraction of a second at any N: that is how often progress is reported and a stop request
@@ -14,10 +15,10 @@
 //! Complexity: that of [`sweep`](crate::sweep), divided among the threads; memory O(N) per
 //! worker.
 
+use crate::threads::map_in_order;
 use crate::{Multiset, sweep_pivots};
 use edge_core::{BestLine, EdgeDiscrepancy, EngineError};
 use geom_predicates::Point;
-use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 /// The most items (pivots times points) in one chunk of pivots: about 0.2 s of one core at the
@@ -29,7 +30,8 @@ pub const CHUNK_ITEMS: usize = 1 << 21;
 /// pool costs several hundred microseconds, more than it could save (`docs/performance.md`).
 pub const SERIAL_ITEMS: usize = 1 << 14;
 
-/// [`sweep`](crate::sweep) on `threads` threads (0 is taken as 1). `progress(done, total)` is
+/// [`sweep`](crate::sweep) on `threads` threads (`0`: all cores, `1`: the calling thread; see
+/// [`threads`](crate::threads)). `progress(done, total)` is
 /// called after each chunk of pivots, from the worker that finished it, with `done` the
 /// pivots swept so far and `total` the distinct pivots.
 ///
@@ -142,18 +144,14 @@ pub fn sweep_part_until(
         progress(d, total);
         Some(best)
     };
-    // One worker, or a sweep smaller than the pool's start-up, runs here, in order; so does a
-    // pool that cannot start (no threads to be had): that changes the speed, not the answer.
-    let workers = threads.clamp(1, chunks.max(1));
-    let serial = || (0..chunks).map(sweep_chunk).collect();
-    let trackers: Vec<Option<BestLine>> = if workers == 1 || total * set.len() <= SERIAL_ITEMS {
-        serial()
+    // A sweep smaller than the pool's start-up runs here, in order, as one worker does; the
+    // trackers come back in chunk order either way (crate::threads).
+    let threads = if total * set.len() <= SERIAL_ITEMS {
+        1
     } else {
-        match rayon::ThreadPoolBuilder::new().num_threads(workers).build() {
-            Ok(pool) => pool.install(|| (0..chunks).into_par_iter().map(sweep_chunk).collect()),
-            Err(_) => serial(),
-        }
+        threads
     };
+    let trackers = map_in_order(threads, (0..chunks).collect(), sweep_chunk);
     let mut merged = BestLine::new(set.len());
     for best in trackers {
         match best {
