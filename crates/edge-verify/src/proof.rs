@@ -108,11 +108,83 @@ impl fmt::Display for CellAt {
     }
 }
 
+/// A part of a proof file, for [`FormatError::EndsInside`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FilePart {
+    /// The magic, the version, `N` and the SHA-256.
+    Header,
+    /// The value's length or its text.
+    Value,
+    /// A tree's count of codes.
+    TreeLength,
+    /// A tree's codes.
+    TreeCodes,
+}
+
+impl fmt::Display for FilePart {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            FilePart::Header => "the header",
+            FilePart::Value => "the value",
+            FilePart::TreeLength => "a tree's length",
+            FilePart::TreeCodes => "a tree's codes",
+        })
+    }
+}
+
+/// What makes bytes not a proof file of a version this reader knows ([`ProofError::Format`]).
+/// Its `Display` is the reason the messages of `edisc verify` and of Python give after "not a
+/// readable proof file: ".
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum FormatError {
+    /// The file ends inside this part.
+    EndsInside(FilePart),
+    /// The first eight bytes are not `EDISCPRF`.
+    Magic,
+    /// A version this reader does not know (it knows 1).
+    Version(u32),
+    /// The value's bytes are not UTF-8.
+    ValueNotText,
+    /// The value's text is not `p/q` with `q > 0`.
+    ValueNotRatio(String),
+    /// A tree's count of codes does not fit in memory's addresses.
+    TreeTooLong,
+    /// Bytes follow the second tree.
+    TrailingBytes,
+    /// A code is 3, which means nothing.
+    InvalidCode {
+        /// The family whose tree holds it.
+        family: Family,
+        /// Its index among the family's codes.
+        cell: u64,
+    },
+    /// The unused bits of a tree's last byte are not zero.
+    Padding,
+}
+
+impl fmt::Display for FormatError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FormatError::EndsInside(part) => write!(f, "the file ends inside {part}"),
+            FormatError::Magic => f.write_str("it does not start with EDISCPRF"),
+            FormatError::Version(v) => write!(f, "version {v}; this reader knows 1"),
+            FormatError::ValueNotText => f.write_str("the value is not text"),
+            FormatError::ValueNotRatio(text) => write!(f, "`{text}` is not p/q"),
+            FormatError::TreeTooLong => f.write_str("a tree's length is too large"),
+            FormatError::TrailingBytes => f.write_str("bytes follow the second tree"),
+            FormatError::InvalidCode { family, cell } => {
+                write!(f, "code 3 (none) at cell {cell} of the {family} family")
+            }
+            FormatError::Padding => f.write_str("padding bits are not zero"),
+        }
+    }
+}
+
 /// Why a proof does not prove the value.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ProofError {
     /// The bytes are not a proof file of a version this reader knows.
-    Format(String),
+    Format(FormatError),
     /// The proof is for another number of points.
     PointCount {
         /// In the proof.
@@ -362,43 +434,44 @@ struct ProofFile<'a> {
 
 impl<'a> ProofFile<'a> {
     fn parse(bytes: &'a [u8]) -> Result<ProofFile<'a>, ProofError> {
-        let bad = |why: &str| ProofError::Format(why.to_string());
+        let bad = ProofError::Format;
         let mut at = 0usize;
-        let mut take = |len: usize, what: &str| -> Result<&'a [u8], ProofError> {
+        let mut take = |len: usize, part: FilePart| -> Result<&'a [u8], ProofError> {
             let end = at
                 .checked_add(len)
                 .filter(|&e| e <= bytes.len())
-                .ok_or_else(|| bad(&format!("the file ends inside {what}")))?;
+                .ok_or(bad(FormatError::EndsInside(part)))?;
             let s = &bytes[at..end];
             at = end;
             Ok(s)
         };
-        if take(8, "the header")? != MAGIC {
-            return Err(bad("it does not start with EDISCPRF"));
+        if take(8, FilePart::Header)? != MAGIC {
+            return Err(bad(FormatError::Magic));
         }
-        let version = u32::from_le_bytes(take(4, "the header")?.try_into().expect("4 bytes"));
+        let version = u32::from_le_bytes(take(4, FilePart::Header)?.try_into().expect("4 bytes"));
         if version != 1 {
-            return Err(bad(&format!("version {version}; this reader knows 1")));
+            return Err(bad(FormatError::Version(version)));
         }
-        let n = u64::from_le_bytes(take(8, "the header")?.try_into().expect("8 bytes"));
-        let sha256: [u8; 32] = take(32, "the header")?.try_into().expect("32 bytes");
-        let len = u32::from_le_bytes(take(4, "the value")?.try_into().expect("4 bytes"));
-        let text = std::str::from_utf8(take(len as usize, "the value")?)
-            .map_err(|_| bad("the value is not text"))?;
-        let value = parse_ratio(text).ok_or_else(|| bad(&format!("`{text}` is not p/q")))?;
+        let n = u64::from_le_bytes(take(8, FilePart::Header)?.try_into().expect("8 bytes"));
+        let sha256: [u8; 32] = take(32, FilePart::Header)?.try_into().expect("32 bytes");
+        let len = u32::from_le_bytes(take(4, FilePart::Value)?.try_into().expect("4 bytes"));
+        let text = std::str::from_utf8(take(len as usize, FilePart::Value)?)
+            .map_err(|_| bad(FormatError::ValueNotText))?;
+        let value =
+            parse_ratio(text).ok_or_else(|| bad(FormatError::ValueNotRatio(text.to_string())))?;
         let mut trees = [Codes {
             bytes: &[],
             count: 0,
         }; 2];
         for tree in &mut trees {
-            let count = u64::from_le_bytes(take(8, "a tree's length")?.try_into().expect("8"));
-            let len = usize::try_from(count.div_ceil(4))
-                .map_err(|_| bad("a tree's length is too large"))?;
-            tree.bytes = take(len, "a tree's codes")?;
+            let count = u64::from_le_bytes(take(8, FilePart::TreeLength)?.try_into().expect("8"));
+            let len =
+                usize::try_from(count.div_ceil(4)).map_err(|_| bad(FormatError::TreeTooLong))?;
+            tree.bytes = take(len, FilePart::TreeCodes)?;
             tree.count = count;
         }
         if at != bytes.len() {
-            return Err(bad("bytes follow the second tree"));
+            return Err(bad(FormatError::TrailingBytes));
         }
         Ok(ProofFile {
             n,
@@ -687,10 +760,10 @@ impl<'a> Replay<'a> {
         self.next += 1;
         let code = (self.codes.bytes[(k / 4) as usize] >> (2 * (k % 4))) & 3;
         if code == 3 {
-            return Err(ProofError::Format(format!(
-                "code 3 (none) at cell {k} of the {} family",
-                self.family
-            )));
+            return Err(ProofError::Format(FormatError::InvalidCode {
+                family: self.family,
+                cell: k,
+            }));
         }
         Ok((k, code))
     }
@@ -718,7 +791,7 @@ impl<'a> Replay<'a> {
                 .last()
                 .is_some_and(|b| b >> (2 * rest) != 0)
         {
-            return Err(ProofError::Format("padding bits are not zero".into()));
+            return Err(ProofError::Format(FormatError::Padding));
         }
         Ok(())
     }
@@ -1183,5 +1256,70 @@ mod tests {
         assert!(e.to_string().contains("EDISCPRF"), "{e}");
         let e = verify_proof(&pts, &v, b"EDISCPRF\x01\x00").unwrap_err();
         assert!(e.to_string().contains("ends inside"), "{e}");
+    }
+
+    /// The typed reasons print the words the messages have always had.
+    #[test]
+    fn format_errors_keep_their_words() {
+        let pts = [Point::new(0.5, 0.5).unwrap()];
+        let v = BigRational::new(1.into(), 2.into());
+        let file = |version: u32, value: &[u8], trees: &[u8]| {
+            let mut b = MAGIC.to_vec();
+            b.extend(version.to_le_bytes());
+            b.extend(1u64.to_le_bytes());
+            b.extend([0u8; 32]);
+            b.extend((value.len() as u32).to_le_bytes());
+            b.extend(value);
+            b.extend(trees);
+            b
+        };
+        let one_leaf = [1u64.to_le_bytes().as_slice(), &[2]].concat();
+        let both = [one_leaf.clone(), one_leaf.clone()].concat();
+        let cases: [(Vec<u8>, &str); 8] = [
+            (b"EDISCPRX".to_vec(), "it does not start with EDISCPRF"),
+            (MAGIC.to_vec(), "the file ends inside the header"),
+            (file(2, b"1/2", &both), "version 2; this reader knows 1"),
+            (file(1, b"\xff", &both), "the value is not text"),
+            (file(1, b"1:2", &both), "`1:2` is not p/q"),
+            (
+                file(1, b"1/2", &both[..4]),
+                "the file ends inside a tree's length",
+            ),
+            (
+                file(1, b"1/2", &both[..8]),
+                "the file ends inside a tree's codes",
+            ),
+            (
+                file(1, b"1/2", &[both.as_slice(), &[0]].concat()),
+                "bytes follow the second tree",
+            ),
+        ];
+        for (bytes, why) in cases {
+            let e = verify_proof(&pts, &v, &bytes).unwrap_err();
+            assert!(matches!(e, ProofError::Format(_)), "{e:?}");
+            assert_eq!(e.to_string(), format!("not a readable proof file: {why}"));
+        }
+        let mut truncated = file(1, b"1/2", &[]);
+        truncated.truncate(truncated.len() - 1);
+        assert_eq!(
+            verify_proof(&pts, &v, &truncated).unwrap_err(),
+            ProofError::Format(FormatError::EndsInside(FilePart::Value))
+        );
+        let code = FormatError::InvalidCode {
+            family: Family::Steep,
+            cell: 5,
+        };
+        assert_eq!(
+            code.to_string(),
+            "code 3 (none) at cell 5 of the |slope| >= 1 family"
+        );
+        assert_eq!(
+            FormatError::Padding.to_string(),
+            "padding bits are not zero"
+        );
+        assert_eq!(
+            FormatError::TreeTooLong.to_string(),
+            "a tree's length is too large"
+        );
     }
 }
