@@ -33,7 +33,9 @@
 //! [`area_left_exact`], [`area_left_f64`], [`area_left_enclosure`],
 //! [`area_left_enclosure_with_sides`], [`Enclosure`] and [`AREA_ERROR`] (so
 //! `geom_predicates::area_left_exact` and `geom_predicates::area::area_left_exact` are the same
-//! function; use the first). [`area::left_polygon_f64`], for drawing, stays in its module.
+//! function; use the first). [`area::left_polygon_f64`], for drawing, and
+//! [`area::area_left_closed_form_f64`], the unproven closed form for estimates, stay in their
+//! module.
 
 pub mod area;
 pub mod area_uv;
@@ -52,6 +54,6 @@ pub use area::{
 };
 pub use chords::{special_chords, vertical_chord};
 pub use corner_sides::CornerSides;
-pub use orient::{Orientation, orient, orient_exact};
+pub use orient::{Orientation, orient, orient_exact, orient_to};
 pub use point::{Point, PointError, WELL_SCALED_MIN};
 pub use slope::{DegenerateSegment, Line, Slope, compare_slopes};
