@@ -117,7 +117,7 @@ pub struct EdgeJson {
     /// The work of the branch-and-bound search (the `bound` engine).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub search: Option<SearchStatsJson>,
-    /// The name of the point multiset (`line_bound::shard::points_hash`), written by the
+    /// The name of the point multiset (`line_bound::hash::points_hash`), written by the
     /// `bound` engine so that `edisc merge` can refuse results of different point files.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub points_hash: Option<String>,

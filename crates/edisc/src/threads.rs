@@ -7,9 +7,10 @@
 use crate::error::{Note, Opt, number};
 
 /// The cores this process may use (`available_parallelism`: affinity and cgroup CPU quotas
-/// included), at least 1.
+/// included), at least 1: what the engines take `threads = 0` for
+/// ([`primal_sweep::threads::workers`]).
 pub fn cores() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
+    primal_sweep::threads::workers(0)
 }
 
 /// The worker threads for a request (absent or 0: all cores), and the note to give when the

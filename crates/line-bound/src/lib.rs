@@ -87,9 +87,7 @@
 //! the leaves, the search, the shards) and hold their items, each at its module path, with
 //! one deliberate exception: the search's [`Options`] and [`BoundStats`], which every caller of
 //! [`bound_with`] needs, are also re-exported at the root (`line_bound::Options` is
-//! `line_bound::search::Options`; use the first). [`hash::points_hash`] is also at
-//! `shard::points_hash`, the path shard writers named it by before [`hash`] held both names
-//! of a point set; new code uses `hash::points_hash`.
+//! `line_bound::search::Options`; use the first).
 
 pub mod cell;
 pub mod classify;

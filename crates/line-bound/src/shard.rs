@@ -1,4 +1,4 @@
-//! Disjoint parts of the line space for many machines (with the point set's name, [`points_hash`],
+//! Disjoint parts of the line space for many machines (with the point set's name, [`crate::hash::points_hash`],
 //! that a merge compares).
 //!
 //! The line space is cut into the cells at depth [`SHARD_DEPTH`] per side of both roots
@@ -14,10 +14,6 @@
 
 use crate::cell::{Cell, Family};
 use std::fmt;
-
-/// The name shard results record for their point set: [`crate::hash::points_hash`], the one
-/// definition, re-exported at the path the shard writers have used so far.
-pub use crate::hash::points_hash;
 
 /// Halvings of each side of a root for the shard cells: `8 x 8` cells per family.
 pub const SHARD_DEPTH: u8 = 3;

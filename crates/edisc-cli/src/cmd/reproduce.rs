@@ -2,7 +2,7 @@
 //! printed values, and the scaling of the edge discrepancy with N for every pattern.
 //!
 //! Random patterns use seeds `seed, seed + 1, ...` for trials `0, 1, ...`, so every number is
-//! reproducible. Trials run on all cores (a rayon pool; results are collected in trial order), so
+//! reproducible. Trials run on all cores (results are collected in trial order), so
 //! the results do not depend on the number of threads.
 
 use super::Failure;
@@ -10,7 +10,6 @@ use crate::plot::{Reference, Series, loglog_svg};
 use edisc::generate::{Pattern, PatternOptions, generate};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
-use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::time::Instant;
 
@@ -82,16 +81,10 @@ pub fn summarise(xs: &[f64]) -> Summary {
     }
 }
 
-/// `f(0), ..., f(count - 1)` on a rayon pool of `threads` threads (0 is taken as 1), in index
-/// order whatever the scheduling. A pool that cannot start runs the calls here, in order.
+/// `f(0), ..., f(count - 1)` on `threads` threads (0: all cores), in index order whatever
+/// the scheduling ([`primal_sweep::threads::map_in_order`]).
 pub fn par_map<T: Send>(count: usize, threads: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
-    match rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.clamp(1, count.max(1)))
-        .build()
-    {
-        Ok(pool) => pool.install(|| (0..count).into_par_iter().map(&f).collect()),
-        Err(_) => (0..count).map(f).collect(),
-    }
+    primal_sweep::threads::map_in_order(threads.min(count.max(1)), (0..count).collect(), f)
 }
 
 const SIZES: [usize; 3] = [16, 256, 1600];
@@ -455,7 +448,7 @@ fn fitted_slope(pts: &[(f64, f64)]) -> f64 {
 /// Regenerates the requested tables as markdown.
 pub fn reproduce(opts: &ReproduceOptions) -> Result<String, Failure> {
     let mut out = String::new();
-    let machine = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let machine = edisc::threads::cores();
     let _ = writeln!(
         out,
         "<!-- edisc reproduce: trials {}, first seed {}, {} worker threads on {machine} cores -->\n",

@@ -124,7 +124,7 @@ fn run_engine(
             };
             Ok(Outcome::Bound {
                 outcome: Box::new(outcome),
-                points_hash: line_bound::shard::points_hash(points),
+                points_hash: line_bound::hash::points_hash(points),
             })
         }
     }

@@ -20,7 +20,7 @@ pub enum Outcome {
     Bound {
         /// The search's outcome.
         outcome: Box<line_bound::BoundOutcome>,
-        /// [`line_bound::shard::points_hash`] of the points.
+        /// [`line_bound::hash::points_hash`] of the points.
         points_hash: String,
     },
 }
