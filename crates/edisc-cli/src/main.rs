@@ -77,7 +77,7 @@ enum Command {
         file: Option<PathBuf>,
         /// The measures, comma-separated (default: all).
         #[arg(long, value_enum, value_delimiter = ',')]
-        measure: Vec<cmd::star::Measure>,
+        measure: Vec<cmd::star::MeasureArg>,
         /// Print one JSON object instead of text (only the measures asked for).
         #[arg(long)]
         json: bool,

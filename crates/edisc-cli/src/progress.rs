@@ -166,10 +166,6 @@ impl Progress {
         self.bar.set_length(total);
     }
 
-    /// Clears the display.
-    pub fn finish(self) {
-        drop(self);
-    }
 }
 
 impl Drop for Progress {

@@ -12,7 +12,7 @@
 //! - [`run`]: runs an engine on its own thread with the GIL released while the calling thread
 //!   polls for signals, so other Python threads run meanwhile and Ctrl-C returns within a
 //!   fraction of a second.
-//! - [`edge`], [`verify`], [`star`], [`generate`]: the four Python functions; [`proof`] moves
+//! - [`edge`], [`verify`], [`star`], [`profile`], [`generate`]: the Python functions; [`proof`] moves
 //!   the proofs of maximality that `edge` writes and `verify` replays between files, `bytes`
 //!   and memory.
 //!
@@ -24,6 +24,7 @@ pub mod convert;
 pub mod edge;
 pub mod errors;
 pub mod generate;
+pub mod profile;
 pub mod proof;
 pub mod run;
 pub mod star;
@@ -46,8 +47,9 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(verify::verify, m)?)?;
     m.add_function(wrap_pyfunction!(star::star, m)?)?;
     m.add_function(wrap_pyfunction!(generate::generate, m)?)?;
+    m.add_function(wrap_pyfunction!(profile::profile, m)?)?;
     m.add("ENGINES", edge::ENGINE_NAMES)?;
-    m.add("STAR_MEASURES", star::AVAILABLE)?;
+    m.add("STAR_MEASURES", star::available())?;
     m.add("PATTERNS", generate::pattern_names())?;
     Ok(())
 }

@@ -41,6 +41,7 @@ pub enum Opt {
     Candidates,
     Iterations,
     Measure,
+    Directions,
 }
 
 impl Opt {
@@ -66,7 +67,8 @@ impl Opt {
             Opt::Generator => ("--generator", "generator"),
             Opt::Candidates => ("--candidates", "candidates"),
             Opt::Iterations => ("--iterations", "iterations"),
-            Opt::Measure => ("--measure", "measure"),
+            Opt::Measure => ("--measure", "measures"),
+            Opt::Directions => ("--directions", "directions"),
         };
         match front {
             Front::Cli => cli,

@@ -18,6 +18,8 @@ pub enum Phase {
     SweepPivots,
     /// The float sweep: pivots done.
     FloatPivots,
+    /// The L-infinity star sweep: steps done.
+    StarSteps,
 }
 
 impl Phase {
@@ -29,6 +31,7 @@ impl Phase {
             Phase::DualEvaluate => "dual arrangement: evaluate",
             Phase::SweepPivots => "sweep",
             Phase::FloatPivots => "float sweep",
+            Phase::StarSteps => "star sweep",
         }
     }
 
@@ -39,6 +42,7 @@ impl Phase {
             Phase::DualBuild => "work units",
             Phase::DualEvaluate => "vertices",
             Phase::SweepPivots | Phase::FloatPivots => "pivots",
+            Phase::StarSteps => "steps",
         }
     }
 }

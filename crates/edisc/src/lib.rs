@@ -10,7 +10,8 @@
 //!   independent verifier;
 //! - [`merge()`]: shard results combined exactly;
 //! - [`generate()`]: the sampling patterns;
-//! - [`star`]: the star and L2 discrepancies.
+//! - [`star::star`]: the star and L2 discrepancies;
+//! - [`profile::profile`]: the per-orientation profile D(theta).
 //!
 //! Every option rule lives in one `validate()` ([`EdgeOptions::validate`],
 //! [`generate::PatternOptions::validate`]), and every failure is one [`Error`] whose message
@@ -38,8 +39,10 @@ pub mod hooks;
 pub mod input;
 pub mod merge;
 pub mod pointfile;
+pub mod profile;
 pub mod proof;
 pub mod rms;
+pub mod star;
 pub mod threads;
 pub mod verify;
 

@@ -7,8 +7,8 @@ use edisc::certjson::rational_string;
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use plotters::prelude::*;
-use primal_sweep::profile::{DirectionKind, Profile, profile};
-use serde::Serialize;
+use edisc::profile::kind_name;
+use primal_sweep::profile::Profile;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -25,65 +25,20 @@ pub struct ProfileOptions {
     pub title: String,
 }
 
-#[derive(Serialize)]
-struct DirectionJson {
-    theta: f64,
-    theta_degrees: f64,
-    value: String,
-    value_f64: f64,
-    kind: &'static str,
-    along: [[f64; 2]; 2],
-}
-
-#[derive(Serialize)]
-struct ProfileJson {
-    n: usize,
-    max: String,
-    max_f64: f64,
-    worst_theta: f64,
-    directions: Vec<DirectionJson>,
-}
-
-fn kind_name(k: DirectionKind) -> &'static str {
-    match k {
-        DirectionKind::Even => "even",
-        DirectionKind::BinMaximum => "bin-maximum",
-        DirectionKind::Worst => "worst",
-    }
-}
-
 /// Computes and formats the profile.
 pub fn run(points: &[Point], opts: &ProfileOptions) -> Result<String, Failure> {
-    if opts.directions == 0 {
-        return Err(Failure::BadInput("--directions must be at least 1".into()));
-    }
-    let p = profile(points, opts.directions)
-        .map_err(|e| Failure::BadInput(dual_arrangement::describe_error(&e)))?;
+    let p = edisc::profile::profile(
+        points,
+        &edisc::profile::ProfileOptions {
+            directions: opts.directions,
+        },
+    )?;
     if let Some(path) = &opts.svg {
-        std::fs::write(path, svg(&p, &opts.title))
-            .map_err(|e| Failure::BadInput(format!("{}: cannot write: {e}", path.display())))?;
+        super::write_file(path, &svg(&p, &opts.title))?;
     }
     let w = &p.directions[p.worst];
     if opts.json {
-        let json = ProfileJson {
-            n: points.len(),
-            max: rational_string(&p.max),
-            max_f64: to_f64(&p.max),
-            worst_theta: w.theta,
-            directions: p
-                .directions
-                .iter()
-                .map(|d| DirectionJson {
-                    theta: d.theta,
-                    theta_degrees: d.theta.to_degrees(),
-                    value: rational_string(&d.value),
-                    value_f64: to_f64(&d.value),
-                    kind: kind_name(d.kind),
-                    along: d.along.map(|q| [q.x(), q.y()]),
-                })
-                .collect(),
-        };
-        return Ok(edisc::certjson::to_text(&json));
+        return Ok(edisc::certjson::to_text(&edisc::profile::to_json(&p, points.len())));
     }
     let mut s = String::new();
     let _ = writeln!(

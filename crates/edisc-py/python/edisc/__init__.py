@@ -9,7 +9,8 @@ independent exact arithmetic. The bound engine also writes, on request, a proof 
 replays: then no line is worse, and the value is the discrepancy.
 
 Functions: ``edge`` (the edge discrepancy), ``verify`` (re-check a certificate), ``star``
-(L2-star and exact L-infinity star discrepancies), ``generate`` (the sampling patterns of
+(L2-star and exact L-infinity star discrepancies), ``profile`` (the per-orientation profile
+D(theta)), ``generate`` (the sampling patterns of
 ``edisc gen``). Points are anything numpy reads as an ``(n, 2)`` array of coordinates in
 [0, 1]; bad input raises ``ValueError`` naming the row and the problem.
 
@@ -31,6 +32,7 @@ from ._native import (
     __version__,
     edge,
     generate,
+    profile,
     star,
     verify,
 )
@@ -45,6 +47,7 @@ __all__ = [
     "__version__",
     "edge",
     "generate",
+    "profile",
     "star",
     "verify",
 ]

@@ -18,6 +18,7 @@ __all__ = [
     "__version__",
     "edge",
     "generate",
+    "profile",
     "star",
     "verify",
 ]
@@ -177,6 +178,10 @@ def star(
 ) -> dict[str, dict[str, Any]]:
     """Star and L2-family discrepancies: "l2-star", "linf-star", "centered", "wraparound",
     "mixture"."""
+
+def profile(points: _Points, directions: int = 180) -> dict[str, Any]:
+    """The per-orientation error profile D(theta), exact at each direction evaluated; its
+    maximum is the edge discrepancy."""
 
 def generate(
     pattern: str, n: int, seed: int = 1, **options: Any
