@@ -6,31 +6,22 @@
 //!   candidates (`M` for the first point) and add the one with the least exact `D`.
 //! - [`offline`]: start from `N` uniform points; each iteration draws an index and a uniform
 //!   point and makes the replacement iff it lowers `D` exactly.
-//! - [`anneal()`]: threshold accepting (a form of simulated annealing) from any start, with
-//!   local moves and moves aimed at the lines nearest the maximum, on a `2^-k` grid; the
-//!   stronger optimiser behind the records table (see [`anneal`](mod@anneal)).
-//! - [`bound_anneal()`]: the same threshold accepting for large `N`, with the branch-and-bound
-//!   engine's "is `D >= t`?" test in the loop instead of the line table (see
-//!   [`bound_anneal`](mod@bound_anneal)).
-//! - [`minimax()`]: every point moved at once by a linear program over the lines near the
-//!   maximum, each step decided exactly by the branch-and-bound engine; a polishing step that
-//!   stalls where the combinatorics would have to change (see [`minimax`](mod@minimax)).
-//! - [`population`]: population annealing, Metropolis chains cooled together and resampled
-//!   by their Boltzmann weights, each set evaluated exactly from scratch (small `N`).
-//! - [`fan`]: the exact floor a point on a midline puts under `D` (its fan of lines of
-//!   constant area), and the shifts along the midline that lower it.
-//! - [`starts`]: rotated and sheared (optionally jittered) lattices as start patterns.
+//!
+//! The two searches are also steppable, [`OnlineSearch`] and [`OfflineSearch`], for a caller
+//! that chooses its own candidates; an [`OfflineSearch`] can accept a replacement that raises
+//! `D` by less than a rational slack ([`OfflineSearch::set_slack`]) and lists the lines nearest
+//! its maximum ([`OfflineSearch::near_max_lines`], [`NearLine`]): the two hooks a threshold
+//! accepting search needs (the workspace's `research/record-search` builds one on them).
 //!
 //! Both keep a table of every candidate line of the current pattern (pairs of points, point and
-//! corner, special slopes, verticals, corner pairs) with its exact counts and an area enclosure
-//!. A trial is decided by *early rejection*: the lines
-//! whose `d` can still reach the threshold after one change (the *hot* lines; the change moves
-//! every `d` by at most `1/N`) are tested first, then the lines through the new point by one
-//! radial sweep around it (O(N log N)); only a trial that survives both is evaluated over the
-//! whole table (O(N^2)), and an accepted change updates the table in O(N^2) instead of the
-//! O(N^2 log N) of a sweep from scratch. Every "is it lower" is an exact comparison of
-//! rationals, filtered by the kernel's proven enclosures exactly as
-//! [`edge_core::BestLine`] does. The final pattern is re-evaluated from scratch by
+//! corner, special slopes, verticals, corner pairs) with its exact counts and an area
+//! enclosure. A trial is decided by *early rejection*: the lines whose `d` can still reach the
+//! threshold after one change (the *hot* lines; the change moves every `d` by at most `1/N`)
+//! are tested first, then the lines through the new point by one radial sweep around it
+//! (O(N log N)); only a trial that survives both is evaluated over the whole table (O(N^2)), and
+//! an accepted change updates the table in O(N^2) instead of the O(N^2 log N) of a sweep from
+//! scratch. Every "is it lower" is an exact comparison of rationals, filtered by the kernel's
+//! proven enclosures exactly as [`edge_core::BestLine`] does. The final pattern is re-evaluated from scratch by
 //! [`primal_sweep::sweep`], which yields the certificate and cross-checks the incremental value.
 //!
 //! Everything is reproducible from the seed ([`rng::SearchRng`]).
@@ -49,36 +40,20 @@
 //! # Paths
 //!
 //! The searches, their parameters and results, [`OnlineSearch`], [`OfflineSearch`] and
-//! [`NearLine`] live at the crate root only; [`rng`] holds the seeded stream. One deliberate
-//! double path: the module [`anneal`](mod@anneal) is public for its essay, and its items,
-//! [`anneal()`], [`anneal_observed`], [`AnnealParams`], [`AnnealResult`] and [`Budget`], are
-//! also re-exported at the root (`pattern_search::anneal::AnnealParams` is
-//! `pattern_search::AnnealParams`; use the root path).
+//! [`NearLine`] live at the crate root only; [`rng`] holds the seeded stream.
 
 #![forbid(unsafe_code)]
 
-pub mod anneal;
-mod band;
-pub mod bound_anneal;
 mod exact;
-pub mod fan;
 mod hot;
-mod line_gradient;
-mod lp;
-pub mod minimax;
 mod offline;
 mod online;
 mod pivot;
-pub mod population;
 pub mod rng;
-pub mod starts;
 mod table;
 #[cfg(test)]
 mod tests;
 
-pub use anneal::{AnnealParams, AnnealResult, Budget, anneal, anneal_observed};
-pub use bound_anneal::{BoundAnnealParams, BoundAnnealResult, bound_anneal, bound_anneal_observed};
-pub use minimax::{MinimaxParams, MinimaxResult, MinimaxStats, minimax, minimax_observed};
 pub use offline::{NearLine, OfflineSearch};
 pub use online::OnlineSearch;
 
@@ -168,6 +143,8 @@ pub enum SearchError {
     /// The pattern would have `u32::MAX` points or more.
     TooManyPoints,
     /// A search parameter is outside its documented range (which one, and the range).
+    /// [`online`] and [`offline`] have no such parameter; searches built on [`OfflineSearch`]
+    /// report theirs with it.
     InvalidParameter(&'static str),
 }
 

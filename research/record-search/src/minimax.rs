@@ -34,7 +34,7 @@
 //! the final value is re-checked from scratch.
 //!
 //! ```
-//! use pattern_search::{MinimaxParams, minimax};
+//! use record_search::{MinimaxParams, minimax};
 //! let start = sampling_patterns::jittered(8, 1).unwrap();
 //! let params = MinimaxParams { rounds: 10, level: 0.05, threads: 1, ..MinimaxParams::default() };
 //! let r = minimax(start, &params).unwrap();
@@ -60,11 +60,11 @@
 use crate::anneal::grid_snap;
 use crate::line_gradient::{area_gradient_pivot, area_gradient_translation, orientation_gradient};
 use crate::lp::{Choice, Lp};
-use crate::{SearchError, TraceStep};
 use edge_core::{Candidate, CandidateKind, EdgeDiscrepancy};
 use geom_predicates::exact::{f64_at_least, to_f64};
 use geom_predicates::{Enclosure, Point, area_left_f64};
 use num_rational::BigRational;
+use pattern_search::{SearchError, TraceStep};
 use std::collections::HashMap;
 use std::time::Instant;
 

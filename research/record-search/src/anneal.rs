@@ -36,7 +36,7 @@
 //! strict descent, so its iterations cost more on average.
 //!
 //! ```
-//! use pattern_search::{AnnealParams, anneal};
+//! use record_search::{AnnealParams, anneal};
 //! let start = sampling_patterns::jittered(4, 1).unwrap();
 //! let params = AnnealParams { iterations: 2_000, seed: 3, ..AnnealParams::default() };
 //! let r = anneal(start, &params).unwrap();
@@ -45,13 +45,13 @@
 //! assert_eq!(r.budget.iterations, 2_000);
 //! ```
 
-use crate::offline::OfflineSearch;
-use crate::rng::SearchRng;
-use crate::{SearchError, SearchStats, TraceStep};
 use edge_core::EdgeDiscrepancy;
 use geom_predicates::Point;
 use geom_predicates::exact::rational;
 use num_rational::BigRational;
+use pattern_search::OfflineSearch;
+use pattern_search::rng::SearchRng;
+use pattern_search::{SearchError, SearchStats, TraceStep};
 use std::time::Instant;
 
 /// Parameters of [`anneal`]; see the module doc for their meaning.

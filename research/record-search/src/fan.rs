@@ -64,7 +64,7 @@ impl Fan {
 /// ```
 /// use geom_predicates::Point;
 /// use num_rational::BigRational;
-/// use pattern_search::fan::{fan_at, Midline};
+/// use record_search::fan::{fan_at, Midline};
 /// let p = |x, y| Point::new(x, y).unwrap();
 /// // Two points above q and two below. Turning about q, a steep line always has one or two
 /// // of them strictly on its left, and at most three points on it or left of it (q included).

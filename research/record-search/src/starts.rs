@@ -16,13 +16,13 @@
 //! rounded to multiples of `2^-30`, so they are exact and short.
 //!
 //! ```
-//! let pts = pattern_search::starts::lattice(100, 0.3, 0.0, 1.0, 0.5, 7).unwrap();
+//! let pts = record_search::starts::lattice(100, 0.3, 0.0, 1.0, 0.5, 7).unwrap();
 //! assert_eq!(pts.len(), 100);
 //! ```
 
-use crate::SearchError;
-use crate::rng::SearchRng;
 use geom_predicates::Point;
+use pattern_search::SearchError;
+use pattern_search::rng::SearchRng;
 
 /// `n` points of the lattice of `angle` (radians), `shear` and `aspect`, jittered by `jitter` in
 /// `[0, 1]`, offset and jitter drawn from `seed` (module doc).

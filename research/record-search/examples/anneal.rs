@@ -1,15 +1,15 @@
-//! Runs one threshold-accepting search ([`pattern_search::anneal`]) and writes its best pattern.
+//! Runs one threshold-accepting search ([`record_search::anneal`]) and writes its best pattern.
 //!
 //! ```text
-//! cargo run --release -p pattern-search --example anneal -- N START ITERATIONS SEED [OUT] [key=value ...]
+//! cargo run --release -p record-search --example anneal -- N START ITERATIONS SEED [OUT] [key=value ...]
 //! ```
 //!
 //! `START` is a start pattern (`examples/start_spec/mod.rs`: `jittered:S`, `halton`, `grid`,
-//! `uniform:S`, `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` or `file:PATH`). The optional `key=value` pairs override [`pattern_search::AnnealParams`]
+//! `uniform:S`, `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` or `file:PATH`). The optional `key=value` pairs override [`record_search::AnnealParams`]
 //! fields: `stages`, `slack`, `step0`, `step1`, `aimed`, `near`, `bits`, `reset` (0/1). Prints the
 //! start and final `D`, the budget and the counters; writes the best pattern (shortest
 //! round-trip decimals) to `OUT`.
-use pattern_search::{AnnealParams, anneal};
+use record_search::{AnnealParams, anneal};
 #[path = "start_spec/mod.rs"]
 #[macro_use]
 mod start_spec;

@@ -2,7 +2,7 @@
 //!
 //! `jittered:S` (the `sqrt(N) x sqrt(N)` jittered grid of seed `S`, or `jittered_n` when `N` is
 //! not a square), `halton`, `grid` (cell centres, square `N`), `uniform:S`,
-//! `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` ([`pattern_search::starts::lattice`]; the angle in
+//! `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` ([`record_search::starts::lattice`]; the angle in
 //! degrees), or `file:PATH` (a point file, `x y` per line, `#` comments).
 use sampling_patterns::Point;
 
@@ -26,7 +26,7 @@ pub fn start_pattern(n: usize, spec: &str) -> Vec<Point> {
             let v: Vec<&str> = arg.split(',').collect();
             assert_eq!(v.len(), 5, "lattice:ANGLE,SHEAR,ASPECT,JITTER,SEED");
             let f = |k: usize| v[k].parse::<f64>().expect("a number");
-            pattern_search::starts::lattice(
+            record_search::starts::lattice(
                 n,
                 f(0).to_radians(),
                 f(1),

@@ -1,8 +1,8 @@
-//! The fans of the points on a midline (`pattern_search::fan`), and the shift along the midline
+//! The fans of the points on a midline (`record_search::fan`), and the shift along the midline
 //! that lowers the largest one: the move that takes a polished pattern off its midline floor.
 //!
 //! ```text
-//! cargo run --release -p pattern-search --example midline_fan -- N START [OUT] [steps=K] [bits=B]
+//! cargo run --release -p record-search --example midline_fan -- N START [OUT] [steps=K] [bits=B]
 //! ```
 //!
 //! `START` as in the other examples (`file:PATH`, `jittered:S`, ...). Prints the pattern's
@@ -18,7 +18,7 @@
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
-use pattern_search::fan::{midline_fans, shift_scan};
+use record_search::fan::{midline_fans, shift_scan};
 #[path = "start_spec/mod.rs"]
 mod start_spec;
 use start_spec::{start_pattern, write_points};

@@ -1,16 +1,16 @@
-//! Runs the minimax descent ([`pattern_search::minimax()`]) from a start and writes its result.
+//! Runs the minimax descent ([`record_search::minimax()`]) from a start and writes its result.
 //!
 //! ```text
-//! cargo run --release -p pattern-search --example minimax -- N START ROUNDS [OUT] [key=value ...]
+//! cargo run --release -p record-search --example minimax -- N START ROUNDS [OUT] [key=value ...]
 //! ```
 //!
 //! `START` as in the `bound_anneal` example (`file:PATH`, `jittered:S`, ...). The `key=value`
-//! pairs override [`pattern_search::MinimaxParams`] fields: `level`, `radius`, `guard`, `one_sided` (0/1), `ipm_vars`
+//! pairs override [`record_search::MinimaxParams`] fields: `level`, `radius`, `guard`, `one_sided` (0/1), `ipm_vars`
 //! (`interior_point_vars`), `fo_vars` (`first_order_vars`), `fo_iters`
 //! (`first_order_iterations`), `bits`,
 //! `threads`. Prints each accepted round to stderr, then the start and final `D`, the time and
 //! the counters; writes the final pattern (shortest round-trip decimals) to `OUT`.
-use pattern_search::{MinimaxParams, minimax_observed};
+use record_search::{MinimaxParams, minimax_observed};
 #[path = "start_spec/mod.rs"]
 #[macro_use]
 mod start_spec;

@@ -1,21 +1,21 @@
 //! Runs one threshold-accepting search on the branch-and-bound engine
-//! ([`pattern_search::bound_anneal()`]) and writes its best pattern.
+//! ([`record_search::bound_anneal()`]) and writes its best pattern.
 //!
 //! ```text
-//! cargo run --release -p pattern-search --example bound_anneal -- N START ITERATIONS SEED [OUT] [key=value ...]
+//! cargo run --release -p record-search --example bound_anneal -- N START ITERATIONS SEED [OUT] [key=value ...]
 //! ```
 //!
 //! `START` is a start pattern (`examples/start_spec/mod.rs`: `jittered:S`, `halton`, `grid`,
 //! `uniform:S`, `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` or `file:PATH`); with `ITERATIONS = 0`
 //! it only prints the start's exact `D`. The optional `key=value` pairs override
-//! [`pattern_search::BoundAnnealParams`] fields: `stages`, `slack`, `step0`, `step1`, `aimed`,
+//! [`record_search::BoundAnnealParams`] fields: `stages`, `slack`, `step0`, `step1`, `aimed`,
 //! `pool`, `bits`, `reset` (0/1), `region` (0/1: `region_tests`), `worst` (`worst_share`),
 //! `threads`, `band`. Prints progress to stderr (every 1000 iterations), the start
 //! and final `D`, the budget and the counters; writes the best pattern (shortest round-trip
 //! decimals) to `OUT` and the last accepted state to `OUT.last` (the perturbation step of a
 //! basin-hopping chain: anneal, then polish with the `minimax` example), and while it runs,
 //! the best so far at most once a minute.
-use pattern_search::{BoundAnnealParams, bound_anneal_observed};
+use record_search::{BoundAnnealParams, bound_anneal_observed};
 #[path = "start_spec/mod.rs"]
 #[macro_use]
 mod start_spec;

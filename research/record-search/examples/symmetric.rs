@@ -4,7 +4,7 @@
 //! them, and a symmetric set has `N / |G|` free points instead of `N`.
 //!
 //! ```text
-//! cargo run --release -p pattern-search --example symmetric -- N GROUP ITERATIONS SEED [OUT] [key=value ...]
+//! cargo run --release -p record-search --example symmetric -- N GROUP ITERATIONS SEED [OUT] [key=value ...]
 //! ```
 //!
 //! The start takes `N / |G|` uniform points (from the seed's stream) as orbit representatives.
@@ -12,7 +12,7 @@
 //! in each coordinate, or with probability `jump` to a uniform point; the whole orbit moves
 //! with it. The move is accepted iff the new exact `D` (by `primal_sweep::sweep`, from scratch)
 //! is below `D + slack`, an exact comparison of rationals. Schedule as
-//! [`pattern_search::anneal`]: `stages` stages, slack falling linearly from `slack / N` to 0,
+//! [`record_search::anneal`]: `stages` stages, slack falling linearly from `slack / N` to 0,
 //! step geometrically from `step0 / sqrt(N)` to `step1 / sqrt(N)`, each stage from the best set.
 //! Coordinates are multiples of `2^-20`, so every orbit point is exact (`1 - y` is exact).
 //! Keys: `stages`, `slack`, `step0`, `step1`, `jump`.

@@ -132,7 +132,7 @@ impl Lp {
 #[cfg(test)]
 mod tests {
     use super::{Lp, pdhg};
-    use crate::rng::SearchRng;
+    use pattern_search::rng::SearchRng;
 
     /// A minimax program of the shape the descent builds: `terms` rows `t >= a + g . w` over
     /// `vars` box-bounded moves, and `guards` side constraints `h . w <= e` with `e > 0` (no

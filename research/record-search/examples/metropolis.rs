@@ -2,7 +2,7 @@
 //! discrepancy of every proposed set computed from scratch by [`primal_sweep::sweep`].
 //!
 //! ```text
-//! cargo run --release -p pattern-search --example metropolis -- N START ITERATIONS SEED [OUT] [key=value ...]
+//! cargo run --release -p record-search --example metropolis -- N START ITERATIONS SEED [OUT] [key=value ...]
 //! ```
 //!
 //! `START` is a start pattern (`examples/start_spec/mod.rs`: `jittered:S`, `halton`, `grid`,
@@ -12,7 +12,7 @@
 //! default 30).
 //!
 //! **Move.** One point, chosen uniformly, gets a Gaussian step of standard deviation `sigma` in
-//! each coordinate (`pattern_search::population::gaussian_move`: Box-Muller on the seeded
+//! each coordinate (`record_search::population::gaussian_move`: Box-Muller on the seeded
 //! [`SearchRng`]); the new point is clamped to `[0, 1]` and rounded to the `2^-bits` grid, so
 //! every coordinate stays an exact short dyadic.
 //!
@@ -31,8 +31,8 @@
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
-use pattern_search::population::gaussian_move;
 use pattern_search::rng::SearchRng;
+use record_search::population::gaussian_move;
 #[path = "start_spec/mod.rs"]
 mod start_spec;
 use start_spec::{start_pattern, write_points};

@@ -85,7 +85,7 @@
 //! worst line (`docs/pattern-search.md` has the measurements).
 //!
 //! ```
-//! use pattern_search::bound_anneal::{BoundAnnealParams, bound_anneal};
+//! use record_search::bound_anneal::{BoundAnnealParams, bound_anneal};
 //! let start = sampling_patterns::jittered(4, 1).unwrap();
 //! let params = BoundAnnealParams { iterations: 300, seed: 3, ..BoundAnnealParams::default() };
 //! let r = bound_anneal(start, &params).unwrap();
@@ -95,14 +95,14 @@
 
 use crate::anneal::{Budget, Schedule};
 use crate::band::{Band, strictly_one_side};
-use crate::rng::SearchRng;
-use crate::{SearchError, TraceStep};
 use edge_core::best::ExactLine;
 use edge_core::discrepancy::d_enclosure;
 use edge_core::{Candidate, Certificate, EdgeDiscrepancy, Side, count_left};
 use geom_predicates::exact::{f64_at_least, rational, to_f64};
 use geom_predicates::{Enclosure, Point};
 use num_rational::BigRational;
+use pattern_search::rng::SearchRng;
+use pattern_search::{SearchError, TraceStep};
 use std::collections::VecDeque;
 use std::time::Instant;
 

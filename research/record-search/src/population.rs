@@ -28,20 +28,20 @@
 //! the seed.
 //!
 //! ```
-//! use pattern_search::population::{PopulationParams, population_anneal};
+//! use record_search::population::{PopulationParams, population_anneal};
 //! let params = PopulationParams { n: 6, chains: 8, steps: 4, moves: 20, ..Default::default() };
 //! let r = population_anneal(None, &params, |_| {}).unwrap();
 //! assert_eq!(r.points.len(), 6);
 //! assert!(r.discrepancy.certificate.value <= r.start_best);
 //! ```
 
-use crate::SearchError;
 use crate::anneal::{Budget, grid_snap};
-use crate::rng::SearchRng;
 use edge_core::EdgeDiscrepancy;
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
+use pattern_search::SearchError;
+use pattern_search::rng::SearchRng;
 use std::time::Instant;
 
 /// The parameters of [`population_anneal`] (module doc).
@@ -156,7 +156,7 @@ pub fn gaussian_move(rng: &mut SearchRng, old: Point, sigma: f64, grid_bits: u32
 /// non-negative with a positive sum.
 ///
 /// ```
-/// use pattern_search::population::systematic;
+/// use record_search::population::systematic;
 /// assert_eq!(systematic(&[0.0, 3.0, 0.0, 1.0], 0.5), vec![1, 1, 1, 3]);
 /// ```
 pub fn systematic(weights: &[f64], u: f64) -> Vec<usize> {

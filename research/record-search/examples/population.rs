@@ -1,8 +1,8 @@
-//! Population annealing for the records table ([`pattern_search::population`]): `R` Metropolis
+//! Population annealing for the records table ([`record_search::population`]): `R` Metropolis
 //! chains cooled together and resampled by their Boltzmann weights, every set evaluated exactly.
 //!
 //! ```text
-//! cargo run --release -p pattern-search --example population -- N R STEPS MOVES SEED [OUT] [key=value ...]
+//! cargo run --release -p record-search --example population -- N R STEPS MOVES SEED [OUT] [key=value ...]
 //! ```
 //!
 //! Keys: `t0` (first temperature, default `0.01`), `t1` (last, `1e-6`), `sigma` (first step,
@@ -12,7 +12,7 @@
 //! exact and f64, the budget) to standard output, the best set (shortest round-trip decimals)
 //! to `OUT`, and the final population's lowest chain to `OUT.last`.
 use geom_predicates::exact::to_f64;
-use pattern_search::population::{PopulationParams, population_anneal};
+use record_search::population::{PopulationParams, population_anneal};
 #[path = "start_spec/mod.rs"]
 mod start_spec;
 use start_spec::{start_pattern, write_points};
