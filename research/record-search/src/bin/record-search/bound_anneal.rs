@@ -2,74 +2,117 @@
 //! ([`record_search::bound_anneal()`]) and writes its best pattern.
 //!
 //! ```text
-//! cargo run --release -p record-search --example bound_anneal -- N START ITERATIONS SEED [OUT] [key=value ...]
+//! record-search bound_anneal N START ITERATIONS SEED [OUT] [--stages K] [--slack S]
+//!     [--step0 A] [--step1 B] [--aimed F] [--pool P] [--bits G] [--reset 0|1]
+//!     [--region 0|1] [--worst W] [--threads T] [--band B]
 //! ```
 //!
-//! `START` is a start pattern (`examples/start_spec/mod.rs`: `jittered:S`, `halton`, `grid`,
-//! `uniform:S`, `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` or `file:PATH`); with `ITERATIONS = 0`
-//! it only prints the start's exact `D`. The optional `key=value` pairs override
-//! [`record_search::BoundAnnealParams`] fields: `stages`, `slack`, `step0`, `step1`, `aimed`,
-//! `pool`, `bits`, `reset` (0/1), `region` (0/1: `region_tests`), `worst` (`worst_share`),
-//! `threads`, `band`. Prints progress to stderr (every 1000 iterations), the start
-//! and final `D`, the budget and the counters; writes the best pattern (shortest round-trip
-//! decimals) to `OUT` and the last accepted state to `OUT.last` (the perturbation step of a
-//! basin-hopping chain: anneal, then polish with the `minimax` example), and while it runs,
-//! the best so far at most once a minute.
+//! `START` is a start pattern (`start.rs`: `jittered:S`, `halton`, `grid`, `uniform:S`,
+//! `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` or `file:PATH`); with `ITERATIONS = 0` it only prints
+//! the start's exact `D`. The options override [`record_search::BoundAnnealParams`] fields
+//! (`--region` is `region_tests`, `--worst` `worst_share`). Prints progress to stderr (every
+//! 1000 iterations), the start and final `D`, the budget and the counters; writes the best
+//! pattern (shortest round-trip decimals) to `OUT` and the last accepted state to `OUT.last`
+//! (the perturbation step of a basin-hopping chain: anneal, then polish with `minimax`), and
+//! while it runs, the best so far to `OUT.partial` at most once a minute.
+use crate::start::{Error, StartSpec, Switch, out_path, write_points};
 use record_search::{BoundAnnealParams, bound_anneal_observed};
-#[path = "start_spec/mod.rs"]
-#[macro_use]
-mod start_spec;
 use sampling_patterns::Point;
-use start_spec::{start_pattern, write_points};
 use std::time::Instant;
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.len() < 4 {
-        eprintln!("usage: bound_anneal N START ITERATIONS SEED [OUT] [key=value ...]");
-        std::process::exit(2);
-    }
-    let n: usize = args[0].parse().expect("N");
-    let start = start_pattern(n, &args[1]);
-    assert_eq!(start.len(), n, "the start has {} points", start.len());
+/// `record-search bound_anneal`: threshold accepting with the branch-and-bound engine's test.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Points of the pattern.
+    n: usize,
+    /// The start pattern (jittered:S, halton, grid, uniform:S, lattice:..., file:PATH).
+    start: StartSpec,
+    /// Moves proposed; 0 only prints the start's exact D.
+    iterations: u64,
+    /// Seed of the moves.
+    seed: u64,
+    /// Where to write the best pattern (and OUT.last, OUT.partial).
+    #[arg(value_parser = out_path)]
+    out: Option<String>,
+    /// Stages of the schedule (`BoundAnnealParams::stages`).
+    #[arg(long, default_value_t = BoundAnnealParams::default().stages)]
+    stages: u32,
+    /// The first stage's slack, in units of 1/N (`slack_start`).
+    #[arg(long, default_value_t = BoundAnnealParams::default().slack_start)]
+    slack: f64,
+    /// The first stage's step, in units of 1/sqrt(N) (`step_start`).
+    #[arg(long, default_value_t = BoundAnnealParams::default().step_start)]
+    step0: f64,
+    /// The last stage's step, in units of 1/sqrt(N) (`step_end`).
+    #[arg(long, default_value_t = BoundAnnealParams::default().step_end)]
+    step1: f64,
+    /// The fraction of moves aimed at hot lines (`aimed_fraction`).
+    #[arg(long, default_value_t = BoundAnnealParams::default().aimed_fraction)]
+    aimed: f64,
+    /// How many recent rejecting lines are kept as hot lines (`pool`).
+    #[arg(long, default_value_t = BoundAnnealParams::default().pool)]
+    pool: usize,
+    /// New coordinates are multiples of 2^-bits (`grid_bits`).
+    #[arg(long, default_value_t = BoundAnnealParams::default().grid_bits)]
+    bits: u32,
+    /// 1: start every stage from the best pattern so far (`reset_to_best`).
+    #[arg(long, value_name = "0|1")]
+    #[arg(default_value_t = Switch(BoundAnnealParams::default().reset_to_best))]
+    reset: Switch,
+    /// 1: test a move that keeps the worst line over the lines between its two positions only
+    /// (`region_tests`).
+    #[arg(long, value_name = "0|1")]
+    #[arg(default_value_t = Switch(BoundAnnealParams::default().region_tests))]
+    region: Switch,
+    /// The share of aimed moves aimed at the worst line (`worst_share`).
+    #[arg(long, default_value_t = BoundAnnealParams::default().worst_share)]
+    worst: f64,
+    /// Threads of the full runs without a target, 0 for all cores (`threads`).
+    #[arg(long, default_value_t = BoundAnnealParams::default().threads)]
+    threads: usize,
+    /// With region tests, the band's depth as a fraction of D, 0 for none (`band`).
+    #[arg(long, default_value_t = BoundAnnealParams::default().band)]
+    band: f64,
+}
+
+/// Runs the search (or evaluates the start) and prints its result line.
+pub fn run(args: Args) -> Result<(), Error> {
+    let n = args.n;
+    let start = args.start.pattern(n)?;
     let f = geom_predicates::exact::to_f64;
     let t = Instant::now();
-    let iterations: u64 = args[2].parse().expect("ITERATIONS");
-    if iterations == 0 {
+    if args.iterations == 0 {
         let opts = line_bound::Options {
             threads: 1,
             ..line_bound::Options::default()
         };
-        let r = line_bound::bound_with(&start, &opts)
-            .expect("not empty")
-            .result;
+        let r = line_bound::bound_with(&start, &opts)?.result;
         println!(
             "start n={n} start={} D={:.8} D*N^(3/4)={:.4} seconds={:.3}",
-            args[1],
+            args.start,
             f(&r.certificate.value),
             f(&r.certificate.value) * (n as f64).powf(0.75),
             t.elapsed().as_secs_f64()
         );
-        return;
+        return Ok(());
     }
-    let mut params = BoundAnnealParams {
-        iterations,
-        seed: args[3].parse().expect("SEED"),
-        ..BoundAnnealParams::default()
+    let params = BoundAnnealParams {
+        iterations: args.iterations,
+        seed: args.seed,
+        stages: args.stages,
+        slack_start: args.slack,
+        step_start: args.step0,
+        step_end: args.step1,
+        aimed_fraction: args.aimed,
+        pool: args.pool,
+        grid_bits: args.bits,
+        reset_to_best: args.reset.0,
+        region_tests: args.region.0,
+        worst_share: args.worst,
+        threads: args.threads,
+        band: args.band,
     };
-    let mut out = None;
-    for a in &args[4..] {
-        match a.split_once('=') {
-            Some(("pool", v)) => params.pool = v.parse().unwrap(),
-            Some(("region", v)) => params.region_tests = v == "1",
-            Some(("worst", v)) => params.worst_share = v.parse().unwrap(),
-            Some(("threads", v)) => params.threads = v.parse().unwrap(),
-            Some(("band", v)) => params.band = v.parse().unwrap(),
-            Some((k, v)) if set_schedule!(params, k, v) => {}
-            Some((k, _)) => panic!("unknown parameter {k}"),
-            None => out = Some(a.clone()),
-        }
-    }
+    let out = args.out;
     let mut best = f64::INFINITY;
     let (mut last_print, mut last_write) = (0u64, Instant::now());
     let (mut accepted, mut improved) = (0u64, false);
@@ -96,16 +139,18 @@ fn main() {
             && last_write.elapsed().as_secs() >= 60
             && let Some(path) = &out
         {
-            write_points(&format!("{path}.partial"), pts);
+            // A failed snapshot does not stop the run: the final write reports the path.
+            if let Err(e) = write_points(&format!("{path}.partial"), pts) {
+                eprintln!("record-search: {e}");
+            }
             last_write = Instant::now();
             improved = false;
         }
-    })
-    .expect("valid parameters");
+    })?;
     println!(
         "bound_anneal n={n} start={} D_start={:.8} D={:.8} ({}) D*N^(3/4)={:.4} iterations={} \
          accepted={} evaluations={} seconds={:.2} improvements={} stats={:?} params={params:?}",
-        args[1],
+        args.start,
         f(&r.start),
         f(&r.discrepancy.certificate.value),
         r.discrepancy.certificate.value,
@@ -118,7 +163,8 @@ fn main() {
         r.stats,
     );
     if let Some(path) = out {
-        write_points(&path, &r.points);
-        write_points(&format!("{path}.last"), &last);
+        write_points(&path, &r.points)?;
+        write_points(&format!("{path}.last"), &last)?;
     }
+    Ok(())
 }

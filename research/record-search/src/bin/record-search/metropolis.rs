@@ -2,13 +2,14 @@
 //! discrepancy of every proposed set computed from scratch by [`primal_sweep::sweep`].
 //!
 //! ```text
-//! cargo run --release -p record-search --example metropolis -- N START ITERATIONS SEED [OUT] [key=value ...]
+//! record-search metropolis N START ITERATIONS SEED [OUT] [--t0 T] [--t1 T] [--sigma S]
+//!     [--target A] [--bits B]
 //! ```
 //!
-//! `START` is a start pattern (`examples/start_spec/mod.rs`: `jittered:S`, `halton`, `grid`,
-//! `uniform:S`, `lattice:...` or `file:PATH`). Keys: `t0` (first temperature, default `0.01`),
-//! `t1` (last, default `1e-6`), `sigma` (first step, default `0.05`), `target` (acceptance rate
-//! the step is adapted to, default `0.4`), `bits` (coordinates are multiples of `2^-bits`,
+//! `START` is a start pattern (`start.rs`: `jittered:S`, `halton`, `grid`, `uniform:S`,
+//! `lattice:...` or `file:PATH`). Options: `--t0` (first temperature, default `0.01`), `--t1`
+//! (last, default `1e-6`), `--sigma` (first step, default `0.05`), `--target` (acceptance rate
+//! the step is adapted to, default `0.4`), `--bits` (coordinates are multiples of `2^-bits`,
 //! default 30).
 //!
 //! **Move.** One point, chosen uniformly, gets a Gaussian step of standard deviation `sigma` in
@@ -28,14 +29,12 @@
 //! Prints the start and best `D` (exact and f64), the budget (moves, evaluations, accepted,
 //! seconds, evaluations per second), and writes the best set (shortest round-trip decimals) to
 //! `OUT`, also every time the best improves (so a run cut short leaves its best set).
+use crate::start::{Error, StartSpec, out_path, write_points};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
 use pattern_search::rng::SearchRng;
 use record_search::population::gaussian_move;
-#[path = "start_spec/mod.rs"]
-mod start_spec;
-use start_spec::{start_pattern, write_points};
 use std::time::Instant;
 
 /// The exact edge discrepancy of `p`.
@@ -46,40 +45,65 @@ fn exact_d(p: &[Point]) -> BigRational {
         .value
 }
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.len() < 4 {
-        eprintln!("usage: metropolis N START ITERATIONS SEED [OUT] [key=value ...]");
-        std::process::exit(2);
+/// `record-search metropolis`: plain Metropolis annealing, every set evaluated from scratch.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Points of the pattern.
+    n: usize,
+    /// The start pattern (jittered:S, halton, grid, uniform:S, lattice:..., file:PATH).
+    start: StartSpec,
+    /// Moves proposed.
+    iterations: u64,
+    /// Seed of the moves.
+    seed: u64,
+    /// Where to write the best set (also whenever it improves).
+    #[arg(value_parser = out_path)]
+    out: Option<String>,
+    /// The first temperature.
+    #[arg(long, default_value_t = 0.01)]
+    t0: f64,
+    /// The last temperature.
+    #[arg(long, default_value_t = 1e-6)]
+    t1: f64,
+    /// The first step's standard deviation.
+    #[arg(long, default_value_t = 0.05)]
+    sigma: f64,
+    /// The acceptance rate the step is adapted to.
+    #[arg(long, default_value_t = 0.4)]
+    target: f64,
+    /// Coordinates are multiples of 2^-bits (1 to 52).
+    #[arg(long, default_value_t = 30)]
+    bits: u32,
+}
+
+/// Runs the chain and prints its result line.
+pub fn run(args: Args) -> Result<(), Error> {
+    let Args {
+        n,
+        iterations,
+        seed,
+        t0,
+        t1,
+        mut sigma,
+        target,
+        bits,
+        ..
+    } = args;
+    let out = args.out;
+    if !(t0 > 0.0 && t1 > 0.0 && sigma > 0.0 && (1..=52).contains(&bits)) {
+        return Err("t0, t1 and sigma must be positive and bits in 1..=52".into());
     }
-    let n: usize = args[0].parse().expect("N");
-    let iterations: u64 = args[2].parse().expect("ITERATIONS");
-    let seed: u64 = args[3].parse().expect("SEED");
-    let (mut t0, mut t1, mut sigma, mut target, mut bits): (f64, f64, f64, f64, u32) =
-        (0.01, 1e-6, 0.05, 0.4, 30);
-    let mut out = None;
-    for a in &args[4..] {
-        match a.split_once('=') {
-            Some(("t0", v)) => t0 = v.parse().unwrap(),
-            Some(("t1", v)) => t1 = v.parse().unwrap(),
-            Some(("sigma", v)) => sigma = v.parse().unwrap(),
-            Some(("target", v)) => target = v.parse().unwrap(),
-            Some(("bits", v)) => bits = v.parse().unwrap(),
-            Some((k, _)) => panic!("unknown parameter {k}"),
-            None => out = Some(a.clone()),
-        }
-    }
-    assert!(t0 > 0.0 && t1 > 0.0 && sigma > 0.0 && (1..=52).contains(&bits));
     let scale = (bits as f64).exp2();
     let mut rng = SearchRng::from_seed(seed);
-    let mut cur: Vec<Point> = start_pattern(n, &args[1])
+    let mut cur: Vec<Point> = args
+        .start
+        .pattern(n)?
         .into_iter()
         .map(|p| {
             let r = |c: f64| (c * scale).round() / scale;
             Point::new(r(p.x()), r(p.y())).expect("in the unit square")
         })
         .collect();
-    assert_eq!(cur.len(), n, "the start has {} points", cur.len());
 
     let clock = Instant::now();
     let mut d_cur = exact_d(&cur);
@@ -109,7 +133,7 @@ fn main() {
                     best = cur.clone();
                     improvements += 1;
                     if let Some(path) = &out {
-                        write_points(path, &best);
+                        write_points(path, &best)?;
                     }
                 }
                 d_cur = d_new;
@@ -143,13 +167,14 @@ fn main() {
          below_0.125={:.2}% iterations={iterations} evaluations={evaluations} accepted={accepted} \
          improvements={improvements} seconds={seconds:.2} evals_per_s={:.0} t0={t0} t1={t1} \
          final_sigma={sigma:.3e} bits={bits}",
-        args[1],
+        args.start,
         to_f64(&d_start),
         to_f64(&d_best),
         100.0 * (1.0 - to_f64(&d_best) / 0.125),
         evaluations as f64 / seconds,
     );
     if let Some(path) = out {
-        write_points(&path, &best);
+        write_points(&path, &best)?;
     }
+    Ok(())
 }

@@ -2,10 +2,10 @@
 //! that lowers the largest one: the move that takes a polished pattern off its midline floor.
 //!
 //! ```text
-//! cargo run --release -p record-search --example midline_fan -- N START [OUT] [steps=K] [bits=B]
+//! record-search midline_fan N START [OUT] [--steps K] [--bits B]
 //! ```
 //!
-//! `START` as in the other examples (`file:PATH`, `jittered:S`, ...). Prints the pattern's
+//! `START` as in the other programs (`file:PATH`, `jittered:S`, ...). Prints the pattern's
 //! exact `D` (the branch-and-bound engine) and, for every point exactly on `y = 1/2` or
 //! `x = 1/2`, its fan: the counts, the spread and the bound, exact, and whether the bound is
 //! `D` (the point holds the maximum). With `OUT`, the point whose fan bound is largest is moved
@@ -14,51 +14,56 @@
 //! and the set with the shift of least bound (the smallest `|k|` among ties; `k = 0` when no
 //! shift lowers it) is written to `OUT` with its exact `D`. The shift only proposes: the new
 //! set's other lines through the moved point change too, so its `D` is usually higher until a
-//! polish (`examples/minimax.rs`) has repaired them.
+//! polish (`record-search minimax`) has repaired them.
+use crate::start::{Error, StartSpec, out_path, write_points};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
 use record_search::fan::{midline_fans, shift_scan};
-#[path = "start_spec/mod.rs"]
-mod start_spec;
-use start_spec::{start_pattern, write_points};
 
-fn exact_d(points: &[Point]) -> BigRational {
+/// `record-search midline_fan`: the fans of the points on a midline, and the shift that lowers
+/// the largest.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Points of the pattern.
+    n: usize,
+    /// The pattern (jittered:S, halton, grid, uniform:S, lattice:..., file:PATH).
+    start: StartSpec,
+    /// Where to write the pattern with the shifted point (no shift without it).
+    #[arg(value_parser = out_path)]
+    out: Option<String>,
+    /// Shifts of k 2^-bits for every |k| <= steps are evaluated.
+    #[arg(long, default_value_t = 48)]
+    steps: i64,
+    /// The shift's unit is 2^-bits (default: 4 more bits than N has).
+    #[arg(long)]
+    bits: Option<i32>,
+}
+
+fn exact_d(points: &[Point]) -> Result<BigRational, Error> {
     let options = line_bound::Options {
         threads: 1,
         ..line_bound::Options::default()
     };
-    line_bound::bound_with(points, &options)
-        .expect("a non-empty pattern")
+    Ok(line_bound::bound_with(points, &options)?
         .result
         .certificate
-        .value
+        .value)
 }
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.len() < 2 {
-        eprintln!("usage: midline_fan N START [OUT] [steps=K] [bits=B]");
-        std::process::exit(2);
-    }
-    let n: usize = args[0].parse().expect("N");
-    let points = start_pattern(n, &args[1]);
-    assert_eq!(points.len(), n, "the start has {} points", points.len());
-    let (mut steps, mut bits, mut out): (i64, i32, Option<String>) =
-        (48, n.next_power_of_two().trailing_zeros() as i32 + 4, None);
-    for a in &args[2..] {
-        match a.split_once('=') {
-            Some(("steps", v)) => steps = v.parse().expect("steps=K"),
-            Some(("bits", v)) => bits = v.parse().expect("bits=B"),
-            Some((k, _)) => panic!("unknown parameter {k}"),
-            None => out = Some(a.clone()),
-        }
-    }
+/// Prints the fans and, with `OUT`, writes the shifted pattern.
+pub fn run(args: Args) -> Result<(), Error> {
+    let n = args.n;
+    let points = args.start.pattern(n)?;
+    let steps = args.steps;
+    let bits = args
+        .bits
+        .unwrap_or(n.next_power_of_two().trailing_zeros() as i32 + 4);
     let nf = n as f64;
-    let d = exact_d(&points);
+    let d = exact_d(&points)?;
     println!(
         "midline_fan n={n} start={} D={:.8} D*N={:.4}",
-        args[1],
+        args.start,
         to_f64(&d),
         to_f64(&d) * nf
     );
@@ -77,11 +82,13 @@ fn main() {
             if f.bound == d { " (= D)" } else { "" }
         );
     }
-    let Some(out) = out else { return };
+    let Some(out) = args.out else {
+        return Ok(());
+    };
     let Some((index, fan)) = fans.first() else {
         println!("no point on a midline: nothing to shift");
-        write_points(&out, &points);
-        return;
+        write_points(&out, &points)?;
+        return Ok(());
     };
     let scan = shift_scan(&points, *index, (-f64::from(bits)).exp2(), steps);
     let best = scan
@@ -107,7 +114,7 @@ fn main() {
     match best {
         Some(s) => {
             moved[*index] = s.point;
-            let d_new = exact_d(&moved);
+            let d_new = exact_d(&moved)?;
             println!(
                 "moved point {index} by k={:+} (2^-{bits} each) to ({:?}, {:?}): its fan's bound*N {:.4} -> {:.4}; D={:.8} D*N={:.4}",
                 s.steps,
@@ -123,5 +130,5 @@ fn main() {
             "no shift within {steps} steps of 2^-{bits} lowers the fan: {out} is the start"
         ),
     }
-    write_points(&out, &moved);
+    write_points(&out, &moved)
 }

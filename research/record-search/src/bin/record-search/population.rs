@@ -2,58 +2,71 @@
 //! chains cooled together and resampled by their Boltzmann weights, every set evaluated exactly.
 //!
 //! ```text
-//! cargo run --release -p record-search --example population -- N R STEPS MOVES SEED [OUT] [key=value ...]
+//! record-search population N R STEPS MOVES SEED [OUT] [--t0 T] [--t1 T] [--sigma S]
+//!     [--target A] [--bits B] [--start START]
 //! ```
 //!
-//! Keys: `t0` (first temperature, default `0.01`), `t1` (last, `1e-6`), `sigma` (first step,
-//! `0.05`), `target` (acceptance rate, `0.4`), `bits` (the `2^-bits` grid, `30`), `start` (a
-//! start pattern of `examples/start_spec` copied into every chain; default a fresh uniform set
-//! per chain). Ten progress lines go to standard error; the result line (start and best `D`,
-//! exact and f64, the budget) to standard output, the best set (shortest round-trip decimals)
-//! to `OUT`, and the final population's lowest chain to `OUT.last`.
+//! The options override [`record_search::population::PopulationParams`] fields (`--bits` is
+//! `grid_bits`); `--start` is a start pattern (`start.rs`) copied into every chain (by default
+//! a fresh uniform set per chain). Ten progress lines go to standard error; the result line
+//! (start and best `D`, exact and f64, the budget) to standard output, the best set (shortest
+//! round-trip decimals) to `OUT`, and the final population's lowest chain to `OUT.last`.
+use crate::start::{Error, StartSpec, out_path, write_points};
 use geom_predicates::exact::to_f64;
 use record_search::population::{PopulationParams, population_anneal};
-#[path = "start_spec/mod.rs"]
-mod start_spec;
-use start_spec::{start_pattern, write_points};
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.len() < 5 {
-        eprintln!("usage: population N R STEPS MOVES SEED [OUT] [key=value ...]");
-        std::process::exit(2);
-    }
-    let num = |k: usize, what: &str| -> u64 {
-        args[k]
-            .parse()
-            .unwrap_or_else(|_| panic!("{what}: not a number"))
+/// `record-search population`: population annealing for small N.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Points per set (a file start gives its own).
+    n: usize,
+    /// Chains in the population, R.
+    chains: usize,
+    /// Temperature steps.
+    steps: usize,
+    /// Metropolis moves of each chain at each temperature.
+    moves: u64,
+    /// The seed of the whole run.
+    seed: u64,
+    /// Where to write the best set (and OUT.last, the final population's lowest chain).
+    #[arg(value_parser = out_path)]
+    out: Option<String>,
+    /// The first temperature (`t0`).
+    #[arg(long, default_value_t = PopulationParams::default().t0)]
+    t0: f64,
+    /// The last temperature (`t1`).
+    #[arg(long, default_value_t = PopulationParams::default().t1)]
+    t1: f64,
+    /// The first step deviation (`sigma`).
+    #[arg(long, default_value_t = PopulationParams::default().sigma)]
+    sigma: f64,
+    /// The acceptance rate the step is adapted to (`target`).
+    #[arg(long, default_value_t = PopulationParams::default().target)]
+    target: f64,
+    /// Coordinates are multiples of 2^-bits (`grid_bits`).
+    #[arg(long, default_value_t = PopulationParams::default().grid_bits)]
+    bits: u32,
+    /// A start pattern copied into every chain (default: a fresh uniform set per chain).
+    #[arg(long)]
+    start: Option<StartSpec>,
+}
+
+/// Runs the population and prints its result line.
+pub fn run(args: Args) -> Result<(), Error> {
+    let p = PopulationParams {
+        n: args.n,
+        chains: args.chains,
+        steps: args.steps,
+        moves: args.moves,
+        t0: args.t0,
+        t1: args.t1,
+        sigma: args.sigma,
+        target: args.target,
+        grid_bits: args.bits,
+        seed: args.seed,
     };
-    let mut p = PopulationParams {
-        n: num(0, "N") as usize,
-        chains: num(1, "R") as usize,
-        steps: num(2, "STEPS") as usize,
-        moves: num(3, "MOVES"),
-        seed: num(4, "SEED"),
-        ..PopulationParams::default()
-    };
-    let (mut out, mut start) = (None, None);
-    for a in &args[5..] {
-        let parse = |v: &str| {
-            v.parse::<f64>()
-                .unwrap_or_else(|_| panic!("bad value in {a}"))
-        };
-        match a.split_once('=') {
-            Some(("t0", v)) => p.t0 = parse(v),
-            Some(("t1", v)) => p.t1 = parse(v),
-            Some(("sigma", v)) => p.sigma = parse(v),
-            Some(("target", v)) => p.target = parse(v),
-            Some(("bits", v)) => p.grid_bits = v.parse().expect("bits: an integer"),
-            Some(("start", v)) => start = Some(v.to_string()),
-            Some((k, _)) => panic!("unknown parameter {k}"),
-            None => out = Some(a.clone()),
-        }
-    }
-    let start_points = start.as_deref().map(|s| start_pattern(p.n, s));
+    let (out, start) = (args.out, args.start);
+    let start_points = start.as_ref().map(|s| s.points(p.n)).transpose()?;
     let every = (p.steps / 10).max(1);
     let r = population_anneal(start_points.as_deref(), &p, |s| {
         if (s.step + 1) % every == 0 {
@@ -75,8 +88,7 @@ fn main() {
                 s.sigma
             );
         }
-    })
-    .unwrap_or_else(|e| panic!("{e}"));
+    })?;
     let d = &r.discrepancy.certificate.value;
     println!(
         "population n={} R={} steps={} moves={} seed={} start={} D_start={:.6} D={:.8} ({d}) \
@@ -86,7 +98,7 @@ fn main() {
         p.steps,
         p.moves,
         p.seed,
-        start.as_deref().unwrap_or("uniform"),
+        start.map_or("uniform".to_string(), |s| s.to_string()),
         to_f64(&r.start_best),
         to_f64(d),
         100.0 * (1.0 - to_f64(d) / 0.125),
@@ -99,7 +111,7 @@ fn main() {
         p.grid_bits,
     );
     if let Some(path) = out {
-        write_points(&path, &r.points);
+        write_points(&path, &r.points)?;
         // The final population's lowest chain, which differs from the best set when the run
         // started from a set it did not improve on: the input of a polish (basin hopping).
         let last = r
@@ -107,6 +119,7 @@ fn main() {
             .iter()
             .min_by(|a, b| a.d.cmp(&b.d))
             .expect("R >= 1");
-        write_points(&format!("{path}.last"), &last.points);
+        write_points(&format!("{path}.last"), &last.points)?;
     }
+    Ok(())
 }

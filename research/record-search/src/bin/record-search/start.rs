@@ -1,98 +1,201 @@
-//! Start patterns named on the command line, shared by the examples.
+//! Start patterns named on the command line, and the point files the programs write.
 //!
-//! `jittered:S` (the `sqrt(N) x sqrt(N)` jittered grid of seed `S`, or `jittered_n` when `N` is
-//! not a square), `halton`, `grid` (cell centres, square `N`), `uniform:S`,
+//! A start is `jittered:S` (the `sqrt(N) x sqrt(N)` jittered grid of seed `S`, or `jittered_n`
+//! when `N` is not a square), `halton`, `grid` (cell centres, square `N`), `uniform:S`,
 //! `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` ([`record_search::starts::lattice`]; the angle in
-//! degrees), or `file:PATH` (a point file, `x y` per line, `#` comments).
+//! degrees), or `file:PATH` (a point file, `x y` or `x,y` per line, `#` comments). The spelling
+//! is checked when the arguments are parsed; the points are built (and a file read) when the
+//! program runs, by [`StartSpec::pattern`].
 use sampling_patterns::Point;
+use std::fmt;
+use std::str::FromStr;
 
-/// The start pattern of `spec` with `n` points (panics with a message on a bad spec).
-pub fn start_pattern(n: usize, spec: &str) -> Vec<Point> {
-    let (kind, arg) = spec.split_once(':').unwrap_or((spec, ""));
-    match kind {
-        "jittered" => {
-            let s: u64 = arg.parse().expect("jittered:SEED");
-            let k = (n as f64).sqrt().round() as usize;
-            if k * k == n {
-                sampling_patterns::jittered(k, s).unwrap()
-            } else {
-                sampling_patterns::jittered_n(n, s).unwrap()
+/// The error of a program: a message for the user.
+pub type Error = Box<dyn std::error::Error>;
+
+/// A parsed start pattern and the text it was parsed from (printed back in the result lines).
+#[derive(Clone, Debug)]
+pub struct StartSpec {
+    text: String,
+    kind: Kind,
+}
+
+#[derive(Clone, Debug)]
+enum Kind {
+    Jittered(u64),
+    Halton,
+    Grid,
+    Uniform(u64),
+    Lattice {
+        angle_degrees: f64,
+        shear: f64,
+        aspect: f64,
+        jitter: f64,
+        seed: u64,
+    },
+    File(String),
+}
+
+const SPELLINGS: &str = "jittered:SEED, halton, grid, uniform:SEED, \
+                         lattice:ANGLE,SHEAR,ASPECT,JITTER,SEED or file:PATH";
+
+impl FromStr for StartSpec {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<StartSpec, String> {
+        let (name, arg) = text.split_once(':').unwrap_or((text, ""));
+        let seed = |what: &str| {
+            arg.parse::<u64>()
+                .map_err(|_| format!("{what}: the seed {arg:?} is not an integer"))
+        };
+        let kind = match name {
+            "jittered" => Kind::Jittered(seed("jittered:SEED")?),
+            "uniform" => Kind::Uniform(seed("uniform:SEED")?),
+            "halton" => Kind::Halton,
+            "grid" => Kind::Grid,
+            "lattice" => {
+                let v: Vec<&str> = arg.split(',').collect();
+                let [angle, shear, aspect, jitter, seed] = v.as_slice() else {
+                    return Err(format!(
+                        "lattice:ANGLE,SHEAR,ASPECT,JITTER,SEED: {} values given",
+                        v.len()
+                    ));
+                };
+                let number = |s: &str| {
+                    s.parse::<f64>()
+                        .map_err(|_| format!("lattice: {s:?} is not a number"))
+                };
+                Kind::Lattice {
+                    angle_degrees: number(angle)?,
+                    shear: number(shear)?,
+                    aspect: number(aspect)?,
+                    jitter: number(jitter)?,
+                    seed: seed
+                        .parse()
+                        .map_err(|_| format!("lattice: the seed {seed:?} is not an integer"))?,
+                }
             }
-        }
-        "halton" => sampling_patterns::halton(n),
-        "grid" => sampling_patterns::grid((n as f64).sqrt().round() as usize),
-        "uniform" => sampling_patterns::uniform(n, arg.parse().expect("uniform:SEED")),
-        "lattice" => {
-            let v: Vec<&str> = arg.split(',').collect();
-            assert_eq!(v.len(), 5, "lattice:ANGLE,SHEAR,ASPECT,JITTER,SEED");
-            let f = |k: usize| v[k].parse::<f64>().expect("a number");
-            record_search::starts::lattice(
-                n,
-                f(0).to_radians(),
-                f(1),
-                f(2),
-                f(3),
-                v[4].parse().expect("SEED"),
-            )
-            .expect("a lattice with n points")
-        }
-        "file" => {
-            let text = std::fs::read_to_string(arg).expect("readable point file");
-            text.lines()
-                .map(|l| l.split('#').next().unwrap().trim())
-                .filter(|l| !l.is_empty())
-                .map(|l| {
-                    let v: Vec<f64> = l
-                        .split(|c: char| c == ',' || c.is_whitespace())
-                        .filter(|t| !t.is_empty())
-                        .map(|t| t.parse().expect("a number"))
-                        .collect();
-                    Point::new(v[0], v[1]).expect("a point in the unit square")
-                })
-                .collect()
-        }
-        _ => panic!("unknown start {spec}"),
+            "file" if !arg.is_empty() => Kind::File(arg.to_string()),
+            _ => return Err(format!("unknown start {text:?} (one of {SPELLINGS})")),
+        };
+        Ok(StartSpec {
+            text: text.to_string(),
+            kind,
+        })
     }
+}
+
+impl fmt::Display for StartSpec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.text)
+    }
+}
+
+impl StartSpec {
+    /// The start with `n` points; an error if it has another number (a file, or `grid` at a
+    /// non-square `n`).
+    pub fn pattern(&self, n: usize) -> Result<Vec<Point>, Error> {
+        let points = self.points(n)?;
+        if points.len() != n {
+            return Err(format!("the start {self} has {} points, not {n}", points.len()).into());
+        }
+        Ok(points)
+    }
+
+    /// The start for `n` points: a file gives its own number of points.
+    pub fn points(&self, n: usize) -> Result<Vec<Point>, Error> {
+        let side = (n as f64).sqrt().round() as usize;
+        Ok(match &self.kind {
+            Kind::Jittered(seed) if side * side == n => sampling_patterns::jittered(side, *seed)?,
+            Kind::Jittered(seed) => sampling_patterns::jittered_n(n, *seed)?,
+            Kind::Halton => sampling_patterns::halton(n),
+            Kind::Grid => sampling_patterns::grid(side),
+            Kind::Uniform(seed) => sampling_patterns::uniform(n, *seed),
+            Kind::Lattice {
+                angle_degrees,
+                shear,
+                aspect,
+                jitter,
+                seed,
+            } => record_search::starts::lattice(
+                n,
+                angle_degrees.to_radians(),
+                *shear,
+                *aspect,
+                *jitter,
+                *seed,
+            )?,
+            Kind::File(path) => read_points(path)?,
+        })
+    }
+}
+
+/// The points of a point file: `x y` (or `x,y`) per line, `#` starting a comment.
+fn read_points(path: &str) -> Result<Vec<Point>, Error> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let mut points = Vec::new();
+    for (k, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let at = || format!("{path}, line {}", k + 1);
+        let v = line
+            .split(|c: char| c == ',' || c.is_whitespace())
+            .filter(|t| !t.is_empty())
+            .map(|t| t.parse::<f64>())
+            .collect::<Result<Vec<f64>, _>>()
+            .map_err(|e| format!("{}: {e}", at()))?;
+        let [x, y] = v.as_slice() else {
+            return Err(format!("{}: {} coordinates, not 2", at(), v.len()).into());
+        };
+        points.push(Point::new(*x, *y).map_err(|e| format!("{}: {e}", at()))?);
+    }
+    Ok(points)
 }
 
 /// Writes a pattern as a point file: `x y` per line, shortest round-trip decimals (so it reads
 /// back to the same `f64` coordinates, exactly).
-#[allow(dead_code)] // each example uses what it needs
-pub fn write_points(path: &str, points: &[Point]) {
+pub fn write_points(path: &str, points: &[Point]) -> Result<(), Error> {
     let mut s = String::new();
     for p in points {
         s.push_str(&format!("{:?} {:?}\n", p.x(), p.y()));
     }
-    std::fs::write(path, s).expect("writable output");
+    std::fs::write(path, s).map_err(|e| format!("{path}: {e}").into())
 }
 
-/// Sets one of the schedule parameters that `AnnealParams` and `BoundAnnealParams` share from
-/// a command-line `key=value` (`stages`, `slack`, `step0`, `step1`, `aimed`, `bits`, `reset`);
-/// `false` when `key` is none of them. Panics with the key on a bad value.
-#[allow(unused_macros)] // each example uses what it needs
-macro_rules! set_schedule {
-    ($params:expr, $key:expr, $value:expr) => {{
-        let (key, value): (&str, &str) = ($key, $value);
-        macro_rules! parse {
-            () => {
-                value
-                    .parse()
-                    .unwrap_or_else(|_| panic!("bad value {value} for {key}"))
-            };
+/// A `0`/`1` switch on the command line (`--reset`, `--region`, `--one_sided`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Switch(pub bool);
+
+impl FromStr for Switch {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Switch, String> {
+        match s {
+            "0" => Ok(Switch(false)),
+            "1" => Ok(Switch(true)),
+            _ => Err(format!("{s:?} is neither 0 nor 1")),
         }
-        match key {
-            "stages" => $params.stages = parse!(),
-            "slack" => $params.slack_start = parse!(),
-            "step0" => $params.step_start = parse!(),
-            "step1" => $params.step_end = parse!(),
-            "aimed" => $params.aimed_fraction = parse!(),
-            "bits" => $params.grid_bits = parse!(),
-            "reset" => $params.reset_to_best = value == "1",
-            _ => {}
+    }
+}
+
+impl fmt::Display for Switch {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(if self.0 { "1" } else { "0" })
+    }
+}
+
+/// The value parser of the output paths: a path, but not a former `key=value` pair (which the
+/// programs now spell `--key value`), so that an old command line fails instead of writing its
+/// first pair's file.
+pub fn out_path(s: &str) -> Result<String, String> {
+    match s.split_once('=') {
+        Some((key, _))
+            if !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') =>
+        {
+            Err(format!("{s:?} looks like a key=value pair: spell it --{s}"))
         }
-        matches!(
-            key,
-            "stages" | "slack" | "step0" | "step1" | "aimed" | "bits" | "reset"
-        )
-    }};
+        _ => Ok(s.to_string()),
+    }
 }

@@ -4,7 +4,8 @@
 //! them, and a symmetric set has `N / |G|` free points instead of `N`.
 //!
 //! ```text
-//! cargo run --release -p record-search --example symmetric -- N GROUP ITERATIONS SEED [OUT] [key=value ...]
+//! record-search symmetric N c2|c4 ITERATIONS SEED [OUT] [--stages K] [--slack S] [--step0 A]
+//!     [--step1 B] [--jump J]
 //! ```
 //!
 //! The start takes `N / |G|` uniform points (from the seed's stream) as orbit representatives.
@@ -15,7 +16,9 @@
 //! [`record_search::anneal`]: `stages` stages, slack falling linearly from `slack / N` to 0,
 //! step geometrically from `step0 / sqrt(N)` to `step1 / sqrt(N)`, each stage from the best set.
 //! Coordinates are multiples of `2^-20`, so every orbit point is exact (`1 - y` is exact).
-//! Keys: `stages`, `slack`, `step0`, `step1`, `jump`.
+//! Options: `--stages`, `--slack`, `--step0`, `--step1`, `--jump`. Writes the best set
+//! (shortest round-trip decimals) to `OUT`.
+use crate::start::{Error, out_path, write_points};
 use geom_predicates::Point;
 use geom_predicates::exact::{rational, to_f64};
 use num_rational::BigRational;
@@ -45,34 +48,70 @@ fn d_of(reps: &[(f64, f64)], group: usize) -> BigRational {
         .value
 }
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.len() < 4 {
-        eprintln!("usage: symmetric N c2|c4 ITERATIONS SEED [OUT] [key=value ...]");
-        std::process::exit(2);
-    }
-    let n: usize = args[0].parse().expect("N");
-    let group = match args[1].as_str() {
-        "c2" => 2,
-        "c4" => 4,
-        g => panic!("unknown group {g}"),
+/// The rotation group of the set.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum Group {
+    /// The half-turn: orbits of 2.
+    C2,
+    /// The quarter-turn: orbits of 4.
+    C4,
+}
+
+/// `record-search symmetric`: threshold accepting over sets invariant under a rotation.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Points of the pattern (a multiple of the orbit size).
+    n: usize,
+    /// The rotation group.
+    #[arg(value_enum)]
+    group: Group,
+    /// Moves proposed.
+    iterations: u64,
+    /// Seed of the start and of the moves.
+    seed: u64,
+    /// Where to write the best set.
+    #[arg(value_parser = out_path)]
+    out: Option<String>,
+    /// Stages of the schedule (at least 1).
+    #[arg(long, default_value_t = 40)]
+    stages: u64,
+    /// The first stage's slack, in units of 1/N.
+    #[arg(long = "slack", default_value_t = 0.3)]
+    slack0: f64,
+    /// The first stage's step, in units of 1/sqrt(N).
+    #[arg(long, default_value_t = 0.3)]
+    step0: f64,
+    /// The last stage's step, in units of 1/sqrt(N).
+    #[arg(long, default_value_t = 0.002)]
+    step1: f64,
+    /// The probability of a jump to a uniform point instead of a step.
+    #[arg(long, default_value_t = 0.02)]
+    jump: f64,
+}
+
+/// Runs the search and prints its result line.
+pub fn run(args: Args) -> Result<(), Error> {
+    let Args {
+        n,
+        group,
+        iterations,
+        seed,
+        stages,
+        slack0,
+        step0,
+        step1,
+        jump,
+        ..
+    } = args;
+    let group = match group {
+        Group::C2 => 2,
+        Group::C4 => 4,
     };
-    assert_eq!(n % group, 0, "N must be a multiple of the orbit size");
-    let iterations: u64 = args[2].parse().expect("ITERATIONS");
-    let seed: u64 = args[3].parse().expect("SEED");
-    let (mut stages, mut slack0, mut step0, mut step1, mut jump): (u64, f64, f64, f64, f64) =
-        (40, 0.3, 0.3, 0.002, 0.02);
-    let mut out = None;
-    for a in &args[4..] {
-        match a.split_once('=') {
-            Some(("stages", v)) => stages = v.parse().unwrap(),
-            Some(("slack", v)) => slack0 = v.parse().unwrap(),
-            Some(("step0", v)) => step0 = v.parse().unwrap(),
-            Some(("step1", v)) => step1 = v.parse().unwrap(),
-            Some(("jump", v)) => jump = v.parse().unwrap(),
-            Some((k, _)) => panic!("unknown parameter {k}"),
-            None => out = Some(a.clone()),
-        }
+    if n == 0 || n % group != 0 {
+        return Err(format!("N = {n} is not a positive multiple of the orbit size {group}").into());
+    }
+    if stages == 0 {
+        return Err("--stages must be at least 1".into());
     }
     let t = Instant::now();
     let scale = (1u64 << 20) as f64;
@@ -140,11 +179,8 @@ fn main() {
         accepted + iterations,
         t.elapsed().as_secs_f64()
     );
-    if let Some(path) = out {
-        let mut s = String::new();
-        for p in &pts {
-            s.push_str(&format!("{:?} {:?}\n", p.x(), p.y()));
-        }
-        std::fs::write(&path, s).expect("writable output");
+    if let Some(path) = args.out {
+        write_points(&path, &pts)?;
     }
+    Ok(())
 }
