@@ -366,7 +366,7 @@ pub fn check_collection(points: &[Point]) -> Result<(), CheckFailure> {
 /// The bound engine's region of a move (`line_bound::Options::separating`) on the move of the
 /// first point of `points[..n-1]` to the last point: it never exceeds `D(P')`, finds it when
 /// the move raised the maximum, and `D(P') = max(D(P), region)` when both positions are
-/// strictly on one side of `P`'s certificate line (what `pattern_search::bound_anneal` uses).
+/// strictly on one side of `P`'s certificate line (what `record_search::bound_anneal` uses).
 pub fn check_region_move(points: &[Point]) -> Result<(), CheckFailure> {
     let input = PointSet(points.to_vec());
     let (before, to) = (&points[..points.len() - 1], points[points.len() - 1]);

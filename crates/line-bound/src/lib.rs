@@ -54,7 +54,7 @@
 //! real lines that holds all of them (a lower bound of `D`). With `P'` the points after the
 //! move: if `D(P') > D(P)` the maximal line of `P'` changed its value, so it is in the region
 //! and the result is `D(P')`. The lines through a short segment are a thin strip of the line
-//! space, so such a run costs a small part of a full one (`pattern_search::bound_anneal`
+//! space, so such a run costs a small part of a full one (`record_search::bound_anneal`
 //! tests moves this way: about 5 000 cells against 1.3 M for a full run at `N = 4096`).
 //!
 //! # When pruning does not pay

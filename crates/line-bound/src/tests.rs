@@ -257,7 +257,7 @@ fn same_strict_side(l: [Point; 2], a: Point, b: Point) -> bool {
 /// Moves `pts[i]` to `to` and checks the region search of the move against the sweep: it
 /// never exceeds `D(P')`, finds it whenever the move raised the maximum, and with the old
 /// worst line kept (both positions strictly on one side of it) `D(P') = max(D(P), region)`,
-/// also when given `D(P)` as its lower bound, as `pattern_search::bound_anneal` runs it.
+/// also when given `D(P)` as its lower bound, as `record_search::bound_anneal` runs it.
 /// Returns which of the two checks applied: (raised, kept).
 fn check_region_of_move(pts: &[Point], i: usize, to: Point, what: &str) -> (bool, bool) {
     let from = pts[i];
