@@ -1,16 +1,20 @@
-"""`crates/pattern-search/scripts/finite_directions.py`, the float exploration behind the
+"""`research/record-search/scripts/finite_directions.py`, the float exploration behind the
 N = 16 lower-bound section of docs/records.md: its covering restatement of `D <= delta` agrees
-with the exact engine, and its finite covering program admits every point set."""
+with the exact engine, and its finite covering program admits every point set.
+
+Needs the `edisc` Python package installed (it is the exact engine here), numpy, and scipy for
+the last assertion; run from anywhere with
+`python -m pytest research/record-search/tests_py`."""
 
 import importlib.util
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import edisc
-from conftest import ROOT
 
-SCRIPT = ROOT / "crates" / "pattern-search" / "scripts" / "finite_directions.py"
+SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "finite_directions.py"
 
 
 @pytest.fixture(scope="module")

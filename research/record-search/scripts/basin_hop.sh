@@ -6,7 +6,7 @@
 # decimals to decide which file to keep, and `edisc records --submit` re-evaluates the winner.
 #
 #   cargo build --release -p record-search
-#   crates/pattern-search/scripts/basin_hop.sh N BEST.txt SEED0 CYCLES ITERATIONS ROUNDS SLACK LEVEL [DIR]
+#   research/record-search/scripts/basin_hop.sh N BEST.txt SEED0 CYCLES ITERATIONS ROUNDS SLACK LEVEL [DIR]
 #
 # e.g. the N = 1024 record: basin_hop.sh 1024 best.txt 3100 40 20000 80 0.05 0.01
 # BEST.txt is read at the start of every cycle and replaced when a cycle ends below it; each
