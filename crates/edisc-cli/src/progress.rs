@@ -165,7 +165,6 @@ impl Progress {
     pub fn set_length(&self, total: u64) {
         self.bar.set_length(total);
     }
-
 }
 
 impl Drop for Progress {

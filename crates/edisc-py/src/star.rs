@@ -34,8 +34,7 @@ fn parse_measures(measures: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<Measure>>
     if names.is_empty() {
         return Err(PyValueError::new_err("measures: no measure asked for"));
     }
-    edisc::star::measures(&names)
-        .map_err(|e| PyValueError::new_err(e.render(edisc::Front::Python)))
+    edisc::star::measures(&names).map_err(|e| PyValueError::new_err(e.render(edisc::Front::Python)))
 }
 
 /// Star discrepancies of a point set: boxes anchored at the origin (the paper's section 3).

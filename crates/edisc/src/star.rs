@@ -53,9 +53,15 @@ impl Measure {
         match self {
             Measure::L2Star => "The L2-star discrepancy T (Warnock), SciPy's `L2-star`.",
             Measure::LinfStar => "The exact L-infinity star discrepancy D*, with the worst box.",
-            Measure::Centered => "The centered L2 discrepancy, SciPy's `CD` (which returns its square).",
-            Measure::Wraparound => "The wrap-around L2 discrepancy, SciPy's `WD` (which returns its square).",
-            Measure::Mixture => "The mixture L2 discrepancy, SciPy's `MD` (which returns its square).",
+            Measure::Centered => {
+                "The centered L2 discrepancy, SciPy's `CD` (which returns its square)."
+            }
+            Measure::Wraparound => {
+                "The wrap-around L2 discrepancy, SciPy's `WD` (which returns its square)."
+            }
+            Measure::Mixture => {
+                "The mixture L2 discrepancy, SciPy's `MD` (which returns its square)."
+            }
         }
     }
 

@@ -4,10 +4,10 @@
 
 use super::Failure;
 use edisc::certjson::rational_string;
+use edisc::profile::kind_name;
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use plotters::prelude::*;
-use edisc::profile::kind_name;
 use primal_sweep::profile::Profile;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -38,7 +38,10 @@ pub fn run(points: &[Point], opts: &ProfileOptions) -> Result<String, Failure> {
     }
     let w = &p.directions[p.worst];
     if opts.json {
-        return Ok(edisc::certjson::to_text(&edisc::profile::to_json(&p, points.len())));
+        return Ok(edisc::certjson::to_text(&edisc::profile::to_json(
+            &p,
+            points.len(),
+        )));
     }
     let mut s = String::new();
     let _ = writeln!(
