@@ -47,17 +47,7 @@ enum Command {
     /// The arrangement of the N dual lines b = y - x m and the four boundary lines, with
     /// vertices, edges and faces counted (V - E + F = 1), the range of face levels, and the
     /// result of validate(), which checks every invariant of the structure.
-    Arrangement {
-        /// The point file, or `-` for standard input; omit for the built-in default pattern.
-        file: Option<PathBuf>,
-        /// Print one JSON object instead of text.
-        #[arg(long)]
-        json: bool,
-        /// Memory limit in MiB (default: half of the machine's memory or of the cgroup's
-        /// `memory.max`, whichever is less; at most 65535 MiB, what 32-bit handles address).
-        #[arg(long, value_name = "MIB")]
-        memory_limit: Option<u64>,
-    },
+    Arrangement(ArrangementArgs),
     /// Write a point file of a sampling pattern to stdout.
     ///
     /// Coordinates are printed with the shortest decimal that reads back to the same binary64
@@ -72,124 +62,29 @@ enum Command {
     /// exact, over open and closed boxes, with the worst box. SciPy's qmc.discrepancy returns
     /// T for L2-star but the squares for CD, WD and MD. Without FILE, the built-in default
     /// pattern.
-    Star {
-        /// The point file, or `-` for standard input; omit for the built-in default pattern.
-        file: Option<PathBuf>,
-        /// The measures, comma-separated (default: all).
-        #[arg(long, value_enum, value_delimiter = ',')]
-        measure: Vec<cmd::star::MeasureArg>,
-        /// Print one JSON object instead of text (only the measures asked for).
-        #[arg(long)]
-        json: bool,
-        /// No progress on stderr.
-        #[arg(long, short)]
-        quiet: bool,
-    },
+    Star(StarArgs),
     /// Regenerate the paper's tables (1: L2-star, 3: timings, 4: edge discrepancy) as markdown.
     ///
     /// Random patterns run --trials trials with seeds --seed, --seed + 1, ...; each row gives
     /// the paper's value, our mean, standard deviation and standard error, and the deviation in
     /// standard errors. `--table scaling` measures every pattern from N = 16 to 6400 and with
     /// --plot draws it log-log with the N^-1/2 and N^-3/4 slopes. Progress goes to stderr.
-    Reproduce {
-        /// Trials per random pattern (the paper used 100).
-        #[arg(long, default_value_t = 100)]
-        trials: usize,
-        /// Which tables, in order (repeat or comma-separate).
-        #[arg(long, value_enum, value_delimiter = ',', default_values_t = [cmd::reproduce::Table::One, cmd::reproduce::Table::Four])]
-        table: Vec<cmd::reproduce::Table>,
-        /// Trials per random pattern in the scaling table.
-        #[arg(long, default_value_t = 10)]
-        scaling_trials: usize,
-        /// The first seed.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Write the scaling plot (SVG) here.
-        #[arg(long, value_name = "OUT.svg")]
-        plot: Option<PathBuf>,
-        /// Largest N for the O(N^3) engine in Table 3.
-        #[arg(long, default_value_t = 800)]
-        naive_max: usize,
-        /// Largest N for the dual arrangement in Table 3 (6400 needs about 1.6 GiB).
-        #[arg(long, default_value_t = 6400)]
-        dual_max: usize,
-        /// Worker threads (default or 0: all cores; more than the cores is capped, with a note).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// No progress on stderr.
-        #[arg(long, short)]
-        quiet: bool,
-        /// Seeds per Monte Carlo search in Table 4 at N = 16, 256, 1600 (comma-separated).
-        #[arg(long, value_delimiter = ',', default_values_t = [20, 10, 2])]
-        search_seeds: Vec<usize>,
-    },
+    Reproduce(ReproduceArgs),
     /// Benchmarks: `edisc bench speed-error` measures fast inexact methods against the exact value.
-    Bench {
-        #[command(subcommand)]
-        which: BenchCommand,
-    },
+    Bench(BenchArgs),
     /// The table of record-low edge discrepancy sets (data/records/): print, verify, submit.
     ///
     /// Prints the table (N, D, D N^(3/4), the paper's low-water mark, method, seed, budget).
     /// --verify re-checks every entry with the independent verifier and an exact engine and
     /// fails (exit 1) naming each entry that does not verify. --submit FILE evaluates a set
     /// exactly and makes it the entry for its N only if its D is strictly lower.
-    Records {
-        /// The records directory.
-        #[arg(long, default_value = "data/records")]
-        dir: PathBuf,
-        /// Re-check every entry (certificate, independent verifier, exact engine).
-        #[arg(long)]
-        verify: bool,
-        /// Print a JSON array instead of the table.
-        #[arg(long)]
-        json: bool,
-        /// Write the plot of D N^(3/4) against N (SVG) here.
-        #[arg(long, value_name = "OUT.svg")]
-        plot: Option<PathBuf>,
-        /// Also compute the best library pattern at each N (seeded ones over seeds 1..=K).
-        #[arg(long, value_name = "K", default_value_t = 0)]
-        baseline_seeds: u64,
-        /// Offer this point file for the table.
-        #[arg(long, value_name = "FILE", requires_all = ["method", "seed"])]
-        submit: Option<PathBuf>,
-        /// With --submit: how the set was found.
-        #[arg(long)]
-        method: Option<String>,
-        /// With --submit: the seed of that method.
-        #[arg(long)]
-        seed: Option<u64>,
-        /// With --submit: the search's wall time in seconds.
-        #[arg(long)]
-        seconds: Option<f64>,
-        /// With --submit: the search's iterations.
-        #[arg(long)]
-        iterations: Option<u64>,
-        /// With --submit: the search's exact evaluations.
-        #[arg(long)]
-        evaluations: Option<u64>,
-        /// Threads of the exact engine (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
-    },
+    Records(RecordsArgs),
     /// The per-orientation profile D(theta): the largest error over lines of each direction.
     ///
     /// Exact at K evenly spaced directions, at the direction of the best candidate line in
     /// each of K bins (where the local maxima are) and at the worst line's; its maximum is the
     /// edge discrepancy. Without FILE, the built-in default pattern; `-` reads standard input.
-    Profile {
-        /// The point file, or `-` for standard input; omit for the built-in default pattern.
-        file: Option<PathBuf>,
-        /// Evenly spaced directions (and bins) in [0, 180) degrees.
-        #[arg(long, default_value_t = 180, value_name = "K")]
-        directions: usize,
-        /// Print one JSON object (max, directions: [{theta, value, ...}]) instead of text.
-        #[arg(long)]
-        json: bool,
-        /// Also plot D(theta) against theta into this SVG file, the worst direction marked.
-        #[arg(long, value_name = "OUT.svg")]
-        svg: Option<PathBuf>,
-    },
+    Profile(ProfileArgs),
     /// Re-check a certificate (the JSON of `edge --json`) against a point file.
     ///
     /// The count, the area and the value (and `value_f64`, the nearest f64 to it) are
@@ -207,195 +102,359 @@ enum Command {
 enum BenchCommand {
     /// The bound engine against the one-thread sweep on the benchmark patterns, with its work
     /// counters (cells, classifications, leaves, leaf lines); prints a markdown table.
-    Engines {
-        /// Point counts (comma-separated; the grid uses the nearest square).
-        #[arg(long, value_delimiter = ',', default_values_t = [1600, 6400, 25600])]
-        sizes: Vec<usize>,
-        /// Patterns (comma-separated).
-        #[arg(long, value_delimiter = ',', value_enum,
-              default_values_t = cmd::bench_engines::DEFAULT_PATTERNS)]
-        patterns: Vec<cmd::gen_cmd::PatternArg>,
-        /// Threads of the bound engine (default 1; 0 for all cores).
-        #[arg(long, default_value_t = 1)]
-        threads: usize,
-        /// The largest N at which the sweep runs too.
-        #[arg(long, default_value_t = 25600)]
-        sweep_max: usize,
-        /// Seed of the random patterns.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// No progress on stderr.
-        #[arg(long, short)]
-        quiet: bool,
-    },
+    Engines(EnginesArgs),
     /// Time and error of the float engine, random lines, pivot subsets and the bound engine
     /// stopped early (its certified gap beside its true error) against the exact engines, on
     /// jittered, Poisson and Zaremba patterns; prints a markdown table.
-    SpeedError {
-        /// Point counts (comma-separated).
-        #[arg(long, value_delimiter = ',', default_values_t = [256, 1600, 6400])]
-        sizes: Vec<usize>,
-        /// Seed of the patterns and of the random methods.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Write the log-log plot of time against error (SVG) here.
-        #[arg(long, value_name = "OUT.svg")]
-        plot: Option<PathBuf>,
-        /// Largest N for the dual engine.
-        #[arg(long, default_value_t = 1600)]
-        dual_max: usize,
-        /// No progress on stderr.
-        #[arg(long, short)]
-        quiet: bool,
-    },
+    SpeedError(SpeedErrorArgs),
+}
+
+#[derive(clap::Args, Debug)]
+struct ArrangementArgs {
+    /// The point file, or `-` for standard input; omit for the built-in default pattern.
+    file: Option<PathBuf>,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    json: bool,
+    /// Memory limit in MiB (default: half of the machine's memory or of the cgroup's
+    /// `memory.max`, whichever is less; at most 65535 MiB, what 32-bit handles address).
+    #[arg(long, value_name = "MIB")]
+    memory_limit: Option<u64>,
+}
+
+#[derive(clap::Args, Debug)]
+struct StarArgs {
+    /// The point file, or `-` for standard input; omit for the built-in default pattern.
+    file: Option<PathBuf>,
+    /// The measures, comma-separated (default: all).
+    #[arg(long, value_enum, value_delimiter = ',')]
+    measure: Vec<cmd::star::MeasureArg>,
+    /// Print one JSON object instead of text (only the measures asked for).
+    #[arg(long)]
+    json: bool,
+    /// No progress on stderr.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+#[derive(clap::Args, Debug)]
+struct ReproduceArgs {
+    /// Trials per random pattern (the paper used 100).
+    #[arg(long, default_value_t = 100)]
+    trials: usize,
+    /// Which tables, in order (repeat or comma-separate).
+    #[arg(long, value_enum, value_delimiter = ',', default_values_t = [cmd::reproduce::Table::One, cmd::reproduce::Table::Four])]
+    table: Vec<cmd::reproduce::Table>,
+    /// Trials per random pattern in the scaling table.
+    #[arg(long, default_value_t = 10)]
+    scaling_trials: usize,
+    /// The first seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Write the scaling plot (SVG) here.
+    #[arg(long, value_name = "OUT.svg")]
+    plot: Option<PathBuf>,
+    /// Largest N for the O(N^3) engine in Table 3.
+    #[arg(long, default_value_t = 800)]
+    naive_max: usize,
+    /// Largest N for the dual arrangement in Table 3 (6400 needs about 1.6 GiB).
+    #[arg(long, default_value_t = 6400)]
+    dual_max: usize,
+    /// Worker threads (default or 0: all cores; more than the cores is capped, with a note).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// No progress on stderr.
+    #[arg(long, short)]
+    quiet: bool,
+    /// Seeds per Monte Carlo search in Table 4 at N = 16, 256, 1600 (comma-separated).
+    #[arg(long, value_delimiter = ',', default_values_t = [20, 10, 2])]
+    search_seeds: Vec<usize>,
+}
+
+#[derive(clap::Args, Debug)]
+struct BenchArgs {
+    #[command(subcommand)]
+    which: BenchCommand,
+}
+
+#[derive(clap::Args, Debug)]
+struct RecordsArgs {
+    /// The records directory.
+    #[arg(long, default_value = "data/records")]
+    dir: PathBuf,
+    /// Re-check every entry (certificate, independent verifier, exact engine).
+    #[arg(long)]
+    verify: bool,
+    /// Print a JSON array instead of the table.
+    #[arg(long)]
+    json: bool,
+    /// Write the plot of D N^(3/4) against N (SVG) here.
+    #[arg(long, value_name = "OUT.svg")]
+    plot: Option<PathBuf>,
+    /// Also compute the best library pattern at each N (seeded ones over seeds 1..=K).
+    #[arg(long, value_name = "K", default_value_t = 0)]
+    baseline_seeds: u64,
+    /// Offer this point file for the table.
+    #[arg(long, value_name = "FILE", requires_all = ["method", "seed"])]
+    submit: Option<PathBuf>,
+    /// With --submit: how the set was found.
+    #[arg(long)]
+    method: Option<String>,
+    /// With --submit: the seed of that method.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// With --submit: the search's wall time in seconds.
+    #[arg(long)]
+    seconds: Option<f64>,
+    /// With --submit: the search's iterations.
+    #[arg(long)]
+    iterations: Option<u64>,
+    /// With --submit: the search's exact evaluations.
+    #[arg(long)]
+    evaluations: Option<u64>,
+    /// Threads of the exact engine (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+}
+
+#[derive(clap::Args, Debug)]
+struct ProfileArgs {
+    /// The point file, or `-` for standard input; omit for the built-in default pattern.
+    file: Option<PathBuf>,
+    /// Evenly spaced directions (and bins) in [0, 180) degrees.
+    #[arg(long, default_value_t = 180, value_name = "K")]
+    directions: usize,
+    /// Print one JSON object (max, directions: [{theta, value, ...}]) instead of text.
+    #[arg(long)]
+    json: bool,
+    /// Also plot D(theta) against theta into this SVG file, the worst direction marked.
+    #[arg(long, value_name = "OUT.svg")]
+    svg: Option<PathBuf>,
+}
+
+#[derive(clap::Args, Debug)]
+struct EnginesArgs {
+    /// Point counts (comma-separated; the grid uses the nearest square).
+    #[arg(long, value_delimiter = ',', default_values_t = [1600, 6400, 25600])]
+    sizes: Vec<usize>,
+    /// Patterns (comma-separated).
+    #[arg(long, value_delimiter = ',', value_enum,
+          default_values_t = cmd::bench_engines::DEFAULT_PATTERNS)]
+    patterns: Vec<cmd::gen_cmd::PatternArg>,
+    /// Threads of the bound engine (default 1; 0 for all cores).
+    #[arg(long, default_value_t = 1)]
+    threads: usize,
+    /// The largest N at which the sweep runs too.
+    #[arg(long, default_value_t = 25600)]
+    sweep_max: usize,
+    /// Seed of the random patterns.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// No progress on stderr.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+#[derive(clap::Args, Debug)]
+struct SpeedErrorArgs {
+    /// Point counts (comma-separated).
+    #[arg(long, value_delimiter = ',', default_values_t = [256, 1600, 6400])]
+    sizes: Vec<usize>,
+    /// Seed of the patterns and of the random methods.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Write the log-log plot of time against error (SVG) here.
+    #[arg(long, value_name = "OUT.svg")]
+    plot: Option<PathBuf>,
+    /// Largest N for the dual engine.
+    #[arg(long, default_value_t = 1600)]
+    dual_max: usize,
+    /// No progress on stderr.
+    #[arg(long, short)]
+    quiet: bool,
 }
 
 fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
         Command::Edge(args) => cmd::edge::run(&args),
-        Command::Profile {
-            file,
+        Command::Profile(args) => run_profile(args),
+
+        Command::Gen(args) => cmd::gen_cmd::run(&args),
+        Command::Arrangement(args) => run_arrangement(args),
+
+        Command::Star(args) => run_star(args),
+
+        Command::Reproduce(args) => run_reproduce(args),
+
+        Command::Bench(BenchArgs {
+            which: BenchCommand::SpeedError(args),
+        }) => run_speed_error(args),
+
+        Command::Bench(BenchArgs {
+            which: BenchCommand::Engines(args),
+        }) => run_engines(args),
+
+        Command::Merge(args) => cmd::merge::run(&args),
+        Command::Records(args) => run_records(args),
+
+        Command::Verify(args) => cmd::verify::run(&args),
+    }
+}
+
+fn run_speed_error(
+    SpeedErrorArgs {
+        sizes,
+        seed,
+        plot,
+        dual_max,
+        quiet,
+    }: SpeedErrorArgs,
+) -> Result<String, Failure> {
+    if sizes.contains(&0) {
+        return Err(Failure::BadInput("--sizes must all be at least 1".into()));
+    }
+    cmd::bench::speed_error(&cmd::bench::SpeedErrorOptions {
+        sizes,
+        seed,
+        plot,
+        dual_max,
+        progress: !quiet,
+    })
+}
+
+fn run_engines(
+    EnginesArgs {
+        sizes,
+        patterns,
+        threads,
+        sweep_max,
+        seed,
+        quiet,
+    }: EnginesArgs,
+) -> Result<String, Failure> {
+    cmd::bench_engines::engines(&cmd::bench_engines::EnginesOptions {
+        sizes,
+        patterns: patterns.into_iter().map(|p| p.0).collect(),
+        threads,
+        sweep_max,
+        seed,
+        progress: !quiet,
+    })
+}
+
+fn run_profile(
+    ProfileArgs {
+        file,
+        directions,
+        json,
+        svg,
+    }: ProfileArgs,
+) -> Result<String, Failure> {
+    let points = edisc::input::points_or_default(file.as_deref())?;
+    let title = edisc::input::input_title(file.as_deref());
+    cmd::profile::run(
+        &points,
+        &cmd::profile::ProfileOptions {
             directions,
             json,
             svg,
-        } => {
-            let points = edisc::input::points_or_default(file.as_deref())?;
-            let title = edisc::input::input_title(file.as_deref());
-            cmd::profile::run(
-                &points,
-                &cmd::profile::ProfileOptions {
-                    directions,
-                    json,
-                    svg,
-                    title: format!("D(theta) of {title}"),
-                },
-            )
-        }
-        Command::Gen(args) => cmd::gen_cmd::run(&args),
-        Command::Arrangement {
+            title: format!("D(theta) of {title}"),
+        },
+    )
+}
+
+fn run_arrangement(
+    ArrangementArgs {
+        file,
+        json,
+        memory_limit,
+    }: ArrangementArgs,
+) -> Result<String, Failure> {
+    let memory_limit = cmd::arrangement::memory_limit(memory_limit)?;
+    let points = edisc::input::points_or_default(file.as_deref())?;
+    cmd::arrangement::arrangement(&points, memory_limit, json)
+}
+
+fn run_star(
+    StarArgs {
+        file,
+        measure,
+        json,
+        quiet,
+    }: StarArgs,
+) -> Result<String, Failure> {
+    let points = edisc::input::points_or_default(file.as_deref())?;
+    cmd::star::star(&points, &measure, json, !quiet)
+}
+
+fn run_reproduce(
+    ReproduceArgs {
+        trials,
+        table,
+        scaling_trials,
+        seed,
+        plot,
+        naive_max,
+        dual_max,
+        threads,
+        quiet,
+        search_seeds,
+    }: ReproduceArgs,
+) -> Result<String, Failure> {
+    let search_seeds: [usize; 3] = search_seeds.try_into().map_err(|_| {
+        Failure::BadInput("--search-seeds takes three numbers, for N = 16, 256, 1600".into())
+    })?;
+    if trials == 0 || scaling_trials == 0 || search_seeds.contains(&0) {
+        return Err(Failure::BadInput(
+            "--trials and --scaling-trials must be at least 1".into(),
+        ));
+    }
+    cmd::reproduce::reproduce(&cmd::reproduce::ReproduceOptions {
+        trials,
+        scaling_trials,
+        seed,
+        tables: table,
+        plot,
+        naive_max,
+        dual_max,
+        threads: cmd::flags::threads(threads),
+        progress: !quiet,
+        search_seeds,
+    })
+}
+
+fn run_records(
+    RecordsArgs {
+        dir,
+        verify,
+        json,
+        plot,
+        baseline_seeds,
+        submit,
+        method,
+        seed,
+        seconds,
+        iterations,
+        evaluations,
+        threads,
+    }: RecordsArgs,
+) -> Result<String, Failure> {
+    cmd::records::records(&cmd::records::RecordsOptions {
+        dir,
+        verify,
+        json,
+        plot,
+        baseline_seeds,
+        submit: submit.map(|file| cmd::records::Submission {
             file,
-            json,
-            memory_limit,
-        } => {
-            let memory_limit = cmd::arrangement::memory_limit(memory_limit)?;
-            let points = edisc::input::points_or_default(file.as_deref())?;
-            cmd::arrangement::arrangement(&points, memory_limit, json)
-        }
-        Command::Star {
-            file,
-            measure,
-            json,
-            quiet,
-        } => {
-            let points = edisc::input::points_or_default(file.as_deref())?;
-            cmd::star::star(&points, &measure, json, !quiet)
-        }
-        Command::Reproduce {
-            trials,
-            table,
-            scaling_trials,
-            seed,
-            plot,
-            naive_max,
-            dual_max,
-            threads,
-            quiet,
-            search_seeds,
-        } => {
-            let search_seeds: [usize; 3] = search_seeds.try_into().map_err(|_| {
-                Failure::BadInput(
-                    "--search-seeds takes three numbers, for N = 16, 256, 1600".into(),
-                )
-            })?;
-            if trials == 0 || scaling_trials == 0 || search_seeds.contains(&0) {
-                return Err(Failure::BadInput(
-                    "--trials and --scaling-trials must be at least 1".into(),
-                ));
-            }
-            cmd::reproduce::reproduce(&cmd::reproduce::ReproduceOptions {
-                trials,
-                scaling_trials,
-                seed,
-                tables: table,
-                plot,
-                naive_max,
-                dual_max,
-                threads: cmd::flags::threads(threads),
-                progress: !quiet,
-                search_seeds,
-            })
-        }
-        Command::Bench {
-            which:
-                BenchCommand::SpeedError {
-                    sizes,
-                    seed,
-                    plot,
-                    dual_max,
-                    quiet,
-                },
-        } => {
-            if sizes.contains(&0) {
-                return Err(Failure::BadInput("--sizes must all be at least 1".into()));
-            }
-            cmd::bench::speed_error(&cmd::bench::SpeedErrorOptions {
-                sizes,
-                seed,
-                plot,
-                dual_max,
-                progress: !quiet,
-            })
-        }
-        Command::Bench {
-            which:
-                BenchCommand::Engines {
-                    sizes,
-                    patterns,
-                    threads,
-                    sweep_max,
-                    seed,
-                    quiet,
-                },
-        } => cmd::bench_engines::engines(&cmd::bench_engines::EnginesOptions {
-            sizes,
-            patterns: patterns.into_iter().map(|p| p.0).collect(),
-            threads,
-            sweep_max,
-            seed,
-            progress: !quiet,
-        }),
-        Command::Merge(args) => cmd::merge::run(&args),
-        Command::Records {
-            dir,
-            verify,
-            json,
-            plot,
-            baseline_seeds,
-            submit,
-            method,
-            seed,
+            method: method.unwrap_or_default(),
+            seed: seed.unwrap_or_default(),
             seconds,
             iterations,
             evaluations,
-            threads,
-        } => cmd::records::records(&cmd::records::RecordsOptions {
-            dir,
-            verify,
-            json,
-            plot,
-            baseline_seeds,
-            submit: submit.map(|file| cmd::records::Submission {
-                file,
-                method: method.unwrap_or_default(),
-                seed: seed.unwrap_or_default(),
-                seconds,
-                iterations,
-                evaluations,
-            }),
-            threads: cmd::flags::threads(threads),
         }),
-        Command::Verify(args) => cmd::verify::run(&args),
-    }
+        threads: cmd::flags::threads(threads),
+    })
 }
 
 fn main() -> ExitCode {

@@ -49,6 +49,25 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(generate::generate, m)?)?;
     m.add_function(wrap_pyfunction!(profile::profile, m)?)?;
     m.add("ENGINES", edge::ENGINE_NAMES)?;
+    // What `from edisc._native import *` (the package's `__init__`) takes; the stubs list the
+    // same names.
+    m.add(
+        "__all__",
+        [
+            "ENGINES",
+            "PATTERNS",
+            "STAR_MEASURES",
+            "EdgeResult",
+            "ProofError",
+            "VerificationError",
+            "__version__",
+            "edge",
+            "generate",
+            "profile",
+            "star",
+            "verify",
+        ],
+    )?;
     m.add("STAR_MEASURES", star::available())?;
     m.add("PATTERNS", generate::pattern_names())?;
     Ok(())

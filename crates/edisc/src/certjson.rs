@@ -357,28 +357,17 @@ fn unit_interval(field: &'static str, r: BigRational) -> Result<BigRational, Cer
 }
 
 impl EdgeJson {
-    /// The JSON form of an exact engine's result.
-    pub fn new(engine: &str, r: &EdgeDiscrepancy, seconds: Option<f64>) -> EdgeJson {
-        let c = &r.certificate;
+    /// The fields every engine writes; the rest absent.
+    fn base(engine: &str, n: usize, exact: bool, value_f64: f64, seconds: Option<f64>) -> EdgeJson {
         EdgeJson {
-            n: c.n,
+            n,
             engine: engine.to_string(),
-            exact: true,
-            value: Some(rational_string(&c.value)),
-            value_f64: to_f64(&c.value),
-            certificate: Some(CertificateJson {
-                through: c.through.map(|p| [p.x(), p.y()]),
-                side: c.side.name().to_string(),
-                count: c.count,
-                counts_on_line: c.counts_on_line,
-                area: rational_string(&c.area),
-                kind: c.kind.name().to_string(),
-            }),
+            exact,
+            value: None,
+            value_f64,
+            certificate: None,
             line_found: None,
-            stats: Some(StatsJson {
-                candidates: r.stats.candidates,
-                exact_evaluations: r.stats.exact_evaluations,
-            }),
+            stats: None,
             seconds,
             lower: None,
             upper: None,
@@ -391,15 +380,30 @@ impl EdgeJson {
         }
     }
 
+    /// The JSON form of an exact engine's result.
+    pub fn new(engine: &str, r: &EdgeDiscrepancy, seconds: Option<f64>) -> EdgeJson {
+        let c = &r.certificate;
+        EdgeJson {
+            value: Some(rational_string(&c.value)),
+            certificate: Some(CertificateJson {
+                through: c.through.map(|p| [p.x(), p.y()]),
+                side: c.side.name().to_string(),
+                count: c.count,
+                counts_on_line: c.counts_on_line,
+                area: rational_string(&c.area),
+                kind: c.kind.name().to_string(),
+            }),
+            stats: Some(StatsJson {
+                candidates: r.stats.candidates,
+                exact_evaluations: r.stats.exact_evaluations,
+            }),
+            ..EdgeJson::base(engine, c.n, true, to_f64(&c.value), seconds)
+        }
+    }
+
     /// The JSON form of the float engine's result: an f64 value and the line it found.
     pub fn inexact(engine: &str, f: &primal_sweep::FloatLine, seconds: Option<f64>) -> EdgeJson {
         EdgeJson {
-            n: f.n,
-            engine: engine.to_string(),
-            exact: false,
-            value: None,
-            value_f64: f.value,
-            certificate: None,
             line_found: Some(FoundLineJson {
                 through: f.through.map(|p| [p.x(), p.y()]),
                 side: Side::Left.name().to_string(),
@@ -408,16 +412,7 @@ impl EdgeJson {
                 area_f64: f.area,
                 kind: f.kind.name().to_string(),
             }),
-            stats: None,
-            seconds,
-            lower: None,
-            upper: None,
-            below_lower_bound: false,
-            search: None,
-            points_hash: None,
-            shard: None,
-            proof: None,
-            rms: None,
+            ..EdgeJson::base(engine, f.n, false, f.value, seconds)
         }
     }
 

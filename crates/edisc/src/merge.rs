@@ -31,7 +31,35 @@ struct Shard {
 /// [`Error::Input`] for inputs that are not one complete set of shards of one point file;
 /// [`Error::Rejected`] when a shard pruned with a lower bound above the merged value.
 pub fn merge(files: &[(String, String)]) -> Result<EdgeJson, Error> {
-    let bad = |name: &str, m: String| Error::Input(format!("{name}: {m}"));
+    let shards = read_shards(files)?;
+    check_complete(&shards)?;
+    check_one_kind(&shards)?;
+    // The exact maximum; ties to the least line (the engine's own rule, edge_core::canonical).
+    let best_cert = edge_core::canonical::best_of(shards.iter().map(|s| &s.cert));
+    let best = shards
+        .iter()
+        .find(|s| Some(&s.cert) == best_cert)
+        .ok_or_else(|| Error::Internal("the best shard is one of the shards".into()))?;
+    let value = best.cert.value.clone();
+    check_lower_bounds(&shards, &value)?;
+    let upper = upper_bound(&shards, &value)?;
+    let mut out = best.json.clone();
+    out.below_lower_bound = false;
+    out.shard = None;
+    out.seconds = None;
+    out.exact = upper.is_none();
+    out.lower = upper.as_ref().map(|_| rational_string(&value));
+    out.upper = upper.as_ref().map(rational_string);
+    add_work(&mut out, &shards);
+    Ok(out)
+}
+
+fn bad(name: &str, m: String) -> Error {
+    Error::Input(format!("{name}: {m}"))
+}
+
+/// Reads and checks each shard file.
+fn read_shards(files: &[(String, String)]) -> Result<Vec<Shard>, Error> {
     if files.is_empty() {
         return Err(Error::Input("no shard results to merge".into()));
     }
@@ -58,6 +86,11 @@ pub fn merge(files: &[(String, String)]) -> Result<EdgeJson, Error> {
             index: shard.index,
         });
     }
+    Ok(shards)
+}
+
+/// Refuses shards of different point files or shard counts, and a missing or repeated shard.
+fn check_complete(shards: &[Shard]) -> Result<(), Error> {
     let first = &shards[0];
     let count = first.json.shard.as_ref().map_or(0, |s| s.count);
     for s in &shards[1..] {
@@ -82,7 +115,7 @@ pub fn merge(files: &[(String, String)]) -> Result<EdgeJson, Error> {
         }
     }
     let mut seen = vec![None; count];
-    for s in &shards {
+    for s in shards {
         match seen.get_mut(s.index) {
             None => {
                 return Err(bad(
@@ -109,6 +142,11 @@ pub fn merge(files: &[(String, String)]) -> Result<EdgeJson, Error> {
             missing.join(", ")
         )));
     }
+    Ok(())
+}
+
+/// Refuses a mix of shards that gave up for the sweep and shards that did not.
+fn check_one_kind(shards: &[Shard]) -> Result<(), Error> {
     // A shard that gave up for the sweep covers the lines through its share of the pivots, the
     // others the lines of their cells: only all of one kind cover every line. The engine makes
     // that decision alike in every shard (line_bound::give_up); a mix comes from other versions.
@@ -123,29 +161,33 @@ pub fn merge(files: &[(String, String)]) -> Result<EdgeJson, Error> {
             a.name, b.name
         )));
     }
-    // The exact maximum; ties to the least line (the engine's own rule, edge_core::canonical).
-    let best_cert = edge_core::canonical::best_of(shards.iter().map(|s| &s.cert));
-    let best = shards
-        .iter()
-        .find(|s| Some(&s.cert) == best_cert)
-        .expect("at least one shard");
-    let value = best.cert.value.clone();
-    for s in &shards {
+    Ok(())
+}
+
+/// Refuses a merge whose shards pruned with a lower bound above the merged value.
+fn check_lower_bounds(shards: &[Shard], value: &BigRational) -> Result<(), Error> {
+    for s in shards {
         if let Some(lb) = s.json.shard.as_ref().and_then(|x| x.lower_bound.as_ref()) {
             let lb =
                 parse_rational("shard.lower_bound", lb).map_err(|e| bad(&s.name, e.to_string()))?;
-            if lb > value {
+            if lb > *value {
                 return Err(Error::Rejected(format!(
                     "{} pruned with --lower-bound {} but the merged value is {}: the bound was above the edge discrepancy, so the shards may have dropped its line; rerun without it",
                     s.name,
                     rational_string(&lb),
-                    rational_string(&value)
+                    rational_string(value)
                 )));
             }
         }
     }
+    Ok(())
+}
+
+/// The largest proven upper bound of a shard that stopped early or stayed below its lower
+/// bound, when it is above the best shard's value: the merged result is then an interval.
+fn upper_bound(shards: &[Shard], value: &BigRational) -> Result<Option<BigRational>, Error> {
     let mut upper: Option<BigRational> = None;
-    for s in &shards {
+    for s in shards {
         if !s.json.exact {
             let u = match &s.json.upper {
                 Some(u) => parse_rational("upper", u).map_err(|e| bad(&s.name, e.to_string()))?,
@@ -156,14 +198,11 @@ pub fn merge(files: &[(String, String)]) -> Result<EdgeJson, Error> {
     }
     // A shard that stopped, or stayed below the lower bound, bounds its part; the interval
     // closes when no such bound is above the best shard's value.
-    let upper = upper.filter(|u| *u > value);
-    let mut out = best.json.clone();
-    out.below_lower_bound = false;
-    out.shard = None;
-    out.seconds = None;
-    out.exact = upper.is_none();
-    out.lower = upper.as_ref().map(|_| rational_string(&value));
-    out.upper = upper.as_ref().map(rational_string);
+    Ok(upper.filter(|u| u > value))
+}
+
+/// The work of every shard, summed.
+fn add_work(out: &mut EdgeJson, shards: &[Shard]) {
     let sum = |f: fn(&StatsJson) -> u64| -> u64 {
         shards
             .iter()
@@ -192,5 +231,4 @@ pub fn merge(files: &[(String, String)]) -> Result<EdgeJson, Error> {
             .iter()
             .any(|s| s.json.search.as_ref().is_some_and(|x| x.sweep_fallback)),
     });
-    Ok(out)
 }

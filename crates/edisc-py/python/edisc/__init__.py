@@ -22,32 +22,7 @@ D(theta)), ``generate`` (the sampling patterns of
 True
 """
 
-from ._native import (
-    ENGINES,
-    PATTERNS,
-    STAR_MEASURES,
-    EdgeResult,
-    ProofError,
-    VerificationError,
-    __version__,
-    edge,
-    generate,
-    profile,
-    star,
-    verify,
-)
+from . import _native
+from ._native import *  # noqa: F403 (the names of _native.__all__)
 
-__all__ = [
-    "ENGINES",
-    "PATTERNS",
-    "STAR_MEASURES",
-    "EdgeResult",
-    "ProofError",
-    "VerificationError",
-    "__version__",
-    "edge",
-    "generate",
-    "profile",
-    "star",
-    "verify",
-]
+__all__ = list(_native.__all__)
