@@ -439,13 +439,16 @@ fn run_records(
         threads,
     }: RecordsArgs,
 ) -> Result<String, Failure> {
-    cmd::records::records(&cmd::records::RecordsOptions {
-        dir,
-        verify,
+    cmd::records::records(&cmd::records::RecordsCommand {
+        table: edisc::records::RecordsOptions {
+            dir,
+            verify,
+            baseline_seeds,
+            threads: cmd::flags::threads(threads),
+        },
         json,
         plot,
-        baseline_seeds,
-        submit: submit.map(|file| cmd::records::Submission {
+        submit: submit.map(|file| edisc::records::Submission {
             file,
             method: method.unwrap_or_default(),
             seed: seed.unwrap_or_default(),
@@ -453,7 +456,6 @@ fn run_records(
             iterations,
             evaluations,
         }),
-        threads: cmd::flags::threads(threads),
     })
 }
 

@@ -10,6 +10,7 @@
 //!   independent verifier;
 //! - [`merge()`]: shard results combined exactly;
 //! - [`generate()`]: the sampling patterns;
+//! - [`records::records`]: the table of record-low sets, verified, and [`records::submit`];
 //! - [`star::star`]: the star and L2 discrepancies;
 //! - [`profile::profile`]: the per-orientation profile D(theta).
 //!
@@ -41,6 +42,7 @@ pub mod merge;
 pub mod pointfile;
 pub mod profile;
 pub mod proof;
+pub mod records;
 pub mod rms;
 pub mod star;
 pub mod threads;
