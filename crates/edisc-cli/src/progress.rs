@@ -4,7 +4,7 @@
 //!
 //! The bound engine has no ETA (a branch and bound does not know how much is left): its display
 //! ([`Progress::interval`]) is the certified interval `D in [lower, upper]` and its gap as the
-//! search reports them ([`Progress::interval_callback`]), the elapsed time and, under a time
+//! search reports them ([`RunDisplay`]), the elapsed time and, under a time
 //! limit, a bar over the time budget.
 //!
 //! A bar is drawn only when asked for and stderr is a terminal, or when the environment
@@ -20,7 +20,7 @@ use std::time::Duration;
 /// The bar to clear if the process is interrupted.
 static ACTIVE: Mutex<Option<ProgressBar>> = Mutex::new(None);
 
-/// A progress display; hidden when progress is off. Cleared on [`Progress::finish`] or drop.
+/// A progress display; hidden when progress is off. Cleared when dropped.
 #[derive(Debug)]
 pub struct Progress {
     bar: ProgressBar,

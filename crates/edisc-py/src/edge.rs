@@ -1,27 +1,24 @@
 //! `edisc.edge`: the exact edge discrepancy of a point set, and the result object.
 //!
-//! The engines are the CLI's (`edisc edge --engine`), run by the same library calls; `auto` is
-//! the CLI's default, the bound engine on all cores (the sweep is its cross-check). The result keeps the library's
-//! [`EdgeDiscrepancy`]; its `to_dict()`/`to_json()` are the `edisc edge --json` object, built
-//! by the same code (`edisc::certjson`).
+//! The arguments become the run layer's [`EdgeOptions`], checked by the same
+//! [`EdgeOptions::validate`] as `edisc edge`'s (its messages rendered in Python terms), and
+//! [`edisc::edge()`] runs the engine; the result keeps the [`EdgeReport`], whose
+//! `to_dict()`/`to_json()` are the `edisc edge --json` object ([`EdgeReport::to_json`]).
 //!
 //! The result is shaped for anytime engines too: `exact` says whether `value` is the exact
 //! discrepancy, and `lower`/`upper` bound it (both equal to `value` for an exact run). Only the
-//! `bound` engine stops early with proven bounds, so only it takes a `time_limit`: stopped
-//! early, `exact` is False, `value == lower` is the exact value of the best line found (its
-//! certificate verifies) and `upper` the search's proven bound over the lines not visited.
-//! On Ctrl-C the sweep and the bound engine are stopped through the stop flag of
+//! `bound` engine stops early with proven bounds (`time_limit`, `gap`) or covers a part of the
+//! line space (`shard`): then `exact` is False, `value == lower` is the exact value of the best
+//! line found (its certificate verifies) and `upper` the search's proven bound over the lines
+//! not visited. On Ctrl-C the sweep and the bound engine are stopped through the stop flag of
 //! [`off_the_gil`] (the sweep between pivot chunks, the search within a few hundred cells);
 //! the other engines finish on their thread, their answer dropped. Sets of at most
 //! [`INLINE_POINTS`] points are evaluated on the calling thread, GIL released
-//! ([`detached`]): milliseconds at most, where a thread's start and
-//! wake-up cost more than the job.
+//! ([`detached`]): milliseconds at most, where a thread's start and wake-up cost more than
+//! the job.
 //!
-//! With `proof=PATH` the bound engine records its search tree (`line_bound::Options::proof`)
-//! and the tree is written to `PATH` on the engine's thread, as `edisc edge --proof` does; the
-//! result's `proof` (and its JSON's `"proof"`) is the CLI's [`ProofJson`]. A proof needs the
-//! whole search, so it is refused with `time_limit` (the CLI's `--time-limit`; the Python
-//! function has no `--gap` or `--shard`).
+//! With `proof=PATH` the run layer writes the bound engine's search tree to `PATH` on the
+//! engine's thread, as `edisc edge --proof` does; the result's `proof` describes the file.
 
 use crate::convert::points_from;
 use crate::errors::to_py;

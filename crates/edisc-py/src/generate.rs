@@ -1,5 +1,5 @@
 //! `edisc.generate`: every pattern of `edisc gen`, by the same catalogue and rules
-//! ([`edisc::generate`]), as an `(n, 2)` float64 numpy array.
+//! ([`edisc::generate()`]), as an `(n, 2)` float64 numpy array.
 //!
 //! The options are those of `edisc gen`, as keyword arguments; an option the pattern does not
 //! use is refused (by the run layer, for both front ends), so a misspelt or misplaced option

@@ -1,10 +1,10 @@
 //! `edisc` for Python: the exact edge-discrepancy engines, the independent verifier, the star
 //! discrepancies and the sampling patterns of the workspace, on numpy arrays.
 //!
-//! Nothing is computed here: every function converts its arguments, runs the same library code
-//! the `edisc` command runs (`primal-sweep`, `dual-arrangement`, `edge-verify`,
-//! `box-discrepancy`, and the `edisc` library's pattern catalogue and certificate JSON), and
-//! converts the answer back, with exact rationals as `fractions.Fraction`.
+//! Nothing is computed or checked here: every function converts its arguments to the options
+//! of the run layer (the `edisc` crate, which the `edisc` command calls too), runs it, and
+//! converts the report back, with exact rationals as `fractions.Fraction` and the run layer's
+//! errors as Python exceptions ([`errors`]) worded in Python terms.
 //!
 //! - [`convert`]: array-like `(n, 2)` input to validated [`Point`](geom_predicates::Point)s,
 //!   with `ValueError`s naming the row and the problem; float32 (and float16, integers) widen

@@ -25,7 +25,7 @@ pub enum Outcome {
     },
 }
 
-/// The report of [`crate::edge`]: a typed value; [`EdgeReport::to_json`] is its JSON.
+/// The report of [`crate::edge()`]: a typed value; [`EdgeReport::to_json`] is its JSON.
 #[derive(Clone, Debug)]
 pub struct EdgeReport {
     /// The engine that ran.
