@@ -104,7 +104,7 @@ fn the_memory_guard_refuses_before_building() {
             limit
         }
     );
-    assert!(dual_arrangement::describe_error(&err).contains("sweep"));
+    assert!(edisc::Error::Engine(err).to_string().contains("sweep"));
     // At the estimate itself it builds, and the arrays fit in it.
     let arr = Arrangement::build(&pts, &Options::with_memory_limit(est.bytes)).unwrap();
     assert!(arr.memory_bytes() <= est.bytes);

@@ -101,9 +101,7 @@ pub use invalid::{
     CountCheck, FaceProblem, HalfEdgeProblem, InvalidArrangement, LineProblem, SpecialProblem,
     VertexProblem,
 };
-pub use memory::{
-    ADDRESSABLE_BYTES, FALLBACK_MEMORY_LIMIT, SizeEstimate, default_memory_limit, describe_error,
-};
+pub use memory::{ADDRESSABLE_BYTES, FALLBACK_MEMORY_LIMIT, SizeEstimate, default_memory_limit};
 pub use progress::{EVALUATE_REPORT_VERTICES, Phase, build_work};
 pub use query::{Counts, VertexKind};
 
@@ -138,7 +136,7 @@ impl Options {
 ///
 /// # Errors
 /// [`EngineError::EmptyInput`] for no points, [`EngineError::MemoryLimit`] when the arrangement
-/// would not fit (see [`describe_error`] for a message suggesting the sweep engine).
+/// would not fit (the run layer, crate `edisc`, words it with what to do about it).
 ///
 /// ```
 /// use dual_arrangement::edge_discrepancy;

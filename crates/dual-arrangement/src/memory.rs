@@ -204,29 +204,6 @@ fn parse_mem_total(meminfo: &str) -> Option<u64> {
     }
 }
 
-/// A message for an engine error that says what to do about it: for a memory refusal, that
-/// the primal sweep engine needs only O(N) memory.
-///
-/// ```
-/// use edge_core::EngineError;
-/// let msg = dual_arrangement::describe_error(&EngineError::MemoryLimit { needed: 3 << 30, limit: 1 << 30 });
-/// assert!(msg.contains("sweep"));
-/// ```
-pub fn describe_error(err: &EngineError) -> String {
-    match err {
-        EngineError::MemoryLimit { limit, .. } if *limit == ADDRESSABLE_BYTES => format!(
-            "{err}: the dual arrangement's 32-bit handles address at most {} MiB, whatever the \
-             memory limit; the sweep engine computes the same value in O(N) memory",
-            ADDRESSABLE_BYTES >> 20
-        ),
-        EngineError::MemoryLimit { .. } => format!(
-            "{err}: the dual arrangement needs O(N^2) memory; the sweep engine computes the same \
-             value in O(N) memory (or raise the memory limit)"
-        ),
-        other => other.to_string(),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -270,15 +247,6 @@ mod tests {
             v1.as_deref(),
             Some("/sys/fs/cgroup/memory/x/memory.limit_in_bytes")
         );
-    }
-
-    #[test]
-    fn a_limit_capped_by_the_handles_says_so() {
-        let msg = describe_error(&EngineError::MemoryLimit {
-            needed: ADDRESSABLE_BYTES + 1,
-            limit: ADDRESSABLE_BYTES,
-        });
-        assert!(msg.contains("32-bit handles"), "{msg}");
     }
 
     #[test]

@@ -255,7 +255,7 @@ impl fmt::Display for Error {
                 };
                 write!(f, "proof {name}: {verdict}: {reason}")
             }
-            Error::Engine(e) => f.write_str(&dual_arrangement::describe_error(e)),
+            Error::Engine(e) => f.write_str(&engine_message(e)),
             Error::Internal(m) => {
                 write!(f, "this is a bug in edisc, please report it: {m}")
             }
@@ -268,6 +268,30 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// An engine's error worded with what to do about it: for a memory refusal, that the primal
+/// sweep engine needs only O(N) memory.
+///
+/// ```
+/// use edge_core::EngineError;
+/// let e = edisc::Error::Engine(EngineError::MemoryLimit { needed: 3 << 30, limit: 1 << 30 });
+/// assert!(e.to_string().contains("the sweep engine computes the same value"));
+/// ```
+fn engine_message(err: &EngineError) -> String {
+    use dual_arrangement::ADDRESSABLE_BYTES;
+    match err {
+        EngineError::MemoryLimit { limit, .. } if *limit == ADDRESSABLE_BYTES => format!(
+            "{err}: the dual arrangement's 32-bit handles address at most {} MiB, whatever the \
+             memory limit; the sweep engine computes the same value in O(N) memory",
+            ADDRESSABLE_BYTES >> 20
+        ),
+        EngineError::MemoryLimit { .. } => format!(
+            "{err}: the dual arrangement needs O(N^2) memory; the sweep engine computes the same \
+             value in O(N) memory (or raise the memory limit)"
+        ),
+        other => other.to_string(),
+    }
+}
 
 impl From<OptionError> for Error {
     fn from(e: OptionError) -> Self {
@@ -284,6 +308,15 @@ impl From<EngineError> for Error {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_limit_capped_by_the_handles_says_so() {
+        let e = Error::Engine(EngineError::MemoryLimit {
+            needed: dual_arrangement::ADDRESSABLE_BYTES + 1,
+            limit: dual_arrangement::ADDRESSABLE_BYTES,
+        });
+        assert!(e.to_string().contains("32-bit handles"), "{e}");
+    }
 
     #[test]
     fn options_are_named_in_each_front_ends_terms() {

@@ -161,17 +161,21 @@ pub fn engine_name(n: usize) -> &'static str {
 }
 
 fn exact_value(points: &[Point], threads: usize) -> Result<edge_core::EdgeDiscrepancy, String> {
-    if points.len() > SWEEP_MAX {
-        let opts = line_bound::Options {
-            threads,
-            ..line_bound::Options::default()
-        };
-        return line_bound::bound_with(points, &opts)
-            .map(|o| o.result)
-            .map_err(|e| dual_arrangement::describe_error(&e));
-    }
-    primal_sweep::sweep_threads(points, threads, |_, _| {})
-        .map_err(|e| dual_arrangement::describe_error(&e))
+    let engine = if points.len() > SWEEP_MAX {
+        crate::Engine::Bound
+    } else {
+        crate::Engine::Sweep
+    };
+    let opts = crate::EdgeOptions {
+        engine: Some(engine),
+        threads: Some(threads),
+        ..crate::EdgeOptions::default()
+    };
+    let report = crate::edge(points, &opts, &crate::Hooks::default()).map_err(|e| e.to_string())?;
+    report
+        .result()
+        .cloned()
+        .ok_or_else(|| "the exact engine gave no certificate".to_string())
 }
 
 /// The records' fitted slopes are taken over this range of N.

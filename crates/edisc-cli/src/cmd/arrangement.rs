@@ -1,7 +1,7 @@
 //! `edisc arrangement`: the sizes of the dual arrangement, for researchers checking the structure.
 
 use super::Failure;
-use dual_arrangement::{Arrangement, Options, describe_error};
+use dual_arrangement::{Arrangement, Options};
 use geom_predicates::Point;
 use serde::Serialize;
 
@@ -39,8 +39,8 @@ pub fn arrangement(
     memory_limit: Option<u64>,
     json: bool,
 ) -> Result<String, Failure> {
-    let arr = Arrangement::build(points, &Options { memory_limit })
-        .map_err(|e| Failure::BadInput(describe_error(&e)))?;
+    let arr =
+        Arrangement::build(points, &Options { memory_limit }).map_err(edisc::Error::Engine)?;
     let c = arr.counts();
     let (lo, hi) = arr.level_range();
     let valid = arr.validate();
