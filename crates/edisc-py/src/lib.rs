@@ -35,6 +35,8 @@ use pyo3::prelude::*;
 /// The native half of the `edisc` Python package (re-exported by `edisc/__init__.py`).
 #[pymodule(name = "_native")]
 fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // PyO3 lists every item added here in the module's `__all__`, which the package's
+    // `__init__` re-exports (the stubs list the same names).
     let py = m.py();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<edge::EdgeResult>()?;
@@ -49,25 +51,6 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(generate::generate, m)?)?;
     m.add_function(wrap_pyfunction!(profile::profile, m)?)?;
     m.add("ENGINES", edge::ENGINE_NAMES)?;
-    // What `from edisc._native import *` (the package's `__init__`) takes; the stubs list the
-    // same names.
-    m.add(
-        "__all__",
-        [
-            "ENGINES",
-            "PATTERNS",
-            "STAR_MEASURES",
-            "EdgeResult",
-            "ProofError",
-            "VerificationError",
-            "__version__",
-            "edge",
-            "generate",
-            "profile",
-            "star",
-            "verify",
-        ],
-    )?;
     m.add("STAR_MEASURES", star::available())?;
     m.add("PATTERNS", generate::pattern_names())?;
     Ok(())

@@ -1,4 +1,4 @@
-//! The names of a point multiset: one canonical stream of its bits, two hashes of it.
+//! The name of a point multiset: one canonical stream of its bits, and its SHA-256.
 //!
 //! A point set is named independently of the order of its points: the stream is the count
 //! (`u64`), then every point's `x` and `y` bits (`u64` each), points in increasing order of
@@ -6,12 +6,11 @@
 //! and never `-0.0`), all little-endian. Equal multisets give equal streams; a different count,
 //! point or multiplicity gives a different stream.
 //!
-//! Two hashes of that stream name the set in files that are already written, so neither value
-//! may ever change (the tests pin both):
-//! - [`points_sha256`], SHA-256, in proof files (`crate::proof`): a proof must not replay against
-//!   another point set, so the name is a cryptographic hash.
-//! - [`points_hash`], two FNV-1a hashes as 32 hex digits, in the shard JSON the merge compares: a
-//!   guard against merging results of different point files, not a cryptographic hash.
+//! Its SHA-256 ([`points_sha256`]) names the set in proof files (`crate::proof`): a proof must
+//! not replay against another point set, so the name is a cryptographic hash. The shard JSON
+//! that the merge compares records the first 16 bytes of the same hash as 32 hex digits
+//! ([`points_hash`]). Both values are written into files, so neither may change (the tests pin
+//! them).
 //!
 //! The verifier (`edge-verify`) computes its SHA-256 with its own code, on purpose.
 
@@ -48,10 +47,9 @@ pub fn points_sha256(points: &[Point]) -> [u8; 32] {
     h.finalize().into()
 }
 
-/// A 128-bit name of a point multiset (32 hex digits): two FNV-1a hashes (different offsets)
-/// of its canonical stream (module doc), the name shard results record. Equal multisets have
-/// equal hashes; it guards against merging results of different point files, it is not a
-/// cryptographic hash.
+/// The name shard results record for their point set: the first 16 bytes of
+/// [`points_sha256`], as 32 hex digits. Equal multisets have equal names; the merge refuses
+/// results whose names differ.
 ///
 /// ```
 /// use geom_predicates::Point;
@@ -61,16 +59,10 @@ pub fn points_sha256(points: &[Point]) -> [u8; 32] {
 /// assert_ne!(points_hash(&[p(0.1, 0.2)]), points_hash(&[p(0.1, 0.25)]));
 /// ```
 pub fn points_hash(points: &[Point]) -> String {
-    let mut h = [0xcbf2_9ce4_8422_2325u64, 0x6c62_272e_07bb_0142u64];
-    for w in canonical_words(points) {
-        for byte in w.to_le_bytes() {
-            for x in &mut h {
-                *x ^= u64::from(byte);
-                *x = x.wrapping_mul(0x0000_0100_0000_01b3);
-            }
-        }
-    }
-    format!("{:016x}{:016x}", h[0], h[1])
+    points_sha256(points)[..16]
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 #[cfg(test)]
@@ -85,7 +77,7 @@ mod tests {
     #[test]
     fn both_names_are_pinned() {
         let pts = [p(0.3, 0.4), p(0.0, 1.0), p(0.1, 0.2), p(0.3, 0.4)];
-        assert_eq!(points_hash(&pts), "bd8cfdd320030bb4fd4eee6457b65c7f");
+        assert_eq!(points_hash(&pts), "a3943541311e95a328dd8825709d9973");
         let hex: String = points_sha256(&pts)
             .iter()
             .map(|b| format!("{b:02x}"))
