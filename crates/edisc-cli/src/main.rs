@@ -350,7 +350,7 @@ fn run_profile(
         svg,
     }: ProfileArgs,
 ) -> Result<String, Failure> {
-    let points = edisc::input::points_or_default(file.as_deref())?;
+    let points = cmd::points_or_default(file.as_deref())?;
     let title = edisc::input::input_title(file.as_deref());
     cmd::profile::run(
         &points,
@@ -371,7 +371,7 @@ fn run_arrangement(
     }: ArrangementArgs,
 ) -> Result<String, Failure> {
     let memory_limit = cmd::arrangement::memory_limit(memory_limit)?;
-    let points = edisc::input::points_or_default(file.as_deref())?;
+    let points = cmd::points_or_default(file.as_deref())?;
     cmd::arrangement::arrangement(&points, memory_limit, json)
 }
 
@@ -383,7 +383,7 @@ fn run_star(
         quiet,
     }: StarArgs,
 ) -> Result<String, Failure> {
-    let points = edisc::input::points_or_default(file.as_deref())?;
+    let points = cmd::points_or_default(file.as_deref())?;
     cmd::star::star(&points, &measure, json, !quiet)
 }
 

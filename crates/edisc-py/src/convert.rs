@@ -144,12 +144,21 @@ fn path_of(points: &Bound<'_, PyAny>) -> PyResult<Option<std::path::PathBuf>> {
 pub fn read_point_file(path: &std::path::Path) -> PyResult<Vec<Point>> {
     let bytes = std::fs::read(path).map_err(|e| crate::proof::os_error(path, "cannot read", &e))?;
     let name = path.display();
+    if let Some(format) = edisc::pointfile::binary_format(&bytes) {
+        return Err(PyValueError::new_err(format!(
+            "{name}: {format}, not a text file; a point file is text, one `x y` per line (for \
+             a .npy file, give numpy.load(path) instead)"
+        )));
+    }
     let text = String::from_utf8(bytes).map_err(|e| {
         let upto = &e.as_bytes()[..e.utf8_error().valid_up_to()];
         let line = upto.iter().filter(|&&b| b == b'\n').count() + 1;
         PyValueError::new_err(format!("{name}: line {line}: not UTF-8 text"))
     })?;
-    edisc::pointfile::parse_points(&text).map_err(|e| PyValueError::new_err(format!("{name}: {e}")))
+    // A CSV header line (`x,y`) is skipped, as by the CLI.
+    edisc::pointfile::parse_point_file(&text)
+        .map(|f| f.points)
+        .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))
 }
 
 fn read_rows<T: numpy::Element + Copy>(

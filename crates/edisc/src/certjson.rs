@@ -74,6 +74,7 @@ fn yes() -> bool {
 
 /// The output of `edisc edge --json`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(expecting = "the object `edisc edge --json` prints")]
 pub struct EdgeJson {
     /// Number of points.
     pub n: usize,

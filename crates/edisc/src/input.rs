@@ -3,7 +3,7 @@
 //! is one.
 
 use crate::error::Error;
-use crate::pointfile::parse_points;
+use crate::pointfile::{PointFile, binary_format, parse_point_file};
 use geom_predicates::Point;
 use std::io::Read;
 use std::path::Path;
@@ -31,6 +31,13 @@ pub fn read_bytes(path: &Path) -> Result<Vec<u8>, Error> {
 /// [`Error::Input`] when it cannot be read or is not UTF-8 (naming the line).
 pub fn read_text(path: &Path) -> Result<String, Error> {
     let bytes = read_bytes(path)?;
+    if let Some(format) = binary_format(&bytes) {
+        return Err(Error::Input(format!(
+            "{}: {format}, not a text file; a point file is text, one `x y` per line (from \
+             Python: numpy.savetxt(path, points), or give the array to edisc.edge)",
+            path.display()
+        )));
+    }
     String::from_utf8(bytes).map_err(|e| {
         let upto = &e.as_bytes()[..e.utf8_error().valid_up_to()];
         let line = upto.iter().filter(|&&b| b == b'\n').count() + 1;
@@ -38,13 +45,32 @@ pub fn read_text(path: &Path) -> Result<String, Error> {
     })
 }
 
+/// Reads and validates a point file (`-` for standard input), with the header line it skipped
+/// ([`PointFile::header`]).
+///
+/// # Errors
+/// [`Error::Input`] naming the file, the line and the problem.
+pub fn read_point_file(path: &Path) -> Result<PointFile, Error> {
+    let text = read_text(path)?;
+    parse_point_file(&text).map_err(|e| Error::Input(format!("{}: {e}", path.display())))
+}
+
 /// Reads and validates a point file (`-` for standard input).
 ///
 /// # Errors
 /// [`Error::Input`] naming the file, the line and the problem.
 pub fn read_points(path: &Path) -> Result<Vec<Point>, Error> {
-    let text = read_text(path)?;
-    parse_points(&text).map_err(|e| Error::Input(format!("{}: {e}", path.display())))
+    read_point_file(path).map(|f| f.points)
+}
+
+/// The note a skipped header line gets.
+pub fn header_note(path: &Path, header: &(usize, String)) -> String {
+    format!(
+        "{}: line {} (`{}`) is a header, not a point: skipped",
+        path.display(),
+        header.0,
+        header.1
+    )
 }
 
 /// The points runs use without a file: the 256-point Zaremba pattern of the paper's tables

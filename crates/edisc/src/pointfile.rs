@@ -73,6 +73,36 @@ impl fmt::Display for ParseError {
 
 impl std::error::Error for ParseError {}
 
+/// A point file read: its points, and the header line skipped, if it had one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PointFile {
+    /// The points, in file order.
+    pub points: Vec<Point>,
+    /// The first data line, when it held two fields that are not numbers (a CSV header such as
+    /// `x,y`, as pandas writes it): its line number and text. It is skipped.
+    pub header: Option<(usize, String)>,
+}
+
+/// The binary format a file's first bytes name, if any: a point file is text, and these get a
+/// message that says what they are instead of "not UTF-8".
+///
+/// ```
+/// assert_eq!(edisc::pointfile::binary_format(b"\x93NUMPY\x01\x00"), Some("a NumPy .npy file"));
+/// assert_eq!(edisc::pointfile::binary_format(b"0.5 0.5\n"), None);
+/// ```
+pub fn binary_format(bytes: &[u8]) -> Option<&'static str> {
+    const FORMATS: [(&[u8], &str); 4] = [
+        (b"\x93NUMPY", "a NumPy .npy file"),
+        (b"PK\x03\x04", "a zip archive (a NumPy .npz file?)"),
+        (b"\x89HDF\r\n", "an HDF5 file"),
+        (b"PAR1", "a Parquet file"),
+    ];
+    FORMATS
+        .iter()
+        .find(|(magic, _)| bytes.starts_with(magic))
+        .map(|(_, name)| *name)
+}
+
 /// Parses a point file. Every returned point is valid; any bad line is an error naming it.
 ///
 /// ```
@@ -83,12 +113,50 @@ impl std::error::Error for ParseError {}
 /// assert!(parse_points("0.5 2\n").unwrap_err().to_string().starts_with("line 1:"));
 /// ```
 pub fn parse_points(text: &str) -> Result<Vec<Point>, ParseError> {
+    parse_point_file(text).map(|f| f.points)
+}
+
+/// Parses a point file whose first data line may be a header (two fields, neither a number:
+/// `x,y`), which is skipped and reported.
+///
+/// ```
+/// use edisc::pointfile::parse_point_file;
+/// let f = parse_point_file("x,y\n0.25,0.5\n").unwrap();
+/// assert_eq!((f.points.len(), f.header), (1, Some((1, "x,y".to_string()))));
+/// // A header is a first line only, and both of its fields are words.
+/// assert!(parse_point_file("0.25,0.5\nx,y\n").is_err());
+/// assert!(parse_point_file("x,0.5\n").is_err());
+/// ```
+///
+/// # Errors
+/// The first bad line.
+pub fn parse_point_file(text: &str) -> Result<PointFile, ParseError> {
     parse_points_limited(text, MAX_POINTS)
 }
 
-fn parse_points_limited(text: &str, max_points: usize) -> Result<Vec<Point>, ParseError> {
+/// A field that no reading of a number would accept: it has a letter other than an exponent
+/// or the spellings of infinity and NaN.
+fn is_word(field: &str) -> bool {
+    let lower = field.to_ascii_lowercase();
+    let number_words = [
+        "inf",
+        "infinity",
+        "nan",
+        "+inf",
+        "-inf",
+        "+infinity",
+        "-infinity",
+    ];
+    field.chars().any(|c| c.is_ascii_alphabetic())
+        && !number_words.contains(&lower.as_str())
+        && lower.parse::<f64>().is_err()
+}
+
+fn parse_points_limited(text: &str, max_points: usize) -> Result<PointFile, ParseError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut points = Vec::new();
+    let mut header = None;
+    let mut seen_data = false;
     for (i, raw) in text.lines().enumerate() {
         let line = i + 1;
         if raw.contains('\0') {
@@ -105,7 +173,12 @@ fn parse_points_limited(text: &str, max_points: usize) -> Result<Vec<Point>, Par
             .collect();
         match fields.as_slice() {
             [] => {}
+            [x, y] if !seen_data && is_word(x) && is_word(y) => {
+                seen_data = true;
+                header = Some((line, content.trim().to_string()));
+            }
             [x, y] => {
+                seen_data = true;
                 if points.len() == max_points {
                     return Err(ParseError::TooManyPoints);
                 }
@@ -132,7 +205,7 @@ fn parse_points_limited(text: &str, max_points: usize) -> Result<Vec<Point>, Par
     if points.is_empty() {
         return Err(ParseError::Empty);
     }
-    Ok(points)
+    Ok(PointFile { points, header })
 }
 
 /// At most one comma, with a number on each side of it.
@@ -385,7 +458,10 @@ mod tests {
             parse_points_limited("0 0\n1 1\n0.5 0.5\n", 2),
             Err(ParseError::TooManyPoints)
         );
-        assert_eq!(parse_points_limited("0 0\n1 1\n", 2).unwrap().len(), 2);
+        assert_eq!(
+            parse_points_limited("0 0\n1 1\n", 2).unwrap().points.len(),
+            2
+        );
     }
 
     #[test]

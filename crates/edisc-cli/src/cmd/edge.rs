@@ -128,7 +128,7 @@ pub fn run(args: &EdgeArgs) -> Result<String, Failure> {
     let opts = args.options();
     // Options are checked before the points are read, so a refused option is said first.
     opts.validate(0)?;
-    let points = edisc::input::points_or_default(args.file.as_deref())?;
+    let points = super::points_or_default(args.file.as_deref())?;
     let display = RunDisplay::new(
         opts.engine(),
         opts.time_limit.map(Duration::from_secs_f64),
@@ -161,6 +161,14 @@ pub fn run(args: &EdgeArgs) -> Result<String, Failure> {
     }
     let output = if args.json {
         report.json_text()
+    } else if args.file.is_none() {
+        let mut t = text(&report);
+        let at = t.find('\n').map_or(t.len(), |i| i + 1);
+        t.insert_str(
+            at,
+            "  points: the built-in default, the 256-point Zaremba pattern (give a FILE for yours)\n",
+        );
+        t
     } else {
         text(&report)
     };
@@ -249,10 +257,15 @@ fn exact_text(report: &EdgeReport, r: &edge_core::EdgeDiscrepancy) -> String {
         rational_display(&c.area),
         to_f64(&c.area)
     );
+    let formula = if report.is_exact() {
+        "D = |area - count/n|"
+    } else {
+        "this line's value, the lower end, is |area - count/n|"
+    };
     let _ = writeln!(
         s,
-        "  D = |area - count/n|; `edisc verify POINTS CERT.json` re-checks that this line has \
-         this value (so D is at least it)"
+        "  {formula}; `edisc verify POINTS CERT.json` (CERT.json: this run's --json) re-checks \
+         that this line has this value (so D is at least it)"
     );
     let _ = writeln!(
         s,

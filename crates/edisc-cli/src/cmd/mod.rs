@@ -80,6 +80,21 @@ impl fmt::Display for Failure {
     }
 }
 
+/// The points of `file` (`-`: standard input), or the built-in default pattern without one;
+/// a header line skipped is said on stderr.
+pub fn points_or_default(
+    file: Option<&std::path::Path>,
+) -> Result<Vec<geom_predicates::Point>, Failure> {
+    let Some(path) = file else {
+        return Ok(edisc::input::default_pattern());
+    };
+    let f = edisc::input::read_point_file(path)?;
+    if let Some(h) = &f.header {
+        flags::note(&edisc::input::header_note(path, h));
+    }
+    Ok(f.points)
+}
+
 /// Writes an output file, naming it when it cannot be written.
 pub fn write_file(path: &std::path::Path, contents: &str) -> Result<(), Failure> {
     std::fs::write(path, contents)

@@ -67,8 +67,8 @@ pub fn star(
         return Ok(edisc::certjson::to_text(&r.to_json()));
     }
     let mut text = format!(
-        "discrepancies of {} points (boxes [0,x] x [0,y] anchored at the origin; squares exact)\n",
-        points.len()
+        "discrepancies of {} (boxes [0,x] x [0,y] anchored at the origin; squares exact)\n",
+        edisc::plural(points.len(), "point")
     );
     if let Some(t) = &r.l2_star {
         let sq = rational_string(&t.squared);

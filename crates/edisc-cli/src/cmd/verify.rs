@@ -28,7 +28,7 @@ pub struct VerifyArgs {
 
 /// Runs `edisc verify`: the confirmation.
 pub fn run(args: &VerifyArgs) -> Result<String, Failure> {
-    let points = edisc::input::read_points(&args.points)?;
+    let points = super::points_or_default(Some(&args.points))?;
     let cert_name = args.cert.display().to_string();
     let claim = Claim::from_json_text(&edisc::input::read_text(&args.cert)?, &cert_name)?;
     let proof = match &args.proof {

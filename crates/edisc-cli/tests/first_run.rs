@@ -1,0 +1,105 @@
+//! What a new user meets first: input they already have (a CSV header, a .npy file), the
+//! default pattern named, words that count right, an interval that does not print the exact
+//! value's formula, and messages without internal type names.
+
+mod common;
+
+use common::{edisc, text};
+
+#[test]
+fn a_csv_header_line_is_skipped_with_a_note() {
+    let out = edisc(&["edge", "-", "--json"], "x,y\n0.25,0.5\n0.75,0.5\n");
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("line 1 (`x,y`) is a header, not a point: skipped"),
+        "{err}"
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["n"], 2);
+    // Only a first line: a header later is still an error, naming the line.
+    let bad = edisc(&["edge", "-"], "0.25,0.5\nx,y\n");
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(
+        text(&bad.stderr).contains("line 2"),
+        "{}",
+        text(&bad.stderr)
+    );
+}
+
+#[test]
+fn a_npy_file_is_named_as_such() {
+    let dir = std::env::temp_dir().join(format!("edisc-first-run-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("points.npy");
+    let mut bytes = b"\x93NUMPY\x01\x00v\x00{'descr': '<f8', 'fortran_order': False}".to_vec();
+    bytes.extend_from_slice(&[0u8; 32]);
+    std::fs::write(&path, bytes).unwrap();
+    let out = edisc(&["edge", path.to_str().unwrap()], "");
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(err.contains("a NumPy .npy file, not a text file"), "{err}");
+    assert!(err.contains("numpy.savetxt"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_default_pattern_is_named_and_one_point_is_a_point() {
+    let out = edisc(&["edge", "-q"], "");
+    assert!(out.status.success());
+    assert!(
+        text(&out.stdout).contains("the built-in default, the 256-point Zaremba pattern"),
+        "{}",
+        text(&out.stdout)
+    );
+    let star = edisc(&["star", "-", "--measure", "l2-star"], "0.5 0.5\n");
+    assert!(
+        text(&star.stdout).starts_with("discrepancies of 1 point "),
+        "{}",
+        text(&star.stdout)
+    );
+}
+
+#[test]
+fn an_interval_does_not_print_the_exact_values_formula() {
+    let pts: String = (0..2000)
+        .map(|i| {
+            format!(
+                "{} {}\n",
+                (i as f64 + 0.5) / 2000.0,
+                ((i * 7919) % 2000) as f64 / 2000.0
+            )
+        })
+        .collect();
+    let out = edisc(&["edge", "-", "-q", "--time-limit", "0"], &pts);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let s = text(&out.stdout);
+    if s.contains("stopped early") {
+        assert!(!s.contains("D = |area - count/n|"), "{s}");
+        assert!(s.contains("this line's value, the lower end"), "{s}");
+    } else {
+        // The search finished before its first check of the clock: the value is exact.
+        assert!(s.contains("D = |area - count/n|"), "{s}");
+    }
+}
+
+#[test]
+fn a_certificate_that_is_no_object_is_named_in_users_terms() {
+    let dir = std::env::temp_dir().join(format!("edisc-first-run-cert-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (pts, cert) = (dir.join("p.txt"), dir.join("c.json"));
+    std::fs::write(&pts, "0.5 0.5\n").unwrap();
+    std::fs::write(&cert, "\"a string\"").unwrap();
+    let out = edisc(
+        &["verify", pts.to_str().unwrap(), cert.to_str().unwrap()],
+        "",
+    );
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(!err.contains("EdgeJson"), "{err}");
+    assert!(
+        err.contains("the object `edisc edge --json` prints"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
