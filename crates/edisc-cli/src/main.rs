@@ -74,7 +74,9 @@ enum Command {
     Bench(BenchArgs),
     /// The table of record-low edge discrepancy sets (data/records/): print, verify, submit.
     ///
-    /// Prints the table (N, D, D N^(3/4), the paper's low-water mark, method, seed, budget).
+    /// Prints the table (N, D, D N^(3/4), the paper's low-water mark, seed, budget; the method
+    /// with --long or --json). It works from any directory: without --dir it reads
+    /// `data/records` if there is one, else the table built into the binary.
     /// --verify re-checks every entry with the independent verifier and an exact engine and
     /// fails (exit 1) naming each entry that does not verify. --submit FILE evaluates a set
     /// exactly and makes it the entry for its N only if its D is strictly lower.
@@ -179,9 +181,14 @@ struct BenchArgs {
 
 #[derive(clap::Args, Debug)]
 struct RecordsArgs {
-    /// The records directory.
-    #[arg(long, default_value = "data/records")]
-    dir: PathBuf,
+    /// The records directory (default: `data/records` when it holds a table, as in a checkout
+    /// of the repository; else the table built into this binary; --submit writes to
+    /// `data/records` by default).
+    #[arg(long)]
+    dir: Option<PathBuf>,
+    /// With the table: also the method column (how each set was found; whole command lines).
+    #[arg(long)]
+    long: bool,
     /// Re-check every entry (certificate, independent verifier, exact engine).
     #[arg(long)]
     verify: bool,
@@ -426,6 +433,7 @@ fn run_reproduce(
 fn run_records(
     RecordsArgs {
         dir,
+        long,
         verify,
         json,
         plot,
@@ -441,12 +449,17 @@ fn run_records(
 ) -> Result<String, Failure> {
     cmd::records::records(&cmd::records::RecordsCommand {
         table: edisc::records::RecordsOptions {
-            dir,
+            source: match &dir {
+                Some(d) => edisc::records::Source::Dir(d.clone()),
+                None if submit.is_some() => edisc::records::Source::Dir("data/records".into()),
+                None => edisc::records::Source::default_here(),
+            },
             verify,
             baseline_seeds,
             threads: cmd::flags::threads(threads),
         },
         json,
+        long,
         plot,
         submit: submit.map(|file| edisc::records::Submission {
             file,

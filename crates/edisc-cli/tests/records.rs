@@ -231,3 +231,44 @@ fn the_repository_table_verifies() {
             .all(|r| r["verified"] == true)
     );
 }
+
+#[test]
+fn the_table_is_found_from_any_directory_and_fits_a_terminal() {
+    // Run where there is no data/records: the table built into the binary.
+    let elsewhere = fresh_dir("elsewhere");
+    let run = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_edisc"))
+            .args(args)
+            .current_dir(&elsewhere)
+            .output()
+            .unwrap()
+    };
+    let out = run(&["records"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let t = text(&out.stdout);
+    assert!(
+        t.starts_with("records in the table built into this binary"),
+        "{t}"
+    );
+    assert!(
+        t.contains("| 16 |") && t.contains("built-in:n00016.txt"),
+        "{t}"
+    );
+    let widest = t
+        .lines()
+        .filter(|l| l.starts_with('|'))
+        .map(str::len)
+        .max()
+        .unwrap();
+    assert!(widest <= 100, "a row of {widest} characters:\n{t}");
+    // The method (whole command lines) with --long, and in the JSON.
+    let long = text(&run(&["records", "--long"]).stdout);
+    assert!(long.contains("| method |"), "{long}");
+    let json: serde_json::Value =
+        serde_json::from_slice(&run(&["records", "--json"]).stdout).unwrap();
+    assert!(json[0]["method"].as_str().is_some_and(|m| !m.is_empty()));
+    // The built-in table verifies, as the directory it was built from does.
+    let verified = run(&["records", "--verify", "--json"]);
+    assert!(verified.status.success(), "{}", text(&verified.stderr));
+    let _ = std::fs::remove_dir_all(&elsewhere);
+}

@@ -76,11 +76,70 @@ pub struct Submission {
     pub evaluations: Option<u64>,
 }
 
+mod built_in {
+    include!(concat!(env!("OUT_DIR"), "/records.rs"));
+}
+
+/// Where a table is read from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Source {
+    /// A records directory.
+    Dir(PathBuf),
+    /// The table built into this library (the workspace's `data/records/` when it was built).
+    BuiltIn,
+}
+
+impl Source {
+    /// The directory `data/records` when it holds a table (a checkout of the repository), else
+    /// the built-in table.
+    pub fn default_here() -> Source {
+        let dir = Path::new("data/records");
+        if dir.join(INDEX).exists() {
+            Source::Dir(dir.to_path_buf())
+        } else {
+            Source::BuiltIn
+        }
+    }
+
+    /// A file of the table, as text.
+    fn read(&self, name: &str) -> Result<String, Error> {
+        match self {
+            Source::Dir(dir) => crate::input::read_text(&dir.join(name)),
+            Source::BuiltIn => built_in::BUILT_IN
+                .iter()
+                .find(|(n, _)| *n == name)
+                .map(|(_, text)| (*text).to_string())
+                .ok_or_else(|| {
+                    Error::Input(format!(
+                        "{}: not in the table built into this binary (give --dir)",
+                        self.name(name)
+                    ))
+                }),
+        }
+    }
+
+    /// How a file of the table is named in output: its path, or `built-in:NAME`.
+    pub fn name(&self, file: &str) -> String {
+        match self {
+            Source::Dir(dir) => dir.join(file).display().to_string(),
+            Source::BuiltIn => format!("built-in:{file}"),
+        }
+    }
+
+    /// The table's own name: the directory, or "the table built into this binary".
+    pub fn describe(&self) -> String {
+        match self {
+            Source::Dir(dir) => dir.display().to_string(),
+            Source::BuiltIn => "the table built into this binary".to_string(),
+        }
+    }
+}
+
 /// What to do with the table (other than offering a set: [`submit`]).
 #[derive(Clone, Debug)]
 pub struct RecordsOptions {
-    /// The records directory.
-    pub dir: PathBuf,
+    /// Where the table is.
+    pub source: Source,
     /// Re-check every entry.
     pub verify: bool,
     /// Also compute the best library pattern at each N, random ones over seeds `1..=K`
@@ -134,18 +193,21 @@ fn bad(m: String) -> Error {
     Error::Input(m)
 }
 
-/// Reads `DIR/records.json` (an empty table if the file does not exist and `missing_ok`).
+/// Reads the table's `records.json` (an empty table if a directory has none and
+/// `missing_ok`).
 ///
 /// # Errors
 /// [`Error::Input`] when it cannot be read or is no index.
-pub fn read_index(dir: &Path, missing_ok: bool) -> Result<Vec<RecordEntry>, Error> {
-    let path = dir.join(INDEX);
-    if missing_ok && !path.exists() {
+pub fn read_index(source: &Source, missing_ok: bool) -> Result<Vec<RecordEntry>, Error> {
+    if let Source::Dir(dir) = source
+        && missing_ok
+        && !dir.join(INDEX).exists()
+    {
         return Ok(Vec::new());
     }
-    let text = crate::input::read_text(&path)?;
+    let text = source.read(INDEX)?;
     let mut entries: Vec<RecordEntry> = serde_json::from_str(&text)
-        .map_err(|e| bad(format!("{}: not a records index: {e}", path.display())))?;
+        .map_err(|e| bad(format!("{}: not a records index: {e}", source.name(INDEX))))?;
     entries.sort_by_key(|e| e.n);
     Ok(entries)
 }
@@ -225,7 +287,7 @@ pub fn pattern_slopes(
 }
 
 /// Every problem of one entry (empty: it verifies).
-fn check_entry(dir: &Path, e: &RecordEntry, threads: usize) -> Vec<String> {
+fn check_entry(source: &Source, e: &RecordEntry, threads: usize) -> Vec<String> {
     let mut wrong = Vec::new();
     let claimed = match parse_rational("value", &e.value) {
         Ok(v) => v,
@@ -237,8 +299,8 @@ fn check_entry(dir: &Path, e: &RecordEntry, threads: usize) -> Vec<String> {
             e.value_f64, e.value
         ));
     }
-    let pts_path = dir.join(&e.file);
-    let points = match crate::input::read_text(&pts_path)
+    let points = match source
+        .read(&e.file)
         .and_then(|t| parse_points(&t).map_err(|err| bad(format!("{}: {err}", e.file))))
     {
         Ok(p) => p,
@@ -256,7 +318,8 @@ fn check_entry(dir: &Path, e: &RecordEntry, threads: usize) -> Vec<String> {
         ));
         return wrong;
     }
-    match crate::input::read_text(&dir.join(&e.certificate))
+    match source
+        .read(&e.certificate)
         .and_then(|t| parse_certificate(&t).map_err(|err| bad(format!("{}: {err}", e.certificate))))
     {
         Err(f) => wrong.push(f.to_string()),
@@ -297,8 +360,8 @@ pub fn n34(n: usize) -> f64 {
 /// The table, checked when asked, with the library baselines when asked.
 #[derive(Clone, Debug)]
 pub struct RecordsReport {
-    /// The records directory.
-    pub dir: PathBuf,
+    /// Where the table was read.
+    pub source: Source,
     /// The entries, by N.
     pub entries: Vec<RecordEntry>,
     /// Whether every entry was verified (certificate, independent verifier, exact engine).
@@ -319,8 +382,8 @@ impl RecordsReport {
                 n: e.n,
                 value: &e.value,
                 value_f64: e.value_f64,
-                file: self.dir.join(&e.file).display().to_string(),
-                certificate: self.dir.join(&e.certificate).display().to_string(),
+                file: self.source.name(&e.file),
+                certificate: self.source.name(&e.certificate),
                 method: &e.method,
                 seed: e.seed,
                 seconds: e.seconds,
@@ -341,11 +404,11 @@ impl RecordsReport {
 /// [`Error::Input`] for an unreadable index; [`Error::Rejected`] naming each entry that does
 /// not verify.
 pub fn records(opts: &RecordsOptions) -> Result<RecordsReport, Error> {
-    let entries = read_index(&opts.dir, false)?;
+    let entries = read_index(&opts.source, false)?;
     if opts.verify {
         let mut failures = Vec::new();
         for e in &entries {
-            let wrong = check_entry(&opts.dir, e, opts.threads);
+            let wrong = check_entry(&opts.source, e, opts.threads);
             if !wrong.is_empty() {
                 failures.push(format!(
                     "entry N = {} ({}): {}",
@@ -358,7 +421,7 @@ pub fn records(opts: &RecordsOptions) -> Result<RecordsReport, Error> {
         if !failures.is_empty() {
             return Err(Error::Rejected(format!(
                 "records in {} do not verify:\n  {}",
-                opts.dir.display(),
+                opts.source.describe(),
                 failures.join("\n  ")
             )));
         }
@@ -373,7 +436,7 @@ pub fn records(opts: &RecordsOptions) -> Result<RecordsReport, Error> {
     };
     let (baselines, by_pattern) = library.into_iter().map(|l| (l.best, l.by_pattern)).unzip();
     Ok(RecordsReport {
-        dir: opts.dir.clone(),
+        source: opts.source.clone(),
         entries,
         verified: opts.verify,
         baselines,
@@ -481,7 +544,7 @@ pub fn submit(dir: &Path, sub: &Submission, threads: usize) -> Result<Submitted,
         )));
     }
     let value = r.certificate.value.clone();
-    let mut entries = read_index(dir, true)?;
+    let mut entries = read_index(&Source::Dir(dir.to_path_buf()), true)?;
     if let Some(old) = entries.iter().find(|e| e.n == n) {
         let old_v = parse_rational("value", &old.value)
             .map_err(|e| bad(format!("{}: {e}", dir.join(INDEX).display())))?;

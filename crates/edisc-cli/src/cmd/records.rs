@@ -4,12 +4,12 @@
 use super::Failure;
 use edisc::certjson::rational_string;
 use edisc::records::{
-    Baseline, PAPER_LOW_WATER, PatternBests, RecordEntry, RecordsOptions, SLOPE_RANGE, Submission,
-    fitted_slope, n34, pattern_slopes,
+    Baseline, PAPER_LOW_WATER, PatternBests, RecordEntry, RecordsOptions, RecordsReport,
+    SLOPE_RANGE, Submission, fitted_slope, n34, pattern_slopes,
 };
 use geom_predicates::exact::to_f64;
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// What `edisc records` does.
 #[derive(Clone, Debug)]
@@ -18,6 +18,8 @@ pub struct RecordsCommand {
     pub table: RecordsOptions,
     /// Print JSON instead of a table.
     pub json: bool,
+    /// With the table, the method column too.
+    pub long: bool,
     /// Write the `D N^(3/4)` plot here.
     pub plot: Option<PathBuf>,
     /// Offer a set for the table (instead of printing it).
@@ -27,7 +29,13 @@ pub struct RecordsCommand {
 /// Runs `edisc records`.
 pub fn records(opts: &RecordsCommand) -> Result<String, Failure> {
     if let Some(sub) = &opts.submit {
-        let s = edisc::records::submit(&opts.table.dir, sub, opts.table.threads)?;
+        let edisc::records::Source::Dir(dir) = &opts.table.source else {
+            return Err(Failure::BadInput(
+                "--submit needs a records directory (--dir): the built-in table cannot change"
+                    .into(),
+            ));
+        };
+        let s = edisc::records::submit(dir, sub, opts.table.threads)?;
         let value = edisc::certjson::parse_rational("value", &s.entry.value)
             .map_err(|e| Failure::BadInput(e.to_string()))?;
         return Ok(format!(
@@ -46,13 +54,7 @@ pub fn records(opts: &RecordsCommand) -> Result<String, Failure> {
     if opts.json {
         return Ok(edisc::certjson::to_text(&r.to_json()));
     }
-    Ok(table(
-        &r.dir,
-        &r.entries,
-        &r.baselines,
-        &r.by_pattern,
-        r.verified,
-    ))
+    Ok(table(&r, opts.long))
 }
 
 /// One line naming the fitted slopes of the records and (when computed) the best library
@@ -96,34 +98,32 @@ fn slope_line(
     line
 }
 
-fn table(
-    dir: &Path,
-    entries: &[RecordEntry],
-    baselines: &[Option<Baseline>],
-    by_pattern: &[PatternBests],
-    verified: bool,
-) -> String {
+/// The markdown table; `long`: with the method column (whole command lines).
+fn table(r: &RecordsReport, long: bool) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
         "records in {}{}",
-        dir.display(),
-        if verified {
+        r.source.describe(),
+        if r.verified {
             " (all verified: certificate, independent verifier, exact engine)"
         } else {
             ""
         }
     );
     let _ = writeln!(s);
-    let with_base = baselines.iter().any(Option::is_some);
+    let with_base = r.baselines.iter().any(Option::is_some);
     let _ = write!(s, "| N | D | D N^(3/4) | paper's low-water mark |");
     if with_base {
         let _ = write!(s, " best library pattern | its D | record below it |");
     }
-    let _ = writeln!(s, " method | seed | seconds | iterations | file |");
-    let cols = if with_base { 12 } else { 9 };
+    if long {
+        let _ = write!(s, " method |");
+    }
+    let _ = writeln!(s, " seed | seconds | iterations | file |");
+    let cols = 8 + usize::from(long) + if with_base { 3 } else { 0 };
     let _ = writeln!(s, "|{}", "---|".repeat(cols));
-    for (e, b) in entries.iter().zip(baselines) {
+    for (e, b) in r.entries.iter().zip(&r.baselines) {
         let paper = PAPER_LOW_WATER
             .iter()
             .find(|p| p.0 == e.n)
@@ -152,19 +152,21 @@ fn table(
                 }
             }
         }
+        if long {
+            let _ = write!(s, " {} |", e.method);
+        }
         let opt = |v: Option<String>| v.unwrap_or_else(|| "-".into());
         let _ = writeln!(
             s,
-            " {} | {} | {} | {} | {} |",
-            e.method,
+            " {} | {} | {} | {} |",
             e.seed,
             opt(e.seconds.map(|t| format!("{t:.0}"))),
             opt(e.iterations.map(|t| t.to_string())),
-            dir.join(&e.file).display()
+            r.source.name(&e.file)
         );
     }
     let _ = writeln!(s);
-    s.push_str(&slope_line(entries, baselines, by_pattern));
+    s.push_str(&slope_line(&r.entries, &r.baselines, &r.by_pattern));
     s
 }
 
