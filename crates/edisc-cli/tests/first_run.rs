@@ -103,3 +103,38 @@ fn a_certificate_that_is_no_object_is_named_in_users_terms() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn flags_that_need_another_are_refused_and_negative_values_reach_the_check() {
+    let out = edisc(&["edge", "-q", "--rms-lines", "1000"], "");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("--rms-lines applies only with --rms"),
+        "{}",
+        text(&out.stderr)
+    );
+    let out = edisc(&["edge", "-q", "--gap", "-1"], "");
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("--gap -1 is not a non-negative number"),
+        "{err}"
+    );
+    assert!(!err.contains("-- -1"), "{err}");
+}
+
+#[test]
+fn a_certificate_of_another_point_set_says_so() {
+    let dir = std::env::temp_dir().join(format!("edisc-first-run-hash-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (a, b, cert) = (dir.join("a.txt"), dir.join("b.txt"), dir.join("a.json"));
+    std::fs::write(&a, "0.25 0.25\n0.75 0.5\n").unwrap();
+    std::fs::write(&b, "0.25 0.25\n0.75 0.75\n").unwrap();
+    let out = edisc(&["edge", a.to_str().unwrap(), "--json", "-q"], "");
+    std::fs::write(&cert, &out.stdout).unwrap();
+    let out = edisc(&["verify", b.to_str().unwrap(), cert.to_str().unwrap()], "");
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(err.contains("written for another point set"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

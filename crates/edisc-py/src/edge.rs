@@ -346,8 +346,9 @@ fn progress_hook(callback: Py<PyAny>) -> edisc::hooks::ProgressFn {
 /// is below it the result says so, `below_lower_bound=True`, with a RuntimeWarning);
 /// `proof` (a path: the bound engine writes its search tree there, a proof that no line is
 /// worse, replayed by `edisc.verify(points, result, proof=path)`; it needs the whole search,
-/// so it is refused with `time_limit`, `gap` and `shard`); `rms`, `rms_lines`, `rms_seed`
-/// (the Monte Carlo RMS error over random lines, in `to_dict()["rms"]`); `progress` (a
+/// so it is refused with `time_limit`, `gap` and `shard`); `rms`, with `rms_lines` (default
+/// 100000) and `rms_seed` (default 1) (the Monte Carlo RMS error over random lines, in
+/// `to_dict()["rms"]`); `progress` (a
 /// callable, called from the engine's threads at most ten times a second with a dict:
 /// `phase`, and `done`/`total` or the bound engine's `lower`/`upper`).
 ///
@@ -358,7 +359,7 @@ fn progress_hook(callback: Py<PyAny>) -> edisc::hooks::ProgressFn {
 #[pyfunction]
 #[pyo3(signature = (points, engine = "auto", threads = None, time_limit = None, *,
     memory_limit_mib = None, gap = None, shard = None, lower_bound = None, proof = None,
-    rms = false, rms_lines = 100000, rms_seed = 1, progress = None))]
+    rms = false, rms_lines = None, rms_seed = None, progress = None))]
 #[allow(clippy::too_many_arguments)] // The arguments of `edisc edge`, one for one.
 pub fn edge(
     py: Python<'_>,
@@ -372,8 +373,8 @@ pub fn edge(
     lower_bound: Option<&Bound<'_, PyAny>>,
     proof: Option<PathBuf>,
     rms: bool,
-    rms_lines: u64,
-    rms_seed: u64,
+    rms_lines: Option<u64>,
+    rms_seed: Option<u64>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<EdgeResult> {
     let bad = |e: OptionError| PyValueError::new_err(e.render(edisc::Front::Python));
@@ -387,10 +388,7 @@ pub fn edge(
         lower_bound: lower_bound_from(lower_bound)?,
         proof,
         svg: None,
-        rms: rms.then_some(RmsOptions {
-            lines: rms_lines,
-            seed: rms_seed,
-        }),
+        rms: RmsOptions::from_arguments(rms, rms_lines, rms_seed).map_err(bad)?,
     };
     // The options are checked before the points are read, as by the CLI.
     opts.validate(0).map_err(bad)?;

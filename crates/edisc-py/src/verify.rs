@@ -89,6 +89,7 @@ fn claim_from(py: Python<'_>, certificate: &Bound<'_, PyAny>) -> PyResult<Claim>
             Some(r) => Ok(Claim {
                 certificate: r.certificate.clone(),
                 value_f64: None,
+                points_hash: None,
             }),
             None => Err(PyValueError::new_err(
                 "certificate: the float engine's result has no certificate (it is not exact)",

@@ -23,6 +23,9 @@ pub struct Claim {
     pub certificate: Certificate,
     /// The JSON's `value_f64`, checked to be the nearest f64 to the value.
     pub value_f64: Option<f64>,
+    /// The JSON's `points_hash`: named in the report when the certificate does not hold and
+    /// was written for another point set.
+    pub points_hash: Option<String>,
 }
 
 impl Claim {
@@ -47,6 +50,7 @@ impl Claim {
         Ok(Claim {
             certificate,
             value_f64: Some(json.value_f64),
+            points_hash: json.points_hash,
         })
     }
 }
@@ -116,6 +120,17 @@ pub fn verify(
             "value_f64: claimed {claimed:?}, the nearest f64 to value {} is {nearest:?}",
             rational_display(&cert.value)
         ));
+    }
+    if !wrong.is_empty()
+        && let Some(theirs) = &claim.points_hash
+    {
+        let ours = line_bound::hash::points_hash(points);
+        if *theirs != ours {
+            wrong.push(format!(
+                "points_hash: the certificate was written for another point set (points hash \
+                 {theirs}; these points are {ours})"
+            ));
+        }
     }
     let verified = match verified {
         Some(v) if wrong.is_empty() => v,

@@ -67,10 +67,10 @@ pub struct EdgeArgs {
     threads: Option<usize>,
     /// Bound engine: stop after SECONDS with a certified interval `D in [lower, upper]`
     /// (JSON `"exact": false`, `"lower"`, `"upper"`) unless the search finishes first.
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     time_limit: Option<f64>,
     /// Bound engine: stop once the proven interval is at most G wide.
-    #[arg(long, value_name = "G")]
+    #[arg(long, value_name = "G", allow_negative_numbers = true)]
     gap: Option<f64>,
     /// Bound engine: solve only part I of K of the line space (I from 0 to K-1, K at most
     /// 128); combine the K results with `edisc merge`.
@@ -93,18 +93,21 @@ pub struct EdgeArgs {
     /// Carlo with a 95% confidence interval).
     #[arg(long)]
     rms: bool,
-    /// With --rms: random lines to sample.
-    #[arg(long, default_value_t = RmsOptions::default().lines, value_name = "LINES")]
-    rms_lines: u64,
-    /// With --rms: the seed of the random lines.
-    #[arg(long, default_value_t = RmsOptions::default().seed)]
-    rms_seed: u64,
+    /// With --rms: random lines to sample [default: 100000].
+    #[arg(long, value_name = "LINES")]
+    rms_lines: Option<u64>,
+    /// With --rms: the seed of the random lines [default: 1].
+    #[arg(long)]
+    rms_seed: Option<u64>,
 }
 
 impl EdgeArgs {
     /// The run layer's options for these arguments.
-    pub fn options(&self) -> EdgeOptions {
-        EdgeOptions {
+    ///
+    /// # Errors
+    /// `--rms-lines` or `--rms-seed` without `--rms`.
+    pub fn options(&self) -> Result<EdgeOptions, edisc::OptionError> {
+        Ok(EdgeOptions {
             engine: self.engine.0,
             threads: self.threads,
             memory_limit_mib: self.memory_limit,
@@ -114,18 +117,15 @@ impl EdgeArgs {
             lower_bound: self.lower_bound.clone(),
             proof: self.proof.clone(),
             svg: self.svg.clone(),
-            rms: self.rms.then_some(RmsOptions {
-                lines: self.rms_lines,
-                seed: self.rms_seed,
-            }),
-        }
+            rms: RmsOptions::from_arguments(self.rms, self.rms_lines, self.rms_seed)?,
+        })
     }
 }
 
 /// Runs `edisc edge`: its output, or the failure (with the output, for a refuted
 /// `--lower-bound`).
 pub fn run(args: &EdgeArgs) -> Result<String, Failure> {
-    let opts = args.options();
+    let opts = args.options()?;
     // Options are checked before the points are read, so a refused option is said first.
     opts.validate(0)?;
     let points = super::points_or_default(args.file.as_deref())?;

@@ -154,8 +154,8 @@ def edge(
     lower_bound: Union[Fraction, int, str, None] = None,
     proof: Union[str, os.PathLike[str], None] = None,
     rms: bool = False,
-    rms_lines: int = 100000,
-    rms_seed: int = 1,
+    rms_lines: Optional[int] = None,
+    rms_seed: Optional[int] = None,
     progress: Optional[Callable[[dict[str, Any]], object]] = None,
 ) -> EdgeResult:
     """The exact edge (half-plane) discrepancy of a point set in the unit square

@@ -18,6 +18,40 @@ pub struct RmsOptions {
     pub seed: u64,
 }
 
+impl RmsOptions {
+    /// The estimate asked for by a front end's three arguments: `rms` on, with the lines and
+    /// seed given or their defaults. A count or seed given without `rms` is refused, not
+    /// ignored.
+    ///
+    /// # Errors
+    /// [`OptionError`] for `lines` or `seed` without `rms`.
+    pub fn from_arguments(
+        rms: bool,
+        lines: Option<u64>,
+        seed: Option<u64>,
+    ) -> Result<Option<RmsOptions>, OptionError> {
+        if !rms {
+            for (opt, given) in [
+                (Opt::RmsLines, lines.is_some()),
+                (Opt::RmsSeed, seed.is_some()),
+            ] {
+                if given {
+                    return Err(OptionError::about(opt)
+                        .name(opt)
+                        .text(" applies only with ")
+                        .name(Opt::Rms));
+                }
+            }
+            return Ok(None);
+        }
+        let d = RmsOptions::default();
+        Ok(Some(RmsOptions {
+            lines: lines.unwrap_or(d.lines),
+            seed: seed.unwrap_or(d.seed),
+        }))
+    }
+}
+
 impl Default for RmsOptions {
     fn default() -> Self {
         RmsOptions {
