@@ -170,3 +170,16 @@ def test_generate_is_seeded_and_exact():
     # The 2 x 2 grid of cell centres, derived by hand.
     grid = sorted(map(tuple, edisc.generate("grid", 4).tolist()))
     assert grid == [(0.25, 0.25), (0.25, 0.75), (0.75, 0.25), (0.75, 0.75)]
+
+
+def test_point_files_as_users_have_them(tmp_path):
+    # A CSV as pandas writes it: the header line is skipped, as by the CLI.
+    csv = tmp_path / "points.csv"
+    csv.write_text("x,y\n0.25,0.5\n0.75,0.5\n")
+    assert edisc.edge(str(csv)).n == 2
+    # A .npy file is named as one, with what to do instead.
+    npy = tmp_path / "points.npy"
+    np.save(npy, np.array([[0.25, 0.5]]))
+    with pytest.raises(ValueError, match=r"a NumPy \.npy file.*numpy\.load"):
+        edisc.edge(npy)
+    assert edisc.edge(np.load(npy)).n == 1
