@@ -37,6 +37,7 @@ use crate::specials::Specials;
 use crate::zone::insert_line;
 use edge_core::EngineError;
 use geom_predicates::Point;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The arrangement of the dual lines of a multiset of points of the unit square, with the
 /// levels of its faces: frozen, walked through handles (see the [crate documentation](crate)).
@@ -218,8 +219,24 @@ impl Arrangement {
     pub fn build_with_progress(
         points: &[Point],
         options: &Options,
-        mut progress: impl FnMut(u64, u64),
+        progress: impl FnMut(u64, u64),
     ) -> Result<Arrangement, EngineError> {
+        let never = AtomicBool::new(false);
+        Arrangement::build_until(points, options, &never, progress)
+            .map(|a| a.expect("never stopped"))
+    }
+
+    /// [`build_with_progress`](Self::build_with_progress) that stops when `stop` is raised
+    /// (read after each line inserted): `Ok(None)` then.
+    ///
+    /// # Errors
+    /// As [`build`](Self::build).
+    pub fn build_until(
+        points: &[Point],
+        options: &Options,
+        stop: &AtomicBool,
+        mut progress: impl FnMut(u64, u64),
+    ) -> Result<Option<Arrangement>, EngineError> {
         let est = SizeEstimate::for_points(points);
         est.check(options.effective_memory_limit())?;
         let mut b = ArrangementBuilder::with_capacity(
@@ -237,6 +254,9 @@ impl Arrangement {
         let total = build_work(new_lines.len());
         let mut done = 0;
         for (i, l) in new_lines.into_iter().enumerate() {
+            if stop.load(Ordering::Relaxed) {
+                return Ok(None);
+            }
             b.insert_line(l);
             done += insertion_work(i);
             progress(done, total);
@@ -246,7 +266,7 @@ impl Arrangement {
         }
         // Room for every face and the outer one.
         b.dcel.reserve_faces(est.faces as usize + 1);
-        Ok(b.freeze())
+        Ok(Some(b.freeze()))
     }
 
     /// The arrangement of the four boundary lines alone (no data points).

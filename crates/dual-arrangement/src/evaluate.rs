@@ -34,6 +34,7 @@ use crate::progress::EVALUATE_REPORT_VERTICES;
 use crate::specials::Place;
 use edge_core::{BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, SideCounts};
 use geom_predicates::{Point, vertical_chord};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 impl Arrangement {
     /// The exact edge discrepancy of the arrangement's points, with its certificate.
@@ -78,25 +79,44 @@ impl Arrangement {
     /// ```
     pub fn edge_discrepancy_with_progress(
         &self,
-        mut progress: impl FnMut(u64, u64),
+        progress: impl FnMut(u64, u64),
     ) -> Result<EdgeDiscrepancy, EngineError> {
+        let never = AtomicBool::new(false);
+        self.edge_discrepancy_until(&never, progress)
+            .map(|r| r.expect("never stopped"))
+    }
+
+    /// [`edge_discrepancy_with_progress`](Self::edge_discrepancy_with_progress) that stops when
+    /// `stop` is raised (read at each progress report): `Ok(None)` then.
+    ///
+    /// # Errors
+    /// As [`edge_discrepancy`](Self::edge_discrepancy).
+    pub fn edge_discrepancy_until(
+        &self,
+        stop: &AtomicBool,
+        mut progress: impl FnMut(u64, u64),
+    ) -> Result<Option<EdgeDiscrepancy>, EngineError> {
         let n = self.dcel.points();
         if n == 0 {
             return Err(EngineError::EmptyInput);
         }
         let mut best = BestLine::new(n);
         let total = self.dcel.vertex_count() as u64;
-        self.offer_vertices(&mut best, |done| {
+        let finished = self.offer_vertices(&mut best, |done| {
             if done < total {
                 progress(done, total);
             }
+            !stop.load(Ordering::Relaxed)
         });
+        if !finished {
+            return Ok(None);
+        }
         self.offer_special_slopes(&mut best);
         let points = self.points();
         offer_verticals(&mut best, &points);
         best.offer_corner_pairs(&points);
         progress(total, total);
-        best.into_result(&points)
+        best.into_result(&points).map(Some)
     }
 
     /// The data points, each repeated by its multiplicity, in line order.
@@ -134,8 +154,9 @@ impl Arrangement {
     }
 
     /// Offers every vertex's line, calling `reached(done)` with the vertices done after every
-    /// [`EVALUATE_REPORT_VERTICES`] of them.
-    fn offer_vertices(&self, best: &mut BestLine, mut reached: impl FnMut(u64)) {
+    /// [`EVALUATE_REPORT_VERTICES`] of them; stops when it returns false. True when every
+    /// vertex was offered.
+    fn offer_vertices(&self, best: &mut BestLine, mut reached: impl FnMut(u64) -> bool) -> bool {
         // The face above a simple vertex and its level are two dependent loads at random
         // places; gathering them for a batch of vertices in tight loops lets the misses overlap
         // instead of waiting behind each candidate's evaluation.
@@ -172,10 +193,11 @@ impl Arrangement {
                 }
             }
             start = chunk.end;
-            if start.is_multiple_of(EVALUATE_REPORT_VERTICES) {
-                reached(start as u64);
+            if start.is_multiple_of(EVALUATE_REPORT_VERTICES) && !reached(start as u64) {
+                return false;
             }
         }
+        true
     }
 
     /// A vertex on three or more lines: turn around it for the least and greatest levels and

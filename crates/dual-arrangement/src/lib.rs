@@ -188,13 +188,41 @@ pub fn edge_discrepancy_with(
 pub fn edge_discrepancy_with_progress(
     points: &[Point],
     options: &Options,
-    mut progress: impl FnMut(Phase, u64, u64),
+    progress: impl FnMut(Phase, u64, u64),
 ) -> Result<EdgeDiscrepancy, EngineError> {
+    let never = std::sync::atomic::AtomicBool::new(false);
+    edge_discrepancy_until(points, options, &never, progress).map(|r| r.expect("never stopped"))
+}
+
+/// [`edge_discrepancy_with_progress`] that stops when `stop` is raised (read after each line
+/// inserted and at each progress report of the evaluation): `Ok(None)` then.
+///
+/// ```
+/// use dual_arrangement::{Options, edge_discrepancy_until};
+/// use geom_predicates::Point;
+/// use std::sync::atomic::AtomicBool;
+/// let pts = [Point::new(0.25, 0.5).unwrap(), Point::new(0.75, 0.25).unwrap()];
+/// let stopped = AtomicBool::new(true);
+/// assert!(edge_discrepancy_until(&pts, &Options::default(), &stopped, |_, _, _| {})?.is_none());
+/// # Ok::<(), edge_core::EngineError>(())
+/// ```
+///
+/// # Errors
+/// As [`edge_discrepancy_with`].
+pub fn edge_discrepancy_until(
+    points: &[Point],
+    options: &Options,
+    stop: &std::sync::atomic::AtomicBool,
+    mut progress: impl FnMut(Phase, u64, u64),
+) -> Result<Option<EdgeDiscrepancy>, EngineError> {
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
-    let arr = Arrangement::build_with_progress(points, options, |done, total| {
+    let Some(arr) = Arrangement::build_until(points, options, stop, |done, total| {
         progress(Phase::Build, done, total)
-    })?;
-    arr.edge_discrepancy_with_progress(|done, total| progress(Phase::Evaluate, done, total))
+    })?
+    else {
+        return Ok(None);
+    };
+    arr.edge_discrepancy_until(stop, |done, total| progress(Phase::Evaluate, done, total))
 }

@@ -10,9 +10,9 @@
 //! `bound` engine stops early with proven bounds (`time_limit`, `gap`) or covers a part of the
 //! line space (`shard`): then `exact` is False, `value == lower` is the exact value of the best
 //! line found (its certificate verifies) and `upper` the search's proven bound over the lines
-//! not visited. On Ctrl-C the sweep and the bound engine are stopped through the stop flag of
-//! [`off_the_gil`] (the sweep between pivot chunks, the search within a few hundred cells);
-//! the other engines finish on their thread, their answer dropped. Sets of at most
+//! not visited. On Ctrl-C every exact engine is stopped through the stop flag of
+//! [`off_the_gil`] ([`edisc::Hooks::stop`]); the float engine finishes on its thread, its answer
+//! dropped. Sets of at most
 //! [`INLINE_POINTS`] points are evaluated on the calling thread, GIL released
 //! ([`detached`]): milliseconds at most, where a thread's start and wake-up cost more than
 //! the job.
@@ -352,9 +352,9 @@ fn progress_hook(callback: Py<PyAny>) -> edisc::hooks::ProgressFn {
 /// callable, called from the engine's threads at most ten times a second with a dict:
 /// `phase`, and `done`/`total` or the bound engine's `lower`/`upper`).
 ///
-/// The GIL is released while the engine runs; Ctrl-C (KeyboardInterrupt) stops the sweep and
-/// the bound engine within a second (the other engines cannot stop early: the call returns at
-/// once, and the engine finishes on its own thread). Raises ValueError for bad input, naming
+/// The GIL is released while the engine runs; Ctrl-C (KeyboardInterrupt) stops every exact
+/// engine within a second (the float engine cannot stop early: the call returns at once, and
+/// it finishes on its own thread). Raises ValueError for bad input, naming
 /// the row or the argument, and OSError when a file cannot be read or written.
 #[pyfunction]
 #[pyo3(signature = (points, engine = "auto", threads = None, time_limit = None, *,
@@ -395,7 +395,8 @@ pub fn edge(
     let pts = points_from(points)?;
     let stop = Arc::new(AtomicBool::new(false));
     let engine = opts.engine();
-    let cancellable = matches!(engine, Engine::Sweep | Engine::Bound).then(|| Arc::clone(&stop));
+    // Every engine but the float sweep reads the stop flag.
+    let cancellable = (engine != Engine::Float).then(|| Arc::clone(&stop));
     let hooks = Hooks {
         progress: progress.map(progress_hook),
         notes: None,

@@ -6,10 +6,9 @@
 //! other Python threads run while an engine does, and a KeyboardInterrupt reaches the caller
 //! within about [`POLL`].
 //!
-//! On a signal the caller gets the exception at once. A job that can stop (the sweep, the bound
-//! engine) is told so through its stop flag and given up to [`STOP_WAIT`] to end; a job that
-//! cannot (the dual arrangement, the O(N^3) naive engine, the float sweep, the pattern searches)
-//! is left to finish on its thread, its answer dropped. Jobs own their data, so nothing they
+//! On a signal the caller gets the exception at once. A job that can stop (every exact engine)
+//! is told so through its stop flag and given up to [`STOP_WAIT`] to end; a job that cannot
+//! (the float sweep, the pattern searches) is left to finish on its thread, its answer dropped. Jobs own their data, so nothing they
 //! touch goes away under them.
 //!
 //! A job known to be short ([`detached`]: an engine on at most [`INLINE_POINTS`] points, about

@@ -58,12 +58,22 @@ def test_ctrl_c_stops_a_long_run_within_a_second(engine, pattern, n):
 
 
 @pytest.mark.skipif(threading.current_thread() is not threading.main_thread(), reason="signals")
-def test_ctrl_c_returns_at_once_from_an_engine_that_cannot_stop():
-    # The naive engine cannot stop early; the call returns and it finishes on its own thread.
-    pts = edisc.generate("uniform", 500, seed=4)  # under a second of O(N^3)
-    timer = interrupt_after(0.1)
+@pytest.mark.parametrize(
+    "engine, n",
+    [
+        ("naive", 1_500),  # about 7 s of O(N^3)
+        ("dual", 3_000),  # about 4 s of building and evaluating
+    ],
+)
+def test_ctrl_c_stops_the_naive_and_dual_engines_too(engine, n):
+    pts = edisc.generate("uniform", n, seed=4)
+    timer = interrupt_after(0.3)
     t = time.perf_counter()
     with pytest.raises(KeyboardInterrupt):
-        edisc.edge(pts, engine="naive")
+        edisc.edge(pts, engine=engine)
     timer.join()
-    assert time.perf_counter() - t < 1.0
+    assert time.perf_counter() - t < 1.3
+    # The engine stopped on its thread: the process is idle afterwards, not burning a core.
+    cpu = time.process_time()
+    time.sleep(1.0)
+    assert time.process_time() - cpu < 0.2

@@ -82,9 +82,11 @@ pub struct Hooks {
     pub progress: Option<ProgressFn>,
     /// Called with the notes of [`crate::EdgeOptions::validate`] before the run.
     pub notes: Option<NoteFn>,
-    /// Raised by the caller to stop the run: the sweep stops between pivot chunks with no
-    /// answer ([`crate::Error::Stopped`]), the bound engine within a few hundred cells with its
-    /// certified interval; the other engines run to the end.
+    /// Raised by the caller to stop the run: the sweep (between pivot chunks), the naive engine
+    /// (between points) and the dual arrangement (between lines inserted, and between batches
+    /// of vertices evaluated) stop with no answer ([`crate::Error::Stopped`]), the bound engine
+    /// within a few hundred cells with its certified interval; the float engine runs to the
+    /// end.
     pub stop: Option<Arc<AtomicBool>>,
 }
 

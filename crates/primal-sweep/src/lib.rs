@@ -44,6 +44,6 @@ pub mod threads;
 pub use bound::lines_bound;
 pub use float::{FloatLine, float_sweep, float_sweep_with_progress};
 pub use multiset::Multiset;
-pub use naive::{naive, naive_with_progress};
+pub use naive::{naive, naive_until, naive_with_progress};
 pub use parallel::{CHUNK_ITEMS, sweep_part_until, sweep_threads, sweep_threads_until};
 pub use sweep::{Item, PivotLine, PivotSweep, sweep, sweep_pivots};

@@ -8,6 +8,7 @@
 
 use edge_core::{BestLine, Candidate, CandidateKind, EdgeDiscrepancy, EngineError, count_left};
 use geom_predicates::{Point, special_chords, vertical_chord};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The edge discrepancy by brute force over all candidate lines. O(N^3) time, O(N) memory.
 pub fn naive(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
@@ -28,8 +29,30 @@ pub fn naive(points: &[Point]) -> Result<EdgeDiscrepancy, EngineError> {
 /// ```
 pub fn naive_with_progress(
     points: &[Point],
-    mut progress: impl FnMut(u64, u64),
+    progress: impl FnMut(u64, u64),
 ) -> Result<EdgeDiscrepancy, EngineError> {
+    let never = AtomicBool::new(false);
+    naive_until(points, &never, progress).map(|r| r.expect("never stopped"))
+}
+
+/// [`naive_with_progress`] that stops when `stop` is raised (read after each distinct
+/// point's candidate lines, O(N^2) work): `Ok(None)` then.
+///
+/// ```
+/// use std::sync::atomic::AtomicBool;
+/// use geom_predicates::Point;
+/// let pts = [Point::new(0.25, 0.5).unwrap()];
+/// assert!(primal_sweep::naive_until(&pts, &AtomicBool::new(true), |_, _| {}).unwrap().is_none());
+/// assert!(primal_sweep::naive_until(&pts, &AtomicBool::new(false), |_, _| {}).unwrap().is_some());
+/// ```
+///
+/// # Errors
+/// [`EngineError::EmptyInput`] for no points.
+pub fn naive_until(
+    points: &[Point],
+    stop: &AtomicBool,
+    mut progress: impl FnMut(u64, u64),
+) -> Result<Option<EdgeDiscrepancy>, EngineError> {
     if points.is_empty() {
         return Err(EngineError::EmptyInput);
     }
@@ -49,6 +72,9 @@ pub fn naive_with_progress(
         })
     };
     for (i, &a) in distinct.iter().enumerate() {
+        if stop.load(Ordering::Relaxed) {
+            return Ok(None);
+        }
         for &b in &distinct[i + 1..] {
             offer(a, b, CandidateKind::PointPair);
         }
@@ -72,5 +98,5 @@ pub fn naive_with_progress(
     }
     progress(total, total);
     best.offer_corner_pairs(points);
-    best.into_result(points)
+    best.into_result(points).map(Some)
 }

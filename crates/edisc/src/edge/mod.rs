@@ -13,6 +13,7 @@ use crate::error::Error;
 use crate::hooks::{Hooks, Phase};
 use edge_core::{EdgeDiscrepancy, EngineError};
 use geom_predicates::Point;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 /// Computes the edge discrepancy of `points` as `opts` say (checked first by
@@ -68,16 +69,22 @@ fn run_engine(
     plan: &Plan,
     hooks: &Hooks,
 ) -> Result<Outcome, Error> {
-    let exact = |r: Result<EdgeDiscrepancy, EngineError>| Ok(Outcome::Exact(r?));
+    // The engines that stop read this flag: the caller's, or one never raised.
+    let never = AtomicBool::new(false);
+    let stop = hooks.stop.as_deref().unwrap_or(&never);
+    let exact = |r: Result<Option<EdgeDiscrepancy>, EngineError>| {
+        r?.map(Outcome::Exact).ok_or(Error::Stopped)
+    };
     match plan.engine {
-        Engine::Naive => exact(primal_sweep::naive_with_progress(points, |done, total| {
+        Engine::Naive => exact(primal_sweep::naive_until(points, stop, |done, total| {
             hooks.work(Phase::NaiveLines, done, total);
         })),
-        Engine::Dual => exact(dual_arrangement::edge_discrepancy_with_progress(
+        Engine::Dual => exact(dual_arrangement::edge_discrepancy_until(
             points,
             &dual_arrangement::Options {
                 memory_limit: plan.memory_limit,
             },
+            stop,
             |phase, done, total| {
                 let phase = match phase {
                     dual_arrangement::Phase::Build => Phase::DualBuild,
@@ -86,18 +93,14 @@ fn run_engine(
                 hooks.work(phase, done, total);
             },
         )),
-        Engine::Sweep => {
-            let progress = |done: usize, total: usize| {
+        Engine::Sweep => exact(primal_sweep::sweep_threads_until(
+            points,
+            plan.threads,
+            stop,
+            |done: usize, total: usize| {
                 hooks.work(Phase::SweepPivots, done as u64, total as u64);
-            };
-            let r = match &hooks.stop {
-                None => primal_sweep::sweep_threads(points, plan.threads, progress).map(Some),
-                Some(stop) => {
-                    primal_sweep::sweep_threads_until(points, plan.threads, stop, progress)
-                }
-            };
-            r?.map(Outcome::Exact).ok_or(Error::Stopped)
-        }
+            },
+        )),
         Engine::Float => Ok(Outcome::Float(primal_sweep::float_sweep_with_progress(
             points,
             |done, total| hooks.work(Phase::FloatPivots, done, total),
