@@ -237,6 +237,13 @@ struct ProfileArgs {
     /// Also plot D(theta) against theta into this SVG file, the worst direction marked.
     #[arg(long, value_name = "OUT.svg")]
     svg: Option<PathBuf>,
+    /// Threads (default or 0: all cores; more than the cores is capped, with a note); the
+    /// profile does not depend on it.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// No progress display on stderr.
+    #[arg(long, short)]
+    quiet: bool,
 }
 
 #[derive(clap::Args, Debug)]
@@ -355,6 +362,8 @@ fn run_profile(
         directions,
         json,
         svg,
+        threads,
+        quiet,
     }: ProfileArgs,
 ) -> Result<String, Failure> {
     let points = cmd::points_or_default(file.as_deref())?;
@@ -363,8 +372,10 @@ fn run_profile(
         &points,
         &cmd::profile::ProfileOptions {
             directions,
+            threads,
             json,
             svg,
+            progress: !quiet,
             title: format!("D(theta) of {title}"),
         },
     )

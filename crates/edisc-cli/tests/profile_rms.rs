@@ -1,7 +1,7 @@
 //! `edisc profile` and `edisc edge --rms` end to end.
 
 mod common;
-use common::edisc;
+use common::{edisc, text};
 
 use std::process::Output;
 
@@ -81,4 +81,56 @@ fn rms_of_the_centre_point_contains_the_derived_value() {
     assert!(String::from_utf8_lossy(&text.stdout).contains("RMS error over random lines"));
     let bad = edisc(&["edge", "-", "--rms", "--rms-lines", "1"], "0.5 0.5\n");
     assert_eq!(bad.status.code(), Some(2));
+}
+
+#[test]
+fn the_profile_does_not_depend_on_the_threads_and_shows_progress() {
+    let pts = text(&edisc(&["gen", "halton", "-n", "300"], "").stdout);
+    let one = edisc(
+        &[
+            "profile",
+            "-",
+            "--json",
+            "--threads",
+            "1",
+            "--directions",
+            "24",
+        ],
+        &pts,
+    );
+    let two = edisc(
+        &[
+            "profile",
+            "-",
+            "--json",
+            "--threads",
+            "2",
+            "--directions",
+            "24",
+        ],
+        &pts,
+    );
+    assert!(one.status.success() && two.status.success());
+    assert_eq!(one.stdout, two.stdout);
+    // A progress line when asked (forced, as stderr is no terminal here), none with --quiet.
+    let shown = common::run(
+        &["profile", "-", "--directions", "24"],
+        &pts,
+        &[("EDISC_PROGRESS", "always")],
+    );
+    assert!(
+        text(&shown.stderr).contains("profile: "),
+        "{}",
+        text(&shown.stderr)
+    );
+    let quiet = common::run(
+        &["profile", "-", "--directions", "24", "-q"],
+        &pts,
+        &[("EDISC_PROGRESS", "always")],
+    );
+    assert!(
+        !text(&quiet.stderr).contains("profile: "),
+        "{}",
+        text(&quiet.stderr)
+    );
 }

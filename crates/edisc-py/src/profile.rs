@@ -17,18 +17,25 @@ use pyo3::types::{PyDict, PyList};
 /// Returns `{"max": Fraction, "max_f64": float, "worst_theta": float, "directions": [{"theta",
 /// "theta_degrees", "value" (Fraction), "value_f64", "kind" ("even", "bin-maximum", "worst"),
 /// "along" (two points on the direction's worst line)}]}`, the object of `edisc profile
-/// --json` with exact values. The GIL is released meanwhile.
+/// --json` with exact values. `threads`: as for `edge` (absent or 0: all cores). The GIL is
+/// released meanwhile.
 #[pyfunction]
-#[pyo3(signature = (points, directions = 180))]
+#[pyo3(signature = (points, directions = 180, threads = None))]
 pub fn profile<'py>(
     py: Python<'py>,
     points: &Bound<'py, PyAny>,
     directions: usize,
+    threads: Option<usize>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = points_from(points)?;
-    let opts = ProfileOptions { directions };
-    let p = off_the_gil(py, None, move || edisc::profile::profile(&pts, &opts))?
-        .map_err(|e| to_py(py, e))?;
+    let opts = ProfileOptions {
+        directions,
+        threads,
+    };
+    let p = off_the_gil(py, None, move || {
+        edisc::profile::profile(&pts, &opts, &edisc::Hooks::default())
+    })?
+    .map_err(|e| to_py(py, e))?;
     let out = PyDict::new(py);
     out.set_item("max", p.max.clone())?;
     out.set_item("max_f64", to_f64(&p.max))?;

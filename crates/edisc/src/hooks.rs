@@ -20,6 +20,8 @@ pub enum Phase {
     FloatPivots,
     /// The L-infinity star sweep: steps done.
     StarSteps,
+    /// The per-orientation profile: pivots swept, then directions evaluated.
+    Profile,
 }
 
 impl Phase {
@@ -32,6 +34,7 @@ impl Phase {
             Phase::SweepPivots => "sweep",
             Phase::FloatPivots => "float sweep",
             Phase::StarSteps => "star sweep",
+            Phase::Profile => "profile",
         }
     }
 
@@ -43,6 +46,7 @@ impl Phase {
             Phase::DualEvaluate => "vertices",
             Phase::SweepPivots | Phase::FloatPivots => "pivots",
             Phase::StarSteps => "steps",
+            Phase::Profile => "pivots and directions",
         }
     }
 }

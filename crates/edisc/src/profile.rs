@@ -4,7 +4,8 @@
 //! discrepancy.
 
 use crate::certjson::rational_string;
-use crate::error::{Error, Opt, OptionError};
+use crate::error::{Error, Note, Opt, OptionError};
+use crate::hooks::{Hooks, Phase};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use primal_sweep::profile::{DirectionKind, Profile};
@@ -15,11 +16,16 @@ use serde::Serialize;
 pub struct ProfileOptions {
     /// Evenly spaced directions (and bins) in [0, 180) degrees, at least 1.
     pub directions: usize,
+    /// Worker threads (absent or 0: all cores); the profile does not depend on it.
+    pub threads: Option<usize>,
 }
 
 impl Default for ProfileOptions {
     fn default() -> Self {
-        ProfileOptions { directions: 180 }
+        ProfileOptions {
+            directions: 180,
+            threads: None,
+        }
     }
 }
 
@@ -47,13 +53,49 @@ pub fn kind_name(k: DirectionKind) -> &'static str {
     }
 }
 
-/// Computes the profile of `points`.
+/// Computes the profile of `points`: the worst line by the default engine, then the bins'
+/// estimates (one pivot sweep per point, the cost of a sweep of the points: O(N^2 log N)) and
+/// the directions exactly, on every thread asked for. Progress goes to `hooks`
+/// ([`Phase::Profile`]); a run estimated at more than a minute gets a note first.
 ///
 /// # Errors
 /// [`Error::Option`] for no directions, [`Error::Engine`] for no points.
-pub fn profile(points: &[Point], opts: &ProfileOptions) -> Result<Profile, Error> {
+pub fn profile(points: &[Point], opts: &ProfileOptions, hooks: &Hooks) -> Result<Profile, Error> {
     opts.validate()?;
-    Ok(primal_sweep::profile::profile(points, opts.directions)?)
+    let (threads, capped) = crate::threads::resolve(opts.threads);
+    if let Some(note) = capped {
+        hooks.note(&note);
+    }
+    let seconds = crate::estimate::seconds(crate::Engine::Sweep, points.len(), threads);
+    if seconds > 60.0 {
+        hooks.note(&Note::about(Opt::Directions).text(format!(
+            "the profile of N = {} points sweeps about every point once: about {} on the \
+             reference machine (an order of magnitude)",
+            points.len(),
+            crate::estimate::human(seconds)
+        )));
+    }
+    let worst = crate::edge(
+        points,
+        &crate::EdgeOptions {
+            threads: opts.threads,
+            ..crate::EdgeOptions::default()
+        },
+        &Hooks {
+            progress: None,
+            ..hooks.clone()
+        },
+    )?;
+    let worst = worst
+        .result()
+        .ok_or_else(|| Error::Internal("the default engine gave no certificate".into()))?;
+    Ok(primal_sweep::profile::profile_with(
+        points,
+        opts.directions,
+        worst,
+        threads,
+        |done, total| hooks.work(Phase::Profile, done, total),
+    ))
 }
 
 /// One direction in JSON.

@@ -48,8 +48,8 @@
 //! ```
 
 use crate::sweep::PivotSweep;
-use edge_core::EngineError;
 use edge_core::discrepancy::d_enclosure;
+use edge_core::{EdgeDiscrepancy, EngineError};
 use geom_predicates::Point;
 use geom_predicates::exact::to_common_scale;
 use num_bigint::BigInt;
@@ -267,8 +267,31 @@ pub fn direction_discrepancy(
 /// # Panics
 /// If `k == 0`, or (a bug) if the maximum differs from the sweep's edge discrepancy.
 pub fn profile(points: &[Point], k: usize) -> Result<Profile, EngineError> {
-    assert!(k > 0, "at least one direction");
     let worst = crate::sweep(points)?;
+    Ok(profile_with(points, k, &worst, 1, |_, _| {}))
+}
+
+/// Pivots per task of [`profile_with`]'s bin estimates.
+const PIVOTS_PER_TASK: usize = 64;
+
+/// [`profile`] given the edge discrepancy's worst line (from any exact engine: they all
+/// return the same certificate), on `threads` threads (0: all cores;
+/// [`crate::threads::workers`]), calling `progress(done, total)` with the pivots swept for the
+/// bin estimates (then the directions evaluated, counted as one pivot each). The result does
+/// not depend on the thread count: the bins of each task are merged in task order, the
+/// earlier line kept on a tie, as one thread would.
+///
+/// # Panics
+/// If `k == 0`, if `points` is empty, or (a bug) if the maximum differs from `worst`'s value.
+pub fn profile_with(
+    points: &[Point],
+    k: usize,
+    worst: &EdgeDiscrepancy,
+    threads: usize,
+    progress: impl Fn(u64, u64) + Sync,
+) -> Profile {
+    assert!(k > 0, "at least one direction");
+    assert!(!points.is_empty(), "at least one point");
     let centre = Point::new(0.5, 0.5).expect("in the square");
     let mut dirs: Vec<([Point; 2], DirectionKind)> = (0..k)
         .map(|j| {
@@ -278,11 +301,82 @@ pub fn profile(points: &[Point], k: usize) -> Result<Profile, EngineError> {
             ([centre, b], DirectionKind::Even)
         })
         .collect();
-    // The best candidate line of each bin, by float estimate.
+    let n = points.len();
+    // Pivots, then at most 2 k + 1 directions (the bins found, which may be fewer).
+    let total = (n + 2 * k + 1) as u64;
+    let done = std::sync::atomic::AtomicU64::new(0);
+    let report = |more: u64| {
+        let now = done.fetch_add(more, std::sync::atomic::Ordering::Relaxed) + more;
+        progress(now, total);
+    };
+    // The best candidate line of each bin, by float estimate, per task of pivots.
+    let tasks: Vec<std::ops::Range<usize>> = (0..n)
+        .step_by(PIVOTS_PER_TASK)
+        .map(|s| s..(s + PIVOTS_PER_TASK).min(n))
+        .collect();
+    let per_task = crate::threads::map_in_order(threads, tasks, |range| {
+        let bins = bin_estimates(points, range.clone(), k);
+        report(range.len() as u64);
+        bins
+    });
+    let mut bins: Vec<Option<(f64, [Point; 2])>> = vec![None; k];
+    for task in per_task {
+        for (bin, found) in bins.iter_mut().zip(task) {
+            if let Some((est, ab)) = found
+                && bin.is_none_or(|(e, _)| est > e)
+            {
+                *bin = Some((est, ab));
+            }
+        }
+    }
+    dirs.extend(
+        bins.into_iter()
+            .flatten()
+            .map(|(_, ab)| (ab, DirectionKind::BinMaximum)),
+    );
+    dirs.push((worst.certificate.through, DirectionKind::Worst));
+    let mut out = crate::threads::map_in_order(threads, dirs, |([a, b], kind)| {
+        let (value, through) =
+            direction_discrepancy(points, a, b).expect("points are not empty and a != b");
+        report(1);
+        DirectionValue {
+            theta: angle(a, b),
+            along: [a, b],
+            value,
+            through,
+            kind,
+        }
+    });
+    progress(total, total);
+    out.sort_by(|x, y| x.theta.total_cmp(&y.theta));
+    let worst_idx = out
+        .iter()
+        .position(|d| d.kind == DirectionKind::Worst)
+        .expect("pushed above");
+    let max = out.iter().map(|d| &d.value).max().expect("k >= 1").clone();
+    assert_eq!(
+        max, worst.certificate.value,
+        "bug: the profile's maximum is not the edge discrepancy"
+    );
+    Profile {
+        max,
+        directions: out,
+        worst: worst_idx,
+    }
+}
+
+/// The best candidate line of each of the `k` bins, by float estimate, over the lines whose
+/// first point (in input order) is a pivot of `pivots`; the earliest line kept on a tie.
+fn bin_estimates(
+    points: &[Point],
+    pivots: std::ops::Range<usize>,
+    k: usize,
+) -> Vec<Option<(f64, [Point; 2])>> {
     let n = points.len();
     let mut bins: Vec<Option<(f64, [Point; 2])>> = vec![None; k];
     let mut sweep = PivotSweep::default();
-    for (i, &p) in points.iter().enumerate() {
+    for i in pivots {
+        let p = points[i];
         let others = points
             .iter()
             .enumerate()
@@ -308,39 +402,7 @@ pub fn profile(points: &[Point], k: usize) -> Result<Profile, EngineError> {
             ControlFlow::Continue(())
         });
     }
-    dirs.extend(
-        bins.into_iter()
-            .flatten()
-            .map(|(_, ab)| (ab, DirectionKind::BinMaximum)),
-    );
-    dirs.push((worst.certificate.through, DirectionKind::Worst));
-    let mut out = Vec::with_capacity(dirs.len());
-    for ([a, b], kind) in dirs {
-        let (value, through) =
-            direction_discrepancy(points, a, b).expect("points are not empty and a != b");
-        out.push(DirectionValue {
-            theta: angle(a, b),
-            along: [a, b],
-            value,
-            through,
-            kind,
-        });
-    }
-    out.sort_by(|x, y| x.theta.total_cmp(&y.theta));
-    let worst_idx = out
-        .iter()
-        .position(|d| d.kind == DirectionKind::Worst)
-        .expect("pushed above");
-    let max = out.iter().map(|d| &d.value).max().expect("k >= 1").clone();
-    assert_eq!(
-        max, worst.certificate.value,
-        "bug: the profile's maximum is not the edge discrepancy"
-    );
-    Ok(Profile {
-        max,
-        directions: out,
-        worst: worst_idx,
-    })
+    bins
 }
 
 #[cfg(test)]

@@ -17,6 +17,10 @@ use std::path::PathBuf;
 pub struct ProfileOptions {
     /// Evenly spaced directions (and bins), at least 1.
     pub directions: usize,
+    /// Worker threads (absent or 0: all cores).
+    pub threads: Option<usize>,
+    /// Progress on stderr.
+    pub progress: bool,
     /// JSON instead of text.
     pub json: bool,
     /// Where to draw the plot.
@@ -27,12 +31,43 @@ pub struct ProfileOptions {
 
 /// Computes and formats the profile.
 pub fn run(points: &[Point], opts: &ProfileOptions) -> Result<String, Failure> {
+    let bar = std::sync::Arc::new(crate::progress::Progress::bar(
+        edisc::Phase::Profile.label(),
+        edisc::Phase::Profile.unit(),
+        0,
+        opts.progress,
+    ));
+    let shown = std::sync::Arc::clone(&bar);
+    let hooks = edisc::Hooks {
+        progress: Some(std::sync::Arc::new(move |e| {
+            if let edisc::Progress::Work { done, total, .. } = e {
+                shown.set_length(total);
+                shown.set(done);
+            }
+        })),
+        // Adjustments are always said; the estimate of a long run goes with the progress.
+        notes: Some({
+            let all = super::flags::note_hook();
+            let progress = opts.progress;
+            std::sync::Arc::new(move |n: &edisc::Note| {
+                if progress || n.option != edisc::Opt::Directions {
+                    all(n);
+                }
+            })
+        }),
+        stop: None,
+    };
     let p = edisc::profile::profile(
         points,
         &edisc::profile::ProfileOptions {
             directions: opts.directions,
+            threads: opts.threads,
         },
-    )?;
+        &hooks,
+    );
+    drop(hooks);
+    drop(bar); // cleared
+    let p = p?;
     if let Some(path) = &opts.svg {
         super::write_file(path, &svg(&p, &opts.title))?;
     }

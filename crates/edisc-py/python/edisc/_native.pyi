@@ -179,7 +179,9 @@ def star(
     """Star and L2-family discrepancies: "l2-star", "linf-star", "centered", "wraparound",
     "mixture"."""
 
-def profile(points: _Points, directions: int = 180) -> dict[str, Any]:
+def profile(
+    points: _Points, directions: int = 180, threads: Optional[int] = None
+) -> dict[str, Any]:
     """The per-orientation error profile D(theta), exact at each direction evaluated; its
     maximum is the edge discrepancy."""
 
