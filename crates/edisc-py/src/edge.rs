@@ -8,9 +8,9 @@
 //! The result is shaped for anytime engines too: `exact` says whether `value` is the exact
 //! discrepancy, and `lower`/`upper` bound it (both equal to `value` for an exact run). Only the
 //! `bound` engine stops early with proven bounds (`time_limit`, `gap`) or covers a part of the
-//! line space (`shard`): then `exact` is False, `value == lower` is the exact value of the best
+//! line space (`shard`): then `exact` is False, `lower` is the exact value of the best
 //! line found (its certificate verifies) and `upper` the search's proven bound over the lines
-//! not visited. On Ctrl-C every exact engine is stopped through the stop flag of
+//! not visited, while `value` is None (D is not known). On Ctrl-C every exact engine is stopped through the stop flag of
 //! [`off_the_gil`] ([`edisc::Hooks::stop`]); the float engine finishes on its thread, its answer
 //! dropped. Sets of at most
 //! [`INLINE_POINTS`] points are evaluated on the calling thread, GIL released
@@ -81,14 +81,20 @@ impl EdgeResult {
         self.report.engine.name()
     }
 
-    /// The exact edge discrepancy as a `fractions.Fraction` in lowest terms (None for the
-    /// float engine).
+    /// The exact edge discrepancy as a `fractions.Fraction` in lowest terms; None when it is
+    /// not known: for the float engine, and for a bound run that stopped early or stayed below
+    /// its `lower_bound` (then `lower` and `upper` hold the proven interval).
     #[getter]
     fn value(&self) -> Option<BigRational> {
-        self.exact_value()
+        if self.is_exact() {
+            self.exact_value()
+        } else {
+            None
+        }
     }
 
-    /// The float nearest to `value` (the float engine: its own rounded result).
+    /// The float nearest to `value` (an interval: to `lower`; the float engine: its own rounded
+    /// result).
     #[getter]
     fn value_f64(&self) -> f64 {
         match &self.report.outcome {

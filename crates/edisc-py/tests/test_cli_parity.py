@@ -84,7 +84,8 @@ def test_the_bound_engine_stopped_early_gives_a_proven_interval():
     exact = edisc.edge(pts, engine="bound").value
     r = edisc.edge(pts, engine="bound", time_limit=0.0)
     assert r.lower <= exact <= r.upper
-    assert r.value == r.lower
+    # An interval has no value; an exact run's value is both ends.
+    assert (r.value is None) if not r.exact else (r.value == r.lower == r.upper)
     # The best line found is a real line: its certificate verifies.
     assert edisc.verify(pts, r)["value"] == r.lower
     if not r.exact:

@@ -101,7 +101,8 @@ class EdgeResult:
         """The engine that computed it ("bound" for "auto")."""
     @property
     def value(self) -> Optional[Fraction]:
-        """The exact edge discrepancy, in lowest terms (None for the float engine)."""
+        """The exact edge discrepancy, in lowest terms; None when it is not known (the float
+        engine; a bound run that stopped early: then ``lower <= D <= upper``)."""
     @property
     def value_f64(self) -> float:
         """The float nearest to ``value``."""
@@ -110,7 +111,8 @@ class EdgeResult:
         """True when ``value`` is the exact edge discrepancy."""
     @property
     def lower(self) -> Optional[Fraction]:
-        """A proven lower bound (``value`` for an exact run; None for the float engine)."""
+        """A proven lower bound, the best line's exact value (``value`` for an exact run; None
+        for the float engine)."""
     @property
     def upper(self) -> Optional[Fraction]:
         """A proven upper bound (``value`` for an exact run; the bound engine's bound when it
