@@ -45,6 +45,7 @@
 //! assert_eq!(r.budget.iterations, 2_000);
 //! ```
 
+use crate::threshold::{Best, Schedule, move_across, propose_move, schedule_from_params};
 use edge_core::EdgeDiscrepancy;
 use geom_predicates::Point;
 use geom_predicates::exact::rational;
@@ -132,85 +133,7 @@ pub struct AnnealResult<S = SearchStats> {
     pub budget: Budget,
 }
 
-/// The threshold-accepting schedule that [`anneal`] and
-/// [`bound_anneal`](crate::bound_anneal::bound_anneal) share (module doc): its parameters,
-/// checked in one place, and the stage, slack and step of each iteration.
-pub(crate) struct Schedule {
-    pub stages: u32,
-    pub slack_start: f64,
-    pub step_start: f64,
-    pub step_end: f64,
-    pub aimed_fraction: f64,
-    pub grid_bits: u32,
-}
-
-impl Schedule {
-    pub(crate) fn check(&self) -> Result<(), SearchError> {
-        let bad = |what| Err(SearchError::InvalidParameter(what));
-        if self.stages == 0 {
-            return bad("stages must be at least 1");
-        }
-        if !(self.slack_start >= 0.0 && self.slack_start.is_finite()) {
-            return bad("slack_start must be a finite number >= 0");
-        }
-        let positive = |v: f64| v > 0.0 && v.is_finite();
-        if !(positive(self.step_start) && positive(self.step_end)) {
-            return bad("step_start and step_end must be finite and > 0");
-        }
-        if !(0.0..=1.0).contains(&self.aimed_fraction) {
-            return bad("aimed_fraction must be in [0, 1]");
-        }
-        if !(1..=52).contains(&self.grid_bits) {
-            return bad("grid_bits must be in 1..=52");
-        }
-        Ok(())
-    }
-
-    /// The stage (from 0) of iteration `it` (from 1) of `iterations`: equal stages.
-    pub(crate) fn stage(&self, it: u64, iterations: u64) -> u64 {
-        ((it - 1) as u128 * u128::from(self.stages) / u128::from(iterations)) as u64
-    }
-
-    /// The slack and the step of stage `s` for `n` points: the slack falls linearly from
-    /// `slack_start / n` to 0 (the last stage a strict descent), the step geometrically from
-    /// `step_start / sqrt(n)` to `step_end / sqrt(n)`.
-    pub(crate) fn slack_and_step(&self, s: u64, n: usize) -> (f64, f64) {
-        let frac = if self.stages == 1 {
-            1.0
-        } else {
-            s as f64 / f64::from(self.stages - 1)
-        };
-        let n = n as f64;
-        let slack = self.slack_start * (1.0 - frac) / n;
-        let step = self.step_start * (self.step_end / self.step_start).powf(frac) / n.sqrt();
-        (slack, step)
-    }
-
-    /// The snapping of a coordinate to the grid of multiples of `2^-grid_bits` in `[0, 1]`.
-    pub(crate) fn snap(&self) -> impl Fn(f64) -> f64 + use<> {
-        grid_snap(self.grid_bits)
-    }
-}
-
-/// The snapping of a coordinate to the grid of multiples of `2^-grid_bits` in `[0, 1]`
-/// (`grid_bits` in 1 to 52), shared by every search that moves points.
-pub(crate) fn grid_snap(grid_bits: u32) -> impl Fn(f64) -> f64 {
-    let scale = (1u64 << grid_bits) as f64;
-    move |v: f64| ((v * scale).round() / scale).clamp(0.0, 1.0)
-}
-
-impl From<&AnnealParams> for Schedule {
-    fn from(p: &AnnealParams) -> Schedule {
-        Schedule {
-            stages: p.stages,
-            slack_start: p.slack_start,
-            step_start: p.step_start,
-            step_end: p.step_end,
-            aimed_fraction: p.aimed_fraction,
-            grid_bits: p.grid_bits,
-        }
-    }
-}
+schedule_from_params!(AnnealParams);
 
 fn check(params: &AnnealParams) -> Result<(), SearchError> {
     Schedule::from(params).check()?;
@@ -257,66 +180,38 @@ pub fn anneal_observed(
     let mut search = OfflineSearch::new(start)?;
     let n = search.points().len();
     let mut rng = SearchRng::from_seed(params.seed);
-    let start_d = search.discrepancy().clone();
-    observe(search.points(), &start_d);
-    let mut best = search.points().to_vec();
-    let mut best_d = start_d.clone();
-    let mut trace = vec![TraceStep {
-        iteration: 0,
-        d: start_d.clone(),
-    }];
+    observe(search.points(), search.discrepancy());
+    let mut best = Best::start(search.points(), search.discrepancy(), ());
     let mut stats = SearchStats::default();
     let schedule = Schedule::from(params);
     let snap = schedule.snap();
-    let mut stage = u64::MAX;
     let mut step = 0.0;
-    for it in 1..=params.iterations {
-        let s = schedule.stage(it, params.iterations);
-        if s != stage {
-            stage = s;
-            let slack;
-            (slack, step) = schedule.slack_and_step(s, n);
-            if params.reset_to_best && s > 0 && *search.discrepancy() > best_d {
+    for (it, stage) in schedule.iterations(params.iterations, n) {
+        if let Some(stage) = stage {
+            step = stage.step;
+            if params.reset_to_best && stage.index > 0 && *search.discrepancy() > best.d {
                 add_stats(&mut stats, search.stats());
-                search = OfflineSearch::new(best.clone())?;
+                search = OfflineSearch::new(best.points.clone())?;
             }
-            search.set_slack(rational(slack));
+            search.set_slack(rational(stage.slack));
         }
         let Some((i, q)) = propose(&search, params, step, &mut rng, &snap) else {
             continue;
         };
         if search.try_replace(i, q) {
-            let d = search.discrepancy();
-            observe(search.points(), d);
-            if *d < best_d {
-                best_d = d.clone();
-                best.copy_from_slice(search.points());
-                trace.push(TraceStep {
-                    iteration: it,
-                    d: best_d.clone(),
-                });
-            }
+            observe(search.points(), search.discrepancy());
+            best.offer(it, search.points(), search.discrepancy(), ());
         }
     }
     add_stats(&mut stats, search.stats());
-    let discrepancy = primal_sweep::sweep(&best).expect("the pattern is not empty");
-    assert_eq!(
-        discrepancy.certificate.value, best_d,
-        "bug: the tracked discrepancy differs from the sweep from scratch"
-    );
-    Ok(AnnealResult {
-        points: best,
-        discrepancy,
-        start: start_d,
-        trace,
-        budget: Budget {
-            iterations: params.iterations,
-            accepted: stats.accepted,
-            evaluations: stats.full_evaluations,
-            seconds: clock.elapsed().as_secs_f64(),
-        },
-        stats,
-    })
+    let discrepancy = primal_sweep::sweep(&best.points).expect("the pattern is not empty");
+    let budget = Budget {
+        iterations: params.iterations,
+        accepted: stats.accepted,
+        evaluations: stats.full_evaluations,
+        seconds: clock.elapsed().as_secs_f64(),
+    };
+    Ok(best.finish(discrepancy, "sweep", stats, budget))
 }
 
 /// One proposed move `(index, new point)`, or `None` if it rounds to no change.
@@ -327,19 +222,14 @@ fn propose(
     rng: &mut SearchRng,
     snap: &impl Fn(f64) -> f64,
 ) -> Option<(usize, Point)> {
-    let pts = search.points();
-    let n = pts.len();
-    let (i, x, y) = if rng.unit() < params.aimed_fraction {
-        aimed(search, params, step, rng)?
-    } else {
-        let i = rng.below(n as u64) as usize;
-        let p = pts[i];
-        let dx = step * (rng.unit() - rng.unit());
-        let dy = step * (rng.unit() - rng.unit());
-        (i, p.x() + dx, p.y() + dy)
-    };
-    let q = Point::new(snap(x), snap(y)).expect("snapped into [0, 1]");
-    (q != pts[i]).then_some((i, q))
+    propose_move(
+        search.points(),
+        params.aimed_fraction,
+        step,
+        rng,
+        snap,
+        |rng| aimed(search, params, step, rng),
+    )
 }
 
 /// An aimed move: a point near a near-maximum line moved across it (module doc).
@@ -356,35 +246,13 @@ fn aimed(
         rng.below(lines.len() as u64) as usize
     };
     let l = lines[pick];
-    let (ax, ay) = (l.a.x(), l.a.y());
-    let (ex, ey) = (l.b.x() - ax, l.b.y() - ay);
+    let (ex, ey) = (l.b.x() - l.a.x(), l.b.y() - l.a.y());
     let len = (ex * ex + ey * ey).sqrt();
     if len == 0.0 || !len.is_finite() {
         return None;
     }
-    // The unit normal pointing to the left of a -> b.
-    let (nx, ny) = (-ey / len, ex / len);
-    // Points on the crowded side (excess: left or on) or the sparse side (deficit: right or
-    // on), by distance to the line; the three nearest.
-    let mut near: Vec<(f64, usize)> = search
-        .points()
-        .iter()
-        .enumerate()
-        .filter_map(|(k, p)| {
-            let s = (p.x() - ax) * nx + (p.y() - ay) * ny;
-            let s = if l.excess { s } else { -s };
-            (s >= 0.0).then_some((s, k))
-        })
-        .collect();
-    if near.is_empty() {
-        return None;
-    }
-    let m = near.len().min(3);
-    near.select_nth_unstable_by(m - 1, |a, b| a.0.total_cmp(&b.0));
-    let (dist, k) = near[rng.below(m as u64) as usize];
-    // Move across: to distance u * step on the other side.
-    let by = dist + step * rng.unit().max(1e-3);
-    let sign = if l.excess { -1.0 } else { 1.0 };
-    let p = search.points()[k];
-    Some((k, p.x() + sign * by * nx, p.y() + sign * by * ny))
+    // The unit normal pointing to the left of a -> b: the counted side (the crowded side with
+    // an excess, left or on; with a deficit, right or on).
+    let normal = (-ey / len, ex / len);
+    move_across(search.points(), l.a, normal, l.excess, step, rng)
 }

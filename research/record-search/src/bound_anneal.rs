@@ -93,16 +93,17 @@
 //! assert_eq!(r.discrepancy.certificate.value, primal_sweep::sweep(&r.points).unwrap().certificate.value);
 //! ```
 
-use crate::anneal::{Budget, Schedule};
+use crate::anneal::Budget;
 use crate::band::{Band, strictly_one_side};
+use crate::threshold::{Best, Schedule, move_across, propose_move, schedule_from_params};
 use edge_core::best::ExactLine;
 use edge_core::discrepancy::d_enclosure;
 use edge_core::{Candidate, Certificate, EdgeDiscrepancy, Side, count_left};
 use geom_predicates::exact::{f64_at_least, rational, to_f64};
 use geom_predicates::{Enclosure, Point};
 use num_rational::BigRational;
+use pattern_search::SearchError;
 use pattern_search::rng::SearchRng;
-use pattern_search::{SearchError, TraceStep};
 use std::collections::VecDeque;
 use std::time::Instant;
 
@@ -204,18 +205,7 @@ pub struct BoundAnnealStats {
 /// The outcome of [`bound_anneal`]: the discrepancy from scratch by [`line_bound::bound`].
 pub type BoundAnnealResult = crate::anneal::AnnealResult<BoundAnnealStats>;
 
-impl From<&BoundAnnealParams> for Schedule {
-    fn from(p: &BoundAnnealParams) -> Schedule {
-        Schedule {
-            stages: p.stages,
-            slack_start: p.slack_start,
-            step_start: p.step_start,
-            step_end: p.step_end,
-            aimed_fraction: p.aimed_fraction,
-            grid_bits: p.grid_bits,
-        }
-    }
-}
+schedule_from_params!(BoundAnnealParams);
 
 fn check(params: &BoundAnnealParams) -> Result<(), SearchError> {
     Schedule::from(params).check()?;
@@ -287,11 +277,6 @@ impl HotLine {
     fn keeps_side(&self, p: Point, q: Point) -> bool {
         strictly_one_side(self.a, self.b, p, q)
     }
-
-    /// The signed distance of `p`, positive on the counted side.
-    fn side_distance(&self, p: Point) -> f64 {
-        (p.x() - self.a.x()) * self.normal.0 + (p.y() - self.a.y()) * self.normal.1
-    }
 }
 
 /// The exact state: a pattern, its `D` and its worst line.
@@ -303,15 +288,87 @@ struct State {
     band: Option<Band>,
 }
 
+impl State {
+    /// The start's state: its exact value and worst line by a full run, and with `banded` its
+    /// band of depth `band`.
+    fn start(engine: &mut Engine, points: Vec<Point>, band: f64, banded: bool) -> State {
+        let (first, band) = if banded {
+            let (first, band) = engine.full_band(&points, band, None);
+            (first, Some(band))
+        } else {
+            (engine.exact(&points, None), None)
+        };
+        State {
+            d: first.certificate.value.clone(),
+            worst: HotLine::from_certificate(&first.certificate),
+            points,
+            band,
+        }
+    }
+
+    /// The best state so far, as the start of a stage (with `banded`, its band rebuilt).
+    fn from_best(
+        engine: &mut Engine,
+        best: &Best<Option<HotLine>>,
+        band: f64,
+        banded: bool,
+    ) -> State {
+        let band = banded.then(|| engine.full_band(&best.points, band, Some(&best.d)).1);
+        State {
+            points: best.points.clone(),
+            d: best.d.clone(),
+            worst: best.extra,
+            band,
+        }
+    }
+}
+
+/// The hot lines of the last rejections by the engine, oldest first, at most `cap` of them.
+struct Pool {
+    lines: VecDeque<HotLine>,
+    cap: usize,
+}
+
+impl Pool {
+    fn new(cap: usize) -> Pool {
+        Pool {
+            lines: VecDeque::with_capacity(cap),
+            cap,
+        }
+    }
+
+    /// Adds the line of a rejection, dropping the oldest when full.
+    fn push(&mut self, line: HotLine) {
+        if self.lines.len() == self.cap {
+            self.lines.pop_front();
+        }
+        self.lines.push_back(line);
+    }
+}
+
+/// The slack `s` of the current stage, exact, and whether it is zero (the last stage, a strict
+/// descent).
+struct Slack {
+    exact: BigRational,
+    zero: bool,
+}
+
+/// An accepted move: the exact `D(P')` (below the threshold), its worst line, and (with a band)
+/// a fresh band when the move left the old one (the band itself is updated otherwise).
+struct Accepted {
+    value: BigRational,
+    worst: Option<HotLine>,
+    fresh: Option<Band>,
+}
+
 /// The decision on a trial.
 enum Decision {
     /// A line of value proven at least the threshold.
     Reject(Option<HotLine>),
     /// The exact value is at least the threshold.
     RejectExact,
-    /// The exact value (below the threshold), its line, and (with a band) a fresh band when
-    /// the move left the old one (the band itself is updated otherwise).
-    Accept(BigRational, Option<HotLine>, Option<Band>),
+    /// The move is made.
+    Accept(Accepted),
 }
 
 /// What the engine said about a trial.
@@ -377,6 +434,73 @@ impl Engine {
         (full, Band::new(theta, lines))
     }
 
+    /// The test of moving point `i` of `state` to `trial[i]` (giving `trial`) with the stage's
+    /// `slack`: the hot lines first, then (with region tests) the lines between the two
+    /// positions, with the band when there is one (module doc). Counts the rejections (the line
+    /// of an engine's rejection joins the pool); the accepted move, `D(P') < D + s` proven.
+    fn try_move(
+        &mut self,
+        state: &mut State,
+        pool: &mut Pool,
+        trial: &[Point],
+        i: usize,
+        slack: &Slack,
+        params: &BoundAnnealParams,
+    ) -> Option<Accepted> {
+        let threshold = &state.d + &slack.exact;
+        let Some(mut lower) = hot_line_bound(state, pool, trial, &threshold) else {
+            self.stats.rejected_by_hot_line += 1;
+            return None;
+        };
+        // With region tests (and slack), the lines between the two positions decide first:
+        // every other line keeps its value, at most D < D + s (module doc).
+        let (from, q) = (state.points[i], trial[i]);
+        let kept = params.region_tests && state.worst.is_some_and(|w| w.keeps_side(from, q));
+        if kept && slack.zero {
+            self.stats.rejected_kept_worst += 1;
+            return None;
+        }
+        if kept {
+            lower = lower.max(to_f64(&state.d).next_down());
+        }
+        let region = (params.region_tests && !slack.zero).then_some([from, q]);
+        let decision = match state.band.as_mut() {
+            Some(band) => self.band_move(band, trial, &threshold, lower, [from, q], params.band),
+            None => self.plain_move(state, trial, &threshold, lower, kept, region),
+        };
+        match decision {
+            Decision::Reject(line) => {
+                self.stats.rejected_by_engine += 1;
+                if let Some(l) = line {
+                    pool.push(l);
+                }
+                None
+            }
+            Decision::RejectExact => {
+                self.stats.rejected_exact += 1;
+                None
+            }
+            Decision::Accept(accepted) => Some(accepted),
+        }
+    }
+
+    /// Makes the accepted move of point `i` to `q`, and near the band's floor (the value fallen
+    /// to `1 - band/2` of the level it was built at) builds a fresh band below the new value.
+    fn accept(&mut self, state: &mut State, (i, q): (usize, Point), a: Accepted, band: f64) {
+        self.stats.accepted += 1;
+        state.points[i] = q;
+        state.d = a.value;
+        state.worst = a.worst;
+        if a.fresh.is_some() {
+            state.band = a.fresh;
+        }
+        if let Some(theta) = state.band.as_ref().map(|b| b.theta)
+            && to_f64(&state.d) * (1.0 - band / 2.0) < theta
+        {
+            state.band = Some(self.full_band(&state.points, band, Some(&state.d)).1);
+        }
+    }
+
     /// The test of a move without a band: the region first when given (the worst line
     /// `kept`, or across it with slack), a full run where the region does not decide.
     fn plain_move(
@@ -417,7 +541,11 @@ impl Engine {
         if value >= *threshold {
             return Decision::RejectExact;
         }
-        Decision::Accept(value, worst, None)
+        Decision::Accept(Accepted {
+            value,
+            worst,
+            fresh: None,
+        })
     }
 
     /// The test of the move `region = [p, q]` (giving `trial`) with a band ([`crate::band`]):
@@ -459,11 +587,18 @@ impl Engine {
                 full.certificate.value < *threshold,
                 "bug: a value below the band is not below the threshold"
             );
-            let worst = HotLine::from_certificate(&full.certificate);
-            return Decision::Accept(full.certificate.value, worst, Some(fresh));
+            return Decision::Accept(Accepted {
+                worst: HotLine::from_certificate(&full.certificate),
+                value: full.certificate.value,
+                fresh: Some(fresh),
+            });
         }
         band.apply_move(from, q, collected);
-        Decision::Accept(value, worst, None)
+        Decision::Accept(Accepted {
+            value,
+            worst,
+            fresh: None,
+        })
     }
 
     /// "Is `D(points) >= threshold`?": a line proving it, or the exact value below it; with
@@ -542,56 +677,34 @@ pub fn bound_anneal_observed(
         return Err(SearchError::TooManyPoints);
     }
     let clock = Instant::now();
-    let n = start.len();
-    let nf = n as f64;
     let mut engine = Engine {
         stats: BoundAnnealStats::default(),
         threads: params.threads,
     };
     let banded = params.band > 0.0 && params.region_tests;
-    let (first, band) = if banded {
-        let (first, band) = engine.full_band(&start, params.band, None);
-        (first, Some(band))
-    } else {
-        (engine.exact(&start, None), None)
-    };
-    let mut state = State {
-        d: first.certificate.value.clone(),
-        worst: HotLine::from_certificate(&first.certificate),
-        points: start,
-        band,
-    };
-    let start_d = state.d.clone();
+    let mut state = State::start(&mut engine, start, params.band, banded);
     observe(0, &state.points, &state.d);
-    let mut best = (state.points.clone(), state.d.clone(), state.worst);
-    let mut trace = vec![TraceStep {
-        iteration: 0,
-        d: start_d.clone(),
-    }];
-    let mut pool: VecDeque<HotLine> = VecDeque::with_capacity(params.pool);
+    let mut best = Best::start(&state.points, &state.d, state.worst);
+    let mut pool = Pool::new(params.pool);
     let mut rng = SearchRng::from_seed(params.seed);
     let schedule = Schedule::from(params);
     let snap = schedule.snap();
-    let (mut stage, mut step, mut slack) = (u64::MAX, 0.0, BigRational::from_integer(0.into()));
-    let mut no_slack = true;
+    let mut step = 0.0;
+    let mut slack = Slack {
+        exact: rational(0.0),
+        zero: true,
+    };
     let mut trial = state.points.clone();
-    for it in 1..=params.iterations {
-        let s = schedule.stage(it, params.iterations);
-        if s != stage {
-            stage = s;
-            let slack_f;
-            (slack_f, step) = schedule.slack_and_step(s, state.points.len());
-            if params.reset_to_best && s > 0 && state.d > best.1 {
-                let band = banded.then(|| engine.full_band(&best.0, params.band, Some(&best.1)).1);
-                state = State {
-                    points: best.0.clone(),
-                    d: best.1.clone(),
-                    worst: best.2,
-                    band,
-                };
+    for (it, stage) in schedule.iterations(params.iterations, state.points.len()) {
+        if let Some(stage) = stage {
+            step = stage.step;
+            if params.reset_to_best && stage.index > 0 && state.d > best.d {
+                state = State::from_best(&mut engine, &best, params.band, banded);
             }
-            slack = rational(slack_f);
-            no_slack = slack_f == 0.0;
+            slack = Slack {
+                exact: rational(stage.slack),
+                zero: stage.slack == 0.0,
+            };
         }
         let Some((i, q)) = propose(&state, &pool, params, step, &mut rng, &snap) else {
             engine.stats.skipped += 1;
@@ -599,156 +712,64 @@ pub fn bound_anneal_observed(
         };
         trial.copy_from_slice(&state.points);
         trial[i] = q;
-        let threshold = &state.d + &slack;
-        // The hot lines, re-counted for the trial: a proven rejection is free, and otherwise
-        // a proven lower bound of D' (as is D - 1/N: one point moved).
-        let mut lower = (to_f64(&state.d) - 1.0 / nf).next_down().max(0.0);
-        let mut rejected = false;
-        for l in state.worst.iter().chain(pool.iter()) {
-            let e = d_enclosure(l.a, l.b, count_left(&trial, l.a, l.b), n);
-            if rational(e.lo) >= threshold {
-                rejected = true;
-                break;
-            }
-            lower = lower.max(e.lo);
-        }
-        if rejected {
-            engine.stats.rejected_by_hot_line += 1;
+        let Some(accepted) = engine.try_move(&mut state, &mut pool, &trial, i, &slack, params)
+        else {
             continue;
-        }
-        // With region tests (and slack), the lines between the two positions decide first:
-        // every other line keeps its value, at most D < D + s (module doc).
-        let from = state.points[i];
-        let kept = params.region_tests && state.worst.is_some_and(|w| w.keeps_side(from, q));
-        if kept && no_slack {
-            engine.stats.rejected_kept_worst += 1;
-            continue;
-        }
-        if kept {
-            lower = lower.max(to_f64(&state.d).next_down());
-        }
-        let region = (params.region_tests && !no_slack).then_some([from, q]);
-        let decision = match state.band.as_mut() {
-            Some(band) => engine.band_move(band, &trial, &threshold, lower, [from, q], params.band),
-            None => engine.plain_move(&state, &trial, &threshold, lower, kept, region),
         };
-        let (value, worst, fresh) = match decision {
-            Decision::Reject(line) => {
-                engine.stats.rejected_by_engine += 1;
-                if let Some(l) = line {
-                    if pool.len() == params.pool {
-                        pool.pop_front();
-                    }
-                    pool.push_back(l);
-                }
-                continue;
-            }
-            Decision::RejectExact => {
-                engine.stats.rejected_exact += 1;
-                continue;
-            }
-            Decision::Accept(value, worst, fresh) => (value, worst, fresh),
-        };
-        engine.stats.accepted += 1;
-        state.points[i] = q;
-        state.d = value;
-        state.worst = worst;
-        if fresh.is_some() {
-            state.band = fresh;
-        }
-        // Near the band's floor: a fresh band below the new value.
-        if let Some(theta) = state.band.as_ref().map(|b| b.theta)
-            && to_f64(&state.d) * (1.0 - params.band / 2.0) < theta
-        {
-            state.band = Some(
-                engine
-                    .full_band(&state.points, params.band, Some(&state.d))
-                    .1,
-            );
-        }
+        engine.accept(&mut state, (i, q), accepted, params.band);
         observe(it, &state.points, &state.d);
-        if state.d < best.1 {
-            best = (state.points.clone(), state.d.clone(), state.worst);
-            trace.push(TraceStep {
-                iteration: it,
-                d: best.1.clone(),
-            });
-        }
+        best.offer(it, &state.points, &state.d, state.worst);
     }
-    let discrepancy = engine.exact(&best.0, None);
-    assert_eq!(
-        discrepancy.certificate.value, best.1,
-        "bug: the tracked discrepancy differs from the engine from scratch"
-    );
+    let discrepancy = engine.exact(&best.points, None);
     let stats = engine.stats;
-    Ok(BoundAnnealResult {
-        points: best.0,
-        discrepancy,
-        start: start_d,
-        trace,
-        budget: Budget {
-            iterations: params.iterations,
-            accepted: stats.accepted,
-            evaluations: stats.engine_runs + stats.region_runs,
-            seconds: clock.elapsed().as_secs_f64(),
-        },
-        stats,
-    })
+    let budget = Budget {
+        iterations: params.iterations,
+        accepted: stats.accepted,
+        evaluations: stats.engine_runs + stats.region_runs,
+        seconds: clock.elapsed().as_secs_f64(),
+    };
+    Ok(best.finish(discrepancy, "engine", stats, budget))
 }
 
 /// One proposed move `(index, new point)`, or `None` if it rounds to no change.
 fn propose(
     state: &State,
-    pool: &VecDeque<HotLine>,
+    pool: &Pool,
     params: &BoundAnnealParams,
     step: f64,
     rng: &mut SearchRng,
     snap: &impl Fn(f64) -> f64,
 ) -> Option<(usize, Point)> {
     let pts = &state.points;
-    let (i, x, y) = if rng.unit() < params.aimed_fraction {
+    let pool = &pool.lines;
+    propose_move(pts, params.aimed_fraction, step, rng, snap, |rng| {
         let line = match state.worst {
             Some(w) if pool.is_empty() || rng.unit() < params.worst_share => w,
             _ if !pool.is_empty() => pool[rng.below(pool.len() as u64) as usize],
             _ => return None,
         };
-        aimed(pts, &line, step, rng)?
-    } else {
-        let i = rng.below(pts.len() as u64) as usize;
-        let p = pts[i];
-        let dx = step * (rng.unit() - rng.unit());
-        let dy = step * (rng.unit() - rng.unit());
-        (i, p.x() + dx, p.y() + dy)
-    };
-    let q = Point::new(snap(x), snap(y)).expect("snapped into [0, 1]");
-    (q != pts[i]).then_some((i, q))
+        move_across(pts, line.a, line.normal, line.excess, step, rng)
+    })
 }
 
-/// A point near `l` on its crowded side (excess: counted side or on it; deficit: the other side
-/// or on it), one of the three nearest, moved across it to `u * step` beyond.
-fn aimed(pts: &[Point], l: &HotLine, step: f64, rng: &mut SearchRng) -> Option<(usize, f64, f64)> {
-    let mut near: Vec<(f64, usize)> = pts
-        .iter()
-        .enumerate()
-        .filter_map(|(k, &p)| {
-            let s = l.side_distance(p);
-            let s = if l.excess { s } else { -s };
-            (s >= 0.0).then_some((s, k))
-        })
-        .collect();
-    if near.is_empty() {
-        return None;
+/// The hot lines (the worst line and the pool), re-counted for `trial` (exact orientations) and
+/// their `d` enclosed: `None` when one proves `d >= threshold` (a free rejection), else a proven
+/// lower bound of `D(P')`, the largest proven lower end of their enclosures and of `D - 1/N` (one
+/// moved point changes every `d` by at most `1/N`).
+fn hot_line_bound(
+    state: &State,
+    pool: &Pool,
+    trial: &[Point],
+    threshold: &BigRational,
+) -> Option<f64> {
+    let n = trial.len();
+    let mut lower = (to_f64(&state.d) - 1.0 / n as f64).next_down().max(0.0);
+    for l in state.worst.iter().chain(pool.lines.iter()) {
+        let e = d_enclosure(l.a, l.b, count_left(trial, l.a, l.b), n);
+        if rational(e.lo) >= *threshold {
+            return None;
+        }
+        lower = lower.max(e.lo);
     }
-    let m = near.len().min(3);
-    near.select_nth_unstable_by(m - 1, |a, b| a.0.total_cmp(&b.0));
-    let (dist, k) = near[rng.below(m as u64) as usize];
-    let by = dist + step * rng.unit().max(1e-3);
-    // Excess: towards the other side (against the normal); deficit: into the counted side.
-    let sign = if l.excess { -1.0 } else { 1.0 };
-    let p = pts[k];
-    Some((
-        k,
-        p.x() + sign * by * l.normal.0,
-        p.y() + sign * by * l.normal.1,
-    ))
+    Some(lower)
 }

@@ -59,6 +59,7 @@ pub mod population;
 pub mod starts;
 #[cfg(test)]
 mod tests;
+mod threshold;
 
 pub use anneal::{AnnealParams, AnnealResult, Budget, anneal, anneal_observed};
 pub use bound_anneal::{BoundAnnealParams, BoundAnnealResult, bound_anneal, bound_anneal_observed};

@@ -57,9 +57,9 @@
 //! counts and only moves that change the counts can lower it (`docs/records.md`, "the midline
 //! floor").
 
-use crate::anneal::grid_snap;
 use crate::line_gradient::{area_gradient_pivot, area_gradient_translation, orientation_gradient};
 use crate::lp::{Choice, Lp};
+use crate::threshold::grid_snap;
 use edge_core::{Candidate, CandidateKind, EdgeDiscrepancy};
 use geom_predicates::exact::{f64_at_least, to_f64};
 use geom_predicates::{Enclosure, Point, area_left_f64};

@@ -35,7 +35,8 @@
 //! assert!(r.discrepancy.certificate.value <= r.start_best);
 //! ```
 
-use crate::anneal::{Budget, grid_snap};
+use crate::anneal::Budget;
+use crate::threshold::grid_snap;
 use edge_core::EdgeDiscrepancy;
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
