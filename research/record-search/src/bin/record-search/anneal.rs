@@ -9,74 +9,43 @@
 //! `lattice:ANGLE,SHEAR,ASPECT,JITTER,S` or `file:PATH`). The options override
 //! [`record_search::AnnealParams`] fields. Prints the start and final `D`, the budget and the
 //! counters; writes the best pattern (shortest round-trip decimals) to `OUT`.
-use crate::start::{Error, StartSpec, Switch, out_path, write_points};
+use crate::schedule::AnnealSchedule;
+use crate::start::{Error, RunArgs, write_points};
 use record_search::{AnnealParams, anneal};
 use std::time::Instant;
 
 /// `record-search anneal`: threshold accepting on the off-line search's line table.
 #[derive(Debug, clap::Args)]
+#[command(mut_arg("aimed", |a| {
+    a.help("The fraction of moves aimed at near-maximum lines (`aimed_fraction`)")
+}))]
 pub struct Args {
-    /// Points of the pattern.
-    n: usize,
-    /// The start pattern (jittered:S, halton, grid, uniform:S, lattice:..., file:PATH).
-    start: StartSpec,
-    /// Moves proposed.
-    iterations: u64,
-    /// Seed of the moves.
-    seed: u64,
-    /// Where to write the best pattern.
-    #[arg(value_parser = out_path)]
-    out: Option<String>,
-    /// Stages of the schedule (`AnnealParams::stages`).
-    #[arg(long, default_value_t = AnnealParams::default().stages)]
-    stages: u32,
-    /// The first stage's slack, in units of 1/N (`slack_start`).
-    #[arg(long, default_value_t = AnnealParams::default().slack_start)]
-    slack: f64,
-    /// The first stage's step, in units of 1/sqrt(N) (`step_start`).
-    #[arg(long, default_value_t = AnnealParams::default().step_start)]
-    step0: f64,
-    /// The last stage's step, in units of 1/sqrt(N) (`step_end`).
-    #[arg(long, default_value_t = AnnealParams::default().step_end)]
-    step1: f64,
-    /// The fraction of moves aimed at near-maximum lines (`aimed_fraction`).
-    #[arg(long, default_value_t = AnnealParams::default().aimed_fraction)]
-    aimed: f64,
+    #[command(flatten)]
+    run: RunArgs,
+    #[command(flatten)]
+    schedule: AnnealSchedule,
     /// How many near-maximum lines the aimed moves choose from (`near_lines`).
     #[arg(long, default_value_t = AnnealParams::default().near_lines)]
     near: usize,
-    /// New coordinates are multiples of 2^-bits (`grid_bits`).
-    #[arg(long, default_value_t = AnnealParams::default().grid_bits)]
-    bits: u32,
-    /// 1: start every stage from the best pattern so far (`reset_to_best`).
-    #[arg(long, value_name = "0|1")]
-    #[arg(default_value_t = Switch(AnnealParams::default().reset_to_best))]
-    reset: Switch,
 }
 
 /// Runs the search and prints its result line.
 pub fn run(args: Args) -> Result<(), Error> {
-    let n = args.n;
-    let start = args.start.pattern(n)?;
-    let params = AnnealParams {
-        iterations: args.iterations,
-        seed: args.seed,
-        stages: args.stages,
-        slack_start: args.slack,
-        step_start: args.step0,
-        step_end: args.step1,
-        aimed_fraction: args.aimed,
+    let n = args.run.n;
+    let start = args.run.start_pattern()?;
+    let params = args.schedule.apply(AnnealParams {
+        iterations: args.run.iterations,
+        seed: args.run.seed,
         near_lines: args.near,
-        grid_bits: args.bits,
-        reset_to_best: args.reset.0,
-    };
+        ..AnnealParams::default()
+    });
     let t = Instant::now();
     let r = anneal(start, &params)?;
     let f = geom_predicates::exact::to_f64;
     println!(
         "anneal n={n} start={} D_start={:.6} D={:.6} ({}) iterations={} accepted={} \
          evaluations={} seconds={:.2} improvements={} params={params:?}",
-        args.start,
+        args.run.start,
         f(&r.start),
         f(&r.discrepancy.certificate.value),
         r.discrepancy.certificate.value,
@@ -86,7 +55,7 @@ pub fn run(args: Args) -> Result<(), Error> {
         t.elapsed().as_secs_f64(),
         r.trace.len() - 1,
     );
-    if let Some(path) = args.out {
+    if let Some(path) = args.run.out {
         write_points(&path, &r.points)?;
     }
     Ok(())

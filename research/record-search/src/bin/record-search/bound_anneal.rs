@@ -15,50 +15,31 @@
 //! pattern (shortest round-trip decimals) to `OUT` and the last accepted state to `OUT.last`
 //! (the perturbation step of a basin-hopping chain: anneal, then polish with `minimax`), and
 //! while it runs, the best so far to `OUT.partial` at most once a minute.
-use crate::start::{Error, StartSpec, Switch, out_path, write_points};
+use crate::schedule::BoundAnnealSchedule;
+use crate::start::{Error, RunArgs, Switch, write_points};
 use record_search::{BoundAnnealParams, bound_anneal_observed};
 use sampling_patterns::Point;
 use std::time::Instant;
 
 /// `record-search bound_anneal`: threshold accepting with the branch-and-bound engine's test.
 #[derive(Debug, clap::Args)]
+#[command(mut_arg("iterations", |a| {
+    a.help("Moves proposed; 0 only prints the start's exact D")
+}))]
+#[command(mut_arg("out", |a| {
+    a.help("Where to write the best pattern (and OUT.last, OUT.partial)")
+}))]
+#[command(mut_arg("aimed", |a| {
+    a.help("The fraction of moves aimed at hot lines (`aimed_fraction`)")
+}))]
 pub struct Args {
-    /// Points of the pattern.
-    n: usize,
-    /// The start pattern (jittered:S, halton, grid, uniform:S, lattice:..., file:PATH).
-    start: StartSpec,
-    /// Moves proposed; 0 only prints the start's exact D.
-    iterations: u64,
-    /// Seed of the moves.
-    seed: u64,
-    /// Where to write the best pattern (and OUT.last, OUT.partial).
-    #[arg(value_parser = out_path)]
-    out: Option<String>,
-    /// Stages of the schedule (`BoundAnnealParams::stages`).
-    #[arg(long, default_value_t = BoundAnnealParams::default().stages)]
-    stages: u32,
-    /// The first stage's slack, in units of 1/N (`slack_start`).
-    #[arg(long, default_value_t = BoundAnnealParams::default().slack_start)]
-    slack: f64,
-    /// The first stage's step, in units of 1/sqrt(N) (`step_start`).
-    #[arg(long, default_value_t = BoundAnnealParams::default().step_start)]
-    step0: f64,
-    /// The last stage's step, in units of 1/sqrt(N) (`step_end`).
-    #[arg(long, default_value_t = BoundAnnealParams::default().step_end)]
-    step1: f64,
-    /// The fraction of moves aimed at hot lines (`aimed_fraction`).
-    #[arg(long, default_value_t = BoundAnnealParams::default().aimed_fraction)]
-    aimed: f64,
+    #[command(flatten)]
+    run: RunArgs,
+    #[command(flatten)]
+    schedule: BoundAnnealSchedule,
     /// How many recent rejecting lines are kept as hot lines (`pool`).
     #[arg(long, default_value_t = BoundAnnealParams::default().pool)]
     pool: usize,
-    /// New coordinates are multiples of 2^-bits (`grid_bits`).
-    #[arg(long, default_value_t = BoundAnnealParams::default().grid_bits)]
-    bits: u32,
-    /// 1: start every stage from the best pattern so far (`reset_to_best`).
-    #[arg(long, value_name = "0|1")]
-    #[arg(default_value_t = Switch(BoundAnnealParams::default().reset_to_best))]
-    reset: Switch,
     /// 1: test a move that keeps the worst line over the lines between its two positions only
     /// (`region_tests`).
     #[arg(long, value_name = "0|1")]
@@ -77,11 +58,11 @@ pub struct Args {
 
 /// Runs the search (or evaluates the start) and prints its result line.
 pub fn run(args: Args) -> Result<(), Error> {
-    let n = args.n;
-    let start = args.start.pattern(n)?;
+    let n = args.run.n;
+    let start = args.run.start_pattern()?;
     let f = geom_predicates::exact::to_f64;
     let t = Instant::now();
-    if args.iterations == 0 {
+    if args.run.iterations == 0 {
         let opts = line_bound::Options {
             threads: 1,
             ..line_bound::Options::default()
@@ -89,30 +70,24 @@ pub fn run(args: Args) -> Result<(), Error> {
         let r = line_bound::bound_with(&start, &opts)?.result;
         println!(
             "start n={n} start={} D={:.8} D*N^(3/4)={:.4} seconds={:.3}",
-            args.start,
+            args.run.start,
             f(&r.certificate.value),
             f(&r.certificate.value) * (n as f64).powf(0.75),
             t.elapsed().as_secs_f64()
         );
         return Ok(());
     }
-    let params = BoundAnnealParams {
-        iterations: args.iterations,
-        seed: args.seed,
-        stages: args.stages,
-        slack_start: args.slack,
-        step_start: args.step0,
-        step_end: args.step1,
-        aimed_fraction: args.aimed,
+    let params = args.schedule.apply(BoundAnnealParams {
+        iterations: args.run.iterations,
+        seed: args.run.seed,
         pool: args.pool,
-        grid_bits: args.bits,
-        reset_to_best: args.reset.0,
         region_tests: args.region.0,
         worst_share: args.worst,
         threads: args.threads,
         band: args.band,
-    };
-    let out = args.out;
+        ..BoundAnnealParams::default()
+    });
+    let out = args.run.out;
     let mut best = f64::INFINITY;
     let (mut last_print, mut last_write) = (0u64, Instant::now());
     let (mut accepted, mut improved) = (0u64, false);
@@ -150,7 +125,7 @@ pub fn run(args: Args) -> Result<(), Error> {
     println!(
         "bound_anneal n={n} start={} D_start={:.8} D={:.8} ({}) D*N^(3/4)={:.4} iterations={} \
          accepted={} evaluations={} seconds={:.2} improvements={} stats={:?} params={params:?}",
-        args.start,
+        args.run.start,
         f(&r.start),
         f(&r.discrepancy.certificate.value),
         r.discrepancy.certificate.value,

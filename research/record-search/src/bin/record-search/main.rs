@@ -21,6 +21,7 @@ mod metropolis;
 mod midline_fan;
 mod minimax;
 mod population;
+mod schedule;
 mod start;
 mod symmetric;
 

@@ -29,7 +29,7 @@
 //! Prints the start and best `D` (exact and f64), the budget (moves, evaluations, accepted,
 //! seconds, evaluations per second), and writes the best set (shortest round-trip decimals) to
 //! `OUT`, also every time the best improves (so a run cut short leaves its best set).
-use crate::start::{Error, StartSpec, out_path, write_points};
+use crate::start::{Error, RunArgs, write_points};
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
@@ -47,18 +47,12 @@ fn exact_d(p: &[Point]) -> BigRational {
 
 /// `record-search metropolis`: plain Metropolis annealing, every set evaluated from scratch.
 #[derive(Debug, clap::Args)]
+#[command(mut_arg("out", |a| {
+    a.help("Where to write the best set (also whenever it improves)")
+}))]
 pub struct Args {
-    /// Points of the pattern.
-    n: usize,
-    /// The start pattern (jittered:S, halton, grid, uniform:S, lattice:..., file:PATH).
-    start: StartSpec,
-    /// Moves proposed.
-    iterations: u64,
-    /// Seed of the moves.
-    seed: u64,
-    /// Where to write the best set (also whenever it improves).
-    #[arg(value_parser = out_path)]
-    out: Option<String>,
+    #[command(flatten)]
+    run: RunArgs,
     /// The first temperature.
     #[arg(long, default_value_t = 0.01)]
     t0: f64,
@@ -79,9 +73,6 @@ pub struct Args {
 /// Runs the chain and prints its result line.
 pub fn run(args: Args) -> Result<(), Error> {
     let Args {
-        n,
-        iterations,
-        seed,
         t0,
         t1,
         mut sigma,
@@ -89,13 +80,20 @@ pub fn run(args: Args) -> Result<(), Error> {
         bits,
         ..
     } = args;
-    let out = args.out;
+    let RunArgs {
+        n,
+        iterations,
+        seed,
+        ..
+    } = args.run;
+    let out = args.run.out;
     if !(t0 > 0.0 && t1 > 0.0 && sigma > 0.0 && (1..=52).contains(&bits)) {
         return Err("t0, t1 and sigma must be positive and bits in 1..=52".into());
     }
     let scale = (bits as f64).exp2();
     let mut rng = SearchRng::from_seed(seed);
     let mut cur: Vec<Point> = args
+        .run
         .start
         .pattern(n)?
         .into_iter()
@@ -167,7 +165,7 @@ pub fn run(args: Args) -> Result<(), Error> {
          below_0.125={:.2}% iterations={iterations} evaluations={evaluations} accepted={accepted} \
          improvements={improvements} seconds={seconds:.2} evals_per_s={:.0} t0={t0} t1={t1} \
          final_sigma={sigma:.3e} bits={bits}",
-        args.start,
+        args.run.start,
         to_f64(&d_start),
         to_f64(&d_best),
         100.0 * (1.0 - to_f64(&d_best) / 0.125),

@@ -130,6 +130,36 @@ impl StartSpec {
     }
 }
 
+/// The positional arguments of the single-pattern searches, in the order the examples they
+/// replace took them: `N START ITERATIONS SEED [OUT]` (`anneal`, `bound_anneal`, `metropolis`).
+/// A subcommand words the help of `ITERATIONS` and `OUT` for itself (`mut_arg`; the explicit
+/// indices keep the order when it does).
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// Points of the pattern.
+    #[arg(index = 1)]
+    pub n: usize,
+    /// The start pattern (jittered:S, halton, grid, uniform:S, lattice:..., file:PATH).
+    #[arg(index = 2)]
+    pub start: StartSpec,
+    /// Moves proposed.
+    #[arg(index = 3)]
+    pub iterations: u64,
+    /// Seed of the moves.
+    #[arg(index = 4)]
+    pub seed: u64,
+    /// Where to write the best pattern.
+    #[arg(index = 5, value_parser = out_path)]
+    pub out: Option<String>,
+}
+
+impl RunArgs {
+    /// The start pattern with `N` points.
+    pub fn start_pattern(&self) -> Result<Vec<Point>, Error> {
+        self.start.pattern(self.n)
+    }
+}
+
 /// The points of a point file: `x y` (or `x,y`) per line, `#` starting a comment.
 fn read_points(path: &str) -> Result<Vec<Point>, Error> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
