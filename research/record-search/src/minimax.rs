@@ -337,26 +337,14 @@ fn propose(
     r: f64,
     params: &MinimaxParams,
 ) -> Option<(Vec<Point>, usize)> {
-    let n = points.len();
-    let nf = n as f64;
+    let nf = points.len() as f64;
     let theta = d * (1.0 - params.level);
     let index: HashMap<(u64, u64), usize> = points
         .iter()
         .enumerate()
         .map(|(i, p)| ((p.x().to_bits(), p.y().to_bits()), i))
         .collect();
-    // Variables: t (in units of d), and each moving point's (u, v) in units of r.
-    let mut lp = Lp::default();
-    let t = lp.add_var((0.0, 2.0));
-    let mut vars: HashMap<usize, [usize; 2]> = HashMap::new();
-    let mut var = |lp: &mut Lp, i: usize| {
-        *vars.entry(i).or_insert_with(|| {
-            let p = points[i];
-            let range = |c: f64| (((0.0 - c) / r).max(-1.0), ((1.0 - c) / r).min(1.0));
-            [lp.add_var(range(p.x())), lp.add_var(range(p.y()))]
-        })
-    };
-    let mut constraints = 0;
+    let mut model = StepModel::new(points, r);
     for (line, _) in band {
         let [a, b] = line.through;
         let area = area_left_f64(a, b);
@@ -365,88 +353,162 @@ fn propose(
             (line.counts.closed as f64 / nf - area, -1.0),
         ];
         let motion = motion(line, &index);
-        // The area's gradient with respect to each moving point.
-        let grads: Vec<(usize, [f64; 2])> = match motion {
-            Motion::Pivot(ia, ib) => {
-                let (ga, gb) = area_gradient_pivot(a, b);
-                [(ia, ga), (ib, gb)]
-                    .into_iter()
-                    .filter_map(|(i, g)| i.map(|i| (i, g)))
-                    .collect()
-            }
-            Motion::Translate(i) => vec![(i, area_gradient_translation(a, b))],
-            Motion::Fixed => Vec::new(),
-        };
-        // A point may cross a line freely where that lowers the line's active term: out of
-        // its left side when the left holds too many points, into it when too few.
-        let excess_left = terms[1].0 >= theta && terms[0].0 < theta;
-        let deficit_left = terms[0].0 >= theta && terms[1].0 < theta;
-        for (value, sign) in terms {
+        model.bound_terms(&terms, &area_gradients(&motion, a, b), theta, d);
+        if let Motion::Pivot(ia, ib) = motion {
+            // A point may cross a line freely where that lowers the line's active term: out
+            // of its left side when the left holds too many points, into it when too few.
+            let excess_left = terms[1].0 >= theta && terms[0].0 < theta;
+            let deficit_left = terms[0].0 >= theta && terms[1].0 < theta;
+            model.guard_sides([a, b], [ia, ib], (excess_left, deficit_left), params);
+        }
+    }
+    model.solve(params)
+}
+
+/// The gradient of a band line's area with respect to each point that moves it.
+fn area_gradients(motion: &Motion, a: Point, b: Point) -> Vec<(usize, [f64; 2])> {
+    match *motion {
+        Motion::Pivot(ia, ib) => {
+            let (ga, gb) = area_gradient_pivot(a, b);
+            [(ia, ga), (ib, gb)]
+                .into_iter()
+                .filter_map(|(i, g)| i.map(|i| (i, g)))
+                .collect()
+        }
+        Motion::Translate(i) => vec![(i, area_gradient_translation(a, b))],
+        Motion::Fixed => Vec::new(),
+    }
+}
+
+/// The linear program of one step as it is built: the variable `t` (in units of `d`) and each
+/// moving point's `(u, v)` (in units of the trust radius `r`, within the square), created on
+/// first use in the order of the band, and the constraints so far.
+struct StepModel<'a> {
+    points: &'a [Point],
+    r: f64,
+    lp: Lp,
+    t: usize,
+    vars: HashMap<usize, [usize; 2]>,
+    constraints: usize,
+}
+
+impl<'a> StepModel<'a> {
+    fn new(points: &'a [Point], r: f64) -> StepModel<'a> {
+        let mut lp = Lp::default();
+        let t = lp.add_var((0.0, 2.0));
+        StepModel {
+            points,
+            r,
+            lp,
+            t,
+            vars: HashMap::new(),
+            constraints: 0,
+        }
+    }
+
+    /// The variables `(u, v)` of point `i`'s move.
+    fn var(&mut self, i: usize) -> [usize; 2] {
+        let (lp, p, r) = (&mut self.lp, self.points[i], self.r);
+        *self.vars.entry(i).or_insert_with(|| {
+            let range = |c: f64| (((0.0 - c) / r).max(-1.0), ((1.0 - c) / r).min(1.0));
+            [lp.add_var(range(p.x())), lp.add_var(range(p.y()))]
+        })
+    }
+
+    /// For each term `(value, sign)` of a band line at or above `theta`: `value + sign * grad .
+    /// (r w) <= t d`, in units of `d`, with `grads` the area's gradients.
+    fn bound_terms(
+        &mut self,
+        terms: &[(f64, f64); 2],
+        grads: &[(usize, [f64; 2])],
+        theta: f64,
+        d: f64,
+    ) {
+        let r = self.r;
+        for &(value, sign) in terms {
             if value < theta {
                 continue;
             }
-            // value + sign * grad . (r w) <= t d, in units of d.
-            let mut expr: Vec<(usize, f64)> = vec![(t, -1.0)];
-            for &(i, g) in &grads {
-                let [u, v] = var(&mut lp, i);
+            let mut expr: Vec<(usize, f64)> = vec![(self.t, -1.0)];
+            for &(i, g) in grads {
+                let [u, v] = self.var(i);
                 expr.push((u, sign * g[0] * r / d));
                 expr.push((v, sign * g[1] * r / d));
             }
-            lp.add_le(expr, -value / d);
-            constraints += 1;
+            self.lp.add_le(expr, -value / d);
+            self.constraints += 1;
         }
-        // Other points near a turning line keep their side.
-        if let Motion::Pivot(ia, ib) = motion {
-            let len2 = (b.x() - a.x()).powi(2) + (b.y() - a.y()).powi(2);
-            let len = len2.sqrt();
-            for (k, &pk) in points.iter().enumerate() {
-                if Some(k) == ia || Some(k) == ib {
-                    continue;
-                }
-                let (f, g) = orientation_gradient(a, b, pk);
-                if f == 0.0
-                    || params.one_sided && ((excess_left && f > 0.0) || (deficit_left && f < 0.0))
-                {
-                    continue;
-                }
-                let s = (pk.x() - a.x()) * (b.x() - a.x()) + (pk.y() - a.y()) * (b.y() - a.y());
-                let tk = s / len2;
-                let reach = params.guard * r * (1.0 + tk.abs() + (1.0 - tk).abs());
-                if (f / len).abs() > reach {
-                    continue;
-                }
-                // sign(f) * (f + sum grad . (r w)) >= 0, in units of r * len.
-                let sf = f.signum();
-                let mut expr: Vec<(usize, f64)> = Vec::new();
-                for (i, gi) in [(ia, g[0]), (ib, g[1]), (Some(k), g[2])] {
-                    if let Some(i) = i {
-                        let [u, v] = var(&mut lp, i);
-                        expr.push((u, -sf * gi[0] / len));
-                        expr.push((v, -sf * gi[1] / len));
-                    }
-                }
-                lp.add_le(expr, f.abs() / (r * len));
-                constraints += 1;
+    }
+
+    /// The other points within `guard * r` (scaled by their position along it) of the line
+    /// through `a` and `b`, which turns with its points `ia` and `ib`, keep their side of it
+    /// (the linearised orientation); with `one_sided`, a point may leave the left side when it
+    /// holds too many points (`excess_left`) or enter it when too few (`deficit_left`).
+    fn guard_sides(
+        &mut self,
+        [a, b]: [Point; 2],
+        [ia, ib]: [Option<usize>; 2],
+        (excess_left, deficit_left): (bool, bool),
+        params: &MinimaxParams,
+    ) {
+        let r = self.r;
+        let len2 = (b.x() - a.x()).powi(2) + (b.y() - a.y()).powi(2);
+        let len = len2.sqrt();
+        for (k, &pk) in self.points.iter().enumerate() {
+            if Some(k) == ia || Some(k) == ib {
+                continue;
             }
+            let (f, g) = orientation_gradient(a, b, pk);
+            if f == 0.0
+                || params.one_sided && ((excess_left && f > 0.0) || (deficit_left && f < 0.0))
+            {
+                continue;
+            }
+            let s = (pk.x() - a.x()) * (b.x() - a.x()) + (pk.y() - a.y()) * (b.y() - a.y());
+            let tk = s / len2;
+            let reach = params.guard * r * (1.0 + tk.abs() + (1.0 - tk).abs());
+            if (f / len).abs() > reach {
+                continue;
+            }
+            // sign(f) * (f + sum grad . (r w)) >= 0, in units of r * len.
+            let sf = f.signum();
+            let mut expr: Vec<(usize, f64)> = Vec::new();
+            for (i, gi) in [(ia, g[0]), (ib, g[1]), (Some(k), g[2])] {
+                if let Some(i) = i {
+                    let [u, v] = self.var(i);
+                    expr.push((u, -sf * gi[0] / len));
+                    expr.push((v, -sf * gi[1] / len));
+                }
+            }
+            self.lp.add_le(expr, f.abs() / (r * len));
+            self.constraints += 1;
         }
     }
-    if vars.is_empty() {
-        return None;
+
+    /// The program solved (minimising `t`, by the solver its size picks) and its moves rounded
+    /// to the grid, with the number of constraints; `None` when nothing moves, the solver fails
+    /// or the rounded step moves nothing.
+    fn solve(self, params: &MinimaxParams) -> Option<(Vec<Point>, usize)> {
+        if self.vars.is_empty() {
+            return None;
+        }
+        let choice = Choice {
+            interior_point_vars: params.interior_point_vars,
+            first_order_vars: params.first_order_vars,
+            first_order_iterations: params.first_order_iterations,
+        };
+        let solution = self.lp.minimise(self.t, &choice)?;
+        let snap = grid_snap(params.grid_bits);
+        let (points, r) = (self.points, self.r);
+        let mut trial = points.to_vec();
+        let mut moved = false;
+        for (&i, &[u, v]) in &self.vars {
+            let p = points[i];
+            let q =
+                Point::new(snap(p.x() + r * solution[u]), snap(p.y() + r * solution[v])).ok()?;
+            moved |= q != p;
+            trial[i] = q;
+        }
+        moved.then_some((trial, self.constraints))
     }
-    let choice = Choice {
-        interior_point_vars: params.interior_point_vars,
-        first_order_vars: params.first_order_vars,
-        first_order_iterations: params.first_order_iterations,
-    };
-    let solution = lp.minimise(t, &choice)?;
-    let snap = grid_snap(params.grid_bits);
-    let mut trial = points.to_vec();
-    let mut moved = false;
-    for (&i, &[u, v]) in &vars {
-        let p = points[i];
-        let q = Point::new(snap(p.x() + r * solution[u]), snap(p.y() + r * solution[v])).ok()?;
-        moved |= q != p;
-        trial[i] = q;
-    }
-    moved.then_some((trial, constraints))
 }

@@ -216,35 +216,13 @@ pub fn population_anneal(
     check(params, start)?;
     let clock = Instant::now();
     let n = start.map_or(params.n, <[Point]>::len);
-    let snap = grid_snap(params.grid_bits);
     let mut rng = SearchRng::from_seed(params.seed);
-    let mut chains: Vec<Chain> = (0..params.chains)
-        .map(|family| {
-            let raw: Vec<Point> = match start {
-                Some(s) => s.to_vec(),
-                None => (0..n).map(|_| rng.point()).collect(),
-            };
-            let points: Vec<Point> = raw
-                .iter()
-                .map(|p| Point::new(snap(p.x()), snap(p.y())).expect("snapped into the square"))
-                .collect();
-            let d = exact_d(&points);
-            Chain {
-                f: to_f64(&d),
-                points,
-                d,
-                family,
-            }
-        })
-        .collect();
+    let mut chains = first_population(start, n, params, &mut rng);
     let mut budget = Budget {
         evaluations: params.chains as u64,
         ..Budget::default()
     };
-    let first = chains
-        .iter()
-        .min_by(|a, b| a.d.cmp(&b.d))
-        .expect("chains >= 1");
+    let first = lowest(&chains);
     let (mut best, mut best_d) = (first.points.clone(), first.d.clone());
     let start_best = best_d.clone();
     let temperature = |k: usize| match params.steps {
@@ -255,44 +233,11 @@ pub fn population_anneal(
     for k in 0..params.steps {
         let t = temperature(k);
         if k > 0 {
-            let beta_step = 1.0 / t - 1.0 / temperature(k - 1);
-            let f_min = chains.iter().map(|c| c.f).fold(f64::INFINITY, f64::min);
-            let weights: Vec<f64> = chains
-                .iter()
-                .map(|c| (-beta_step * (c.f - f_min)).exp())
-                .collect();
-            let picks = systematic(&weights, rng.unit());
-            chains = picks.into_iter().map(|i| chains[i].clone()).collect();
+            chains = resample(&chains, 1.0 / t - 1.0 / temperature(k - 1), &mut rng);
         }
-        let (mut tried, mut taken) = (0u64, 0u64);
-        for c in &mut chains {
-            for _ in 0..params.moves {
-                budget.iterations += 1;
-                let i = rng.below(n as u64) as usize;
-                let old = c.points[i];
-                let q = gaussian_move(&mut rng, old, sigma, params.grid_bits);
-                let u = rng.unit();
-                if q == old {
-                    continue;
-                }
-                tried += 1;
-                c.points[i] = q;
-                let d = exact_d(&c.points);
-                budget.evaluations += 1;
-                let f = to_f64(&d);
-                if f <= c.f || u < (-(f - c.f) / t).exp() {
-                    taken += 1;
-                    (c.f, c.d) = (f, d);
-                } else {
-                    c.points[i] = old;
-                }
-            }
-        }
+        let (tried, taken) = metropolis_moves(&mut chains, t, sigma, params, &mut rng, &mut budget);
         budget.accepted += taken;
-        let low = chains
-            .iter()
-            .min_by(|a, b| a.d.cmp(&b.d))
-            .expect("chains >= 1");
+        let low = lowest(&chains);
         if low.d < best_d {
             (best, best_d) = (low.points.clone(), low.d.clone());
         }
@@ -307,15 +252,12 @@ pub fn population_anneal(
             sigma / 1.1
         }
         .clamp(1e-7, 0.5);
-        let mut families: Vec<usize> = chains.iter().map(|c| c.family).collect();
-        families.sort_unstable();
-        families.dedup();
         observe(&StepReport {
             step: k,
             temperature: t,
             chains: &chains,
             best: &best_d,
-            families: families.len(),
+            families: families(&chains),
             acceptance,
             sigma,
         });
@@ -333,6 +275,107 @@ pub fn population_anneal(
         chains,
         budget,
     })
+}
+
+/// The first population: `params.chains` chains, each a copy of `start` or (without one) `n`
+/// uniform points drawn in turn, snapped to the grid and evaluated exactly; chain `k` founds
+/// family `k`.
+fn first_population(
+    start: Option<&[Point]>,
+    n: usize,
+    params: &PopulationParams,
+    rng: &mut SearchRng,
+) -> Vec<Chain> {
+    let snap = grid_snap(params.grid_bits);
+    (0..params.chains)
+        .map(|family| {
+            let raw: Vec<Point> = match start {
+                Some(s) => s.to_vec(),
+                None => (0..n).map(|_| rng.point()).collect(),
+            };
+            let points: Vec<Point> = raw
+                .iter()
+                .map(|p| Point::new(snap(p.x()), snap(p.y())).expect("snapped into the square"))
+                .collect();
+            let d = exact_d(&points);
+            Chain {
+                f: to_f64(&d),
+                points,
+                d,
+                family,
+            }
+        })
+        .collect()
+}
+
+/// The chain of the least exact `D` (the first of them).
+fn lowest(chains: &[Chain]) -> &Chain {
+    chains
+        .iter()
+        .min_by(|a, b| a.d.cmp(&b.d))
+        .expect("chains >= 1")
+}
+
+/// The population resampled for the step from inverse temperature `beta` to `beta +
+/// beta_step`: systematic resampling (one uniform draw) by the Boltzmann weights
+/// `exp(-beta_step (f - f_min))`, shifted by the least `f` so that they stay finite.
+fn resample(chains: &[Chain], beta_step: f64, rng: &mut SearchRng) -> Vec<Chain> {
+    let f_min = chains.iter().map(|c| c.f).fold(f64::INFINITY, f64::min);
+    let weights: Vec<f64> = chains
+        .iter()
+        .map(|c| (-beta_step * (c.f - f_min)).exp())
+        .collect();
+    let picks = systematic(&weights, rng.unit());
+    picks.into_iter().map(|i| chains[i].clone()).collect()
+}
+
+/// `params.moves` Metropolis moves of each chain in turn at temperature `t`: a uniform point
+/// gets a [`gaussian_move`] of deviation `sigma`, evaluated exactly from scratch and taken with
+/// probability `min(1, exp(-(f' - f)/t))` on the f64 values (a move that rounds to no change is
+/// not tried). Counts the proposals and evaluations in `budget`; returns the moves tried and
+/// taken.
+fn metropolis_moves(
+    chains: &mut [Chain],
+    t: f64,
+    sigma: f64,
+    params: &PopulationParams,
+    rng: &mut SearchRng,
+    budget: &mut Budget,
+) -> (u64, u64) {
+    let (mut tried, mut taken) = (0u64, 0u64);
+    for c in chains {
+        let n = c.points.len();
+        for _ in 0..params.moves {
+            budget.iterations += 1;
+            let i = rng.below(n as u64) as usize;
+            let old = c.points[i];
+            let q = gaussian_move(rng, old, sigma, params.grid_bits);
+            let u = rng.unit();
+            if q == old {
+                continue;
+            }
+            tried += 1;
+            c.points[i] = q;
+            let d = exact_d(&c.points);
+            budget.evaluations += 1;
+            let f = to_f64(&d);
+            if f <= c.f || u < (-(f - c.f) / t).exp() {
+                taken += 1;
+                (c.f, c.d) = (f, d);
+            } else {
+                c.points[i] = old;
+            }
+        }
+    }
+    (tried, taken)
+}
+
+/// Distinct first-step ancestors among the chains.
+fn families(chains: &[Chain]) -> usize {
+    let mut families: Vec<usize> = chains.iter().map(|c| c.family).collect();
+    families.sort_unstable();
+    families.dedup();
+    families.len()
 }
 
 #[cfg(test)]
