@@ -1,15 +1,14 @@
 //! The L2-star discrepancy against an exact rational evaluation, across algorithms, and
 //! against the paper's Table 1 and the Poisson expectation.
 
+mod common;
+
 use box_discrepancy::{L2Star, Point, l2_star, l2_star_warnock};
+use common::{assert_nearest, degenerate_sets, p};
 use geom_predicates::exact::rational;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use sampling_patterns as sp;
-
-fn p(x: f64, y: f64) -> Point {
-    Point::new(x, y).unwrap()
-}
 
 fn int(v: i64) -> BigRational {
     BigRational::from_integer(BigInt::from(v))
@@ -45,12 +44,9 @@ fn check_exact(points: &[Point]) -> L2Star {
     assert_eq!(fast.squared, want);
     assert_eq!(slow, fast);
     // The f64 is the nearest one: within half an ulp.
-    let err = (rational(fast.squared_f64) - &want).abs();
-    assert!(err <= rational(fast.squared_f64 * f64::EPSILON / 2.0));
+    assert_nearest(fast.squared_f64, &want);
     fast
 }
-
-use num_traits::Signed;
 
 #[test]
 fn one_point_by_hand() {
@@ -74,32 +70,9 @@ fn matches_the_rational_formula_on_every_scale() {
         sp::halton(25),
         sp::grid(5),
         sp::r2(30),
-        vec![
-            p(0.0, 0.0),
-            p(1.0, 1.0),
-            p(0.0, 1.0),
-            p(1.0, 0.0),
-            p(0.5, 0.5),
-        ],
-        vec![p(0.3, 0.3); 7],
-        // G between 63 and 126: the native two-limb path.
-        vec![
-            p(1e-20, 0.3),
-            p(0.7, 2f64.powi(-70)),
-            p(0.1, 0.2),
-            p(1.0 / 3.0, 2.0 / 3.0),
-        ],
         sp::zaremba(3000)[..40].to_vec(),
-        vec![p(1e-30, 0.5), p(0.5, 1e-40), p(0.1, 0.7)],
-        vec![
-            p(f64::from_bits(1), 0.25),
-            p(0.75, f64::MIN_POSITIVE),
-            p(0.2, 0.9),
-        ],
     ];
-    let mut dup = sp::uniform(10, 2);
-    dup.extend_from_within(..);
-    sets.push(dup);
+    sets.extend(degenerate_sets());
     for s in &sets {
         check_exact(s);
     }

@@ -1,16 +1,15 @@
 //! The centered, wrap-around and mixture L2 discrepancies against a direct exact evaluation
 //! of SciPy's pair formulas, term by term in `BigRational` (`O(N^2)`).
 
+mod common;
+
 use box_discrepancy::{L2Discrepancy, L2Kind, Point, l2_discrepancy, l2_family};
+use common::{assert_nearest, degenerate_sets, p};
 use geom_predicates::exact::rational;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::Signed;
 use sampling_patterns as sp;
-
-fn p(x: f64, y: f64) -> Point {
-    Point::new(x, y).unwrap()
-}
 
 fn q(n: i64, d: i64) -> BigRational {
     BigRational::new(BigInt::from(n), BigInt::from(d))
@@ -70,8 +69,7 @@ fn check(points: &[Point]) -> [L2Discrepancy; 3] {
         assert_eq!(d, &l2_discrepancy(points, d.kind).unwrap());
         assert!(!d.squared.is_negative());
         // The f64 is within half an ulp of the exact square.
-        let err = (rational(d.squared_f64) - &want).abs();
-        assert!(err <= rational(d.squared_f64 * f64::EPSILON / 2.0));
+        assert_nearest(d.squared_f64, &want);
     }
     all
 }
@@ -99,36 +97,8 @@ fn matches_the_direct_formula_on_small_and_degenerate_sets() {
         sp::halton(25),
         sp::grid(5),
         sp::grid(4),
-        vec![
-            p(0.0, 0.0),
-            p(1.0, 1.0),
-            p(0.0, 1.0),
-            p(1.0, 0.0),
-            p(0.5, 0.5),
-        ],
-        vec![p(0.3, 0.3); 6],
-        vec![
-            p(0.5, 0.1),
-            p(0.5, 0.7),
-            p(0.5, 0.5),
-            p(0.2, 0.5),
-            p(0.9, 0.5),
-        ],
-        vec![
-            p(1e-20, 0.3),
-            p(0.7, 2f64.powi(-70)),
-            p(1.0 / 3.0, 2.0 / 3.0),
-        ],
-        vec![p(1e-300, 0.5), p(0.5, 1e-200), p(0.25, 0.75)],
-        vec![
-            p(f64::from_bits(1), 0.25),
-            p(0.75, f64::MIN_POSITIVE),
-            p(0.5f64.next_up(), 0.5f64.next_down()),
-        ],
     ];
-    let mut dup = sp::uniform(10, 3);
-    dup.extend_from_within(..);
-    sets.push(dup);
+    sets.extend(degenerate_sets());
     for s in &sets {
         check(s);
     }
