@@ -695,6 +695,17 @@ struct Box2 {
     dv: u8,
 }
 
+/// A cell as it is replayed: its box, its index in the code stream, its undecided points
+/// `arena[off..off + len]` and the weight `below` strictly below its lowest line.
+#[derive(Clone, Copy)]
+struct Cell {
+    b: Box2,
+    index: u64,
+    off: usize,
+    len: usize,
+    below: u64,
+}
+
 impl<'a> Replay<'a> {
     fn new(
         points: &[Point],
@@ -801,23 +812,24 @@ impl<'a> Replay<'a> {
     fn visit(&mut self, b: Box2, off: usize, len: usize, below: u64) -> Result<(), ProofError> {
         let (index, code) = self.code()?;
         self.stats.cells += 1;
+        let cell = Cell {
+            b,
+            index,
+            off,
+            len,
+            below,
+        };
         match code {
-            0 => self.split(b, index, off, len, below),
-            1 => self.dropped(b, index, off, len, below),
-            _ => self.leaf(b, index, off, len, below),
+            0 => self.split(cell),
+            1 => self.dropped(cell),
+            _ => self.leaf(cell),
         }
     }
 
-    fn split(
-        &mut self,
-        b: Box2,
-        index: u64,
-        off: usize,
-        len: usize,
-        below: u64,
-    ) -> Result<(), ProofError> {
+    fn split(&mut self, cell: Cell) -> Result<(), ProofError> {
+        let b = cell.b;
         let along_u = match (b.du < MAX_DEPTH, b.dv < MAX_DEPTH) {
-            (false, false) => return Err(ProofError::TooDeep(self.at(&b, index))),
+            (false, false) => return Err(ProofError::TooDeep(self.at(&b, cell.index))),
             (true, false) => true,
             (false, true) => false,
             (true, true) => b.du <= b.dv,
@@ -833,12 +845,12 @@ impl<'a> Replay<'a> {
         }
         let top = self.arena.len();
         // The lower half keeps the points not strictly above its highest line.
-        let (lo_len, _) = self.keep(off, len, (lo.u[1], lo.v[1]), Ordering::Greater);
-        self.visit(lo, top, lo_len, below)?;
+        let (lo_len, _) = self.keep(cell.off, cell.len, (lo.u[1], lo.v[1]), Ordering::Greater);
+        self.visit(lo, top, lo_len, cell.below)?;
         self.arena.truncate(top);
         // The upper half: the points strictly below its lowest line join `below`.
-        let (hi_len, gone) = self.keep(off, len, (hi.u[0], hi.v[0]), Ordering::Less);
-        self.visit(hi, top, hi_len, below + gone)?;
+        let (hi_len, gone) = self.keep(cell.off, cell.len, (hi.u[0], hi.v[0]), Ordering::Less);
+        self.visit(hi, top, hi_len, cell.below + gone)?;
         self.arena.truncate(top);
         Ok(())
     }
@@ -883,23 +895,16 @@ impl<'a> Replay<'a> {
         self.arena[off..off + len].iter().map(|p| p.2).sum()
     }
 
-    fn dropped(
-        &mut self,
-        b: Box2,
-        index: u64,
-        off: usize,
-        len: usize,
-        below: u64,
-    ) -> Result<(), ProofError> {
+    fn dropped(&mut self, cell: Cell) -> Result<(), ProofError> {
         self.stats.dropped += 1;
-        let ([u0, u1], [v0, v1]) = (b.u, b.v);
+        let ([u0, u1], [v0, v1]) = (cell.b.u, cell.b.v);
         // Exact in f64 (sums and differences of the corners). Every line steeper than 1 lies
         // in the other family's root; a line below 0 or above 1 on all of [0, 1] misses the
         // closed square.
         if v0 - u1 > 1.0 || u0 - v1 > 1.0 || (u1 < 0.0 && v1 < 0.0) || (u0 > 1.0 && v0 > 1.0) {
             return Ok(());
         }
-        let und = self.undecided_weight(off, len);
+        let (below, und) = (cell.below, self.undecided_weight(cell.off, cell.len));
         let (_, a1) = area_below_f64(u1, v1);
         let (a0, _) = area_below_f64(u0, v0);
         let nf = self.nf;
@@ -915,21 +920,15 @@ impl<'a> Replay<'a> {
             .max(BigRational::new(BigInt::from(below + und), n) - a0);
         if ub > *self.value {
             return Err(ProofError::DroppedAboveValue {
-                cell: self.at(&b, index),
+                cell: self.at(&cell.b, cell.index),
                 bound: Box::new(ub),
             });
         }
         Ok(())
     }
 
-    fn leaf(
-        &mut self,
-        b: Box2,
-        index: u64,
-        off: usize,
-        len: usize,
-        below: u64,
-    ) -> Result<(), ProofError> {
+    fn leaf(&mut self, cell: Cell) -> Result<(), ProofError> {
+        let (b, len) = (cell.b, cell.len);
         self.stats.leaves += 1;
         let work = leaf_work(len as u64);
         let total = self
@@ -939,14 +938,14 @@ impl<'a> Replay<'a> {
             .saturating_add(work);
         if total > self.budget.max {
             return Err(ProofError::OverBudget {
-                cell: self.at(&b, index),
+                cell: self.at(&b, cell.index),
                 points: len as u64,
                 work: total,
                 budget: self.budget.max,
             });
         }
         self.stats.leaf_work += work;
-        let ids: Vec<(f64, f64, u64)> = self.arena[off..off + len].to_vec();
+        let ids: Vec<(f64, f64, u64)> = self.arena[cell.off..cell.off + len].to_vec();
         let corners = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
         // The cell's corner-line areas bound every line's area in it.
         let areas = (
@@ -955,9 +954,9 @@ impl<'a> Replay<'a> {
         );
         let leaf = Leaf {
             b,
-            index,
+            index: cell.index,
             ids: &ids,
-            below,
+            below: cell.below,
             areas,
         };
         let total: u64 = ids.iter().map(|p| p.2).sum();
