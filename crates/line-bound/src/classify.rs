@@ -4,8 +4,9 @@
 //! the frame of the cell's family. Splitting a cell halves one side; the lower half keeps the
 //! parent's lowest line and gets a new highest line, the upper half the reverse. So each child
 //! tests every undecided point of the parent against ONE line `y = a + s x`:
-//! [`keep_not_above`] drops the points proven strictly above it (for the lower child),
-//! [`keep_not_below`] drops and weighs the points proven strictly below it (for the upper child).
+//! [`Soa::keep_not_above`] drops the points proven strictly above it (for the lower child),
+//! [`Soa::keep_not_below`] drops and weighs the points proven strictly below it (for the upper
+//! child).
 //! Both compact branch-free into a destination slice.
 //!
 //! # The margin
@@ -17,6 +18,12 @@
 //! `fl(y - fl(t)) > MARGIN = 8u` implies `y - fl(t) > 8u` and hence `y - t > 2u > 0`: the point
 //! is strictly above the line. Likewise `fl(fl(t) - y) > MARGIN` proves it strictly below. A
 //! point within the margin stays undecided, which is always safe (it only loosens the bound).
+
+use std::ops::Range;
+
+/// A line `y = a + s x` of a cell's frame, as `(a, s)`: its height at `x = 0` and its slope
+/// ([`Cell::low_line`](crate::cell::Cell::low_line), [`high_line`](crate::cell::Cell::high_line)).
+pub type Line = (f64, f64);
 
 /// The float margin of a proven strict side (module doc): `8 * 2^-53`.
 pub const MARGIN: f64 = 8.0 * (f64::EPSILON / 2.0);
@@ -63,35 +70,22 @@ impl Soa {
         self.ys.copy_within(src..src + len, dst);
         self.ws.copy_within(src..src + len, dst);
     }
-}
 
-/// Copies the points `src..src + len` of `soa` that are NOT proven strictly above `y = a + s x`
-/// to `dst..` (with `dst >= src + len`, and room for `len` points there); returns how many, and
-/// the total weight of those proven above.
-#[inline]
-pub fn keep_not_above(
-    soa: &mut Soa,
-    src: usize,
-    len: usize,
-    dst: usize,
-    a: f64,
-    s: f64,
-) -> (usize, u64) {
-    keep_undecided::<true>(soa, src, len, dst, a, s)
-}
+    /// Copies the points `src` that are NOT proven strictly above the `line`, `y = a + s x`,
+    /// to `dst..` (with `dst >= src.end`, and room for `src.len()` points there); returns how
+    /// many, and the total weight of those proven above.
+    #[inline]
+    pub fn keep_not_above(&mut self, src: Range<usize>, dst: usize, line: Line) -> (usize, u64) {
+        keep_undecided::<true>(self, src, dst, line)
+    }
 
-/// Copies the points `src..src + len` NOT proven strictly below `y = a + s x` to `dst..` (as
-/// [`keep_not_above`]); returns how many, and the total weight of those proven below.
-#[inline]
-pub fn keep_not_below(
-    soa: &mut Soa,
-    src: usize,
-    len: usize,
-    dst: usize,
-    a: f64,
-    s: f64,
-) -> (usize, u64) {
-    keep_undecided::<false>(soa, src, len, dst, a, s)
+    /// Copies the points `src` NOT proven strictly below the `line` to `dst..` (as
+    /// [`keep_not_above`](Soa::keep_not_above)); returns how many, and the total weight of those
+    /// proven below.
+    #[inline]
+    pub fn keep_not_below(&mut self, src: Range<usize>, dst: usize, line: Line) -> (usize, u64) {
+        keep_undecided::<false>(self, src, dst, line)
+    }
 }
 
 /// The one compaction loop: drops the points proven strictly above the line (`ABOVE`) or
@@ -100,12 +94,13 @@ pub fn keep_not_below(
 #[inline(always)]
 fn keep_undecided<const ABOVE: bool>(
     soa: &mut Soa,
-    src: usize,
-    len: usize,
+    src: Range<usize>,
     dst: usize,
-    a: f64,
-    s: f64,
+    (a, s): Line,
 ) -> (usize, u64) {
+    // A start and a length by subtraction: `src.len()` (the iterator's length) instead cost
+    // about 15% of a whole single-threaded search (measured with the `engines` example).
+    let (src, len) = (src.start, src.end - src.start);
     let (sx, dx) = soa.xs.split_at_mut(dst);
     let (sy, dy) = soa.ys.split_at_mut(dst);
     let (sw, dw) = soa.ws.split_at_mut(dst);
@@ -169,8 +164,8 @@ mod tests {
         for (i, &(a, s)) in lines.iter().enumerate() {
             soa.resize(n + 1);
             let (x, y) = (soa.xs[i], soa.ys[i]);
-            let (kept_a, wa) = keep_not_above(&mut soa, i, 1, n, a, s);
-            let (kept_b, w) = keep_not_below(&mut soa, i, 1, n, a, s);
+            let (kept_a, wa) = soa.keep_not_above(i..i + 1, n, (a, s));
+            let (kept_b, w) = soa.keep_not_below(i..i + 1, n, (a, s));
             let side = exact_side(x, y, a, s);
             if kept_a == 0 {
                 assert_eq!(side, 1, "({x}, {y}) against {a} + {s} x");

@@ -38,7 +38,7 @@
 //! differ), and finish their part of the search.
 
 use crate::cell::{Cell, Half};
-use crate::classify::{Soa, keep_not_above, keep_not_below};
+use crate::classify::Soa;
 use crate::search::{Options, upper_bound};
 
 /// A candidate line visited by a radial sweep, in classifications (module doc).
@@ -111,10 +111,8 @@ pub fn first_leaf(
             cell.half(along_u, Half::High),
         );
         cur.resize(3 * k);
-        let (a, s) = lo.high_line();
-        let (k_lo, above_w) = keep_not_above(&mut cur, 0, k, k, a, s);
-        let (a, s) = hi.low_line();
-        let (k_hi, below_w) = keep_not_below(&mut cur, 0, k, k + k_lo, a, s);
+        let (k_lo, above_w) = cur.keep_not_above(0..k, k, lo.high_line());
+        let (k_hi, below_w) = cur.keep_not_below(0..k, k + k_lo, hi.low_line());
         *classifications += 2 * k as u64;
         let ub_lo = upper_bound(&lo, below, und - above_w, nf);
         let ub_hi = upper_bound(&hi, below + below_w, und - below_w, nf);

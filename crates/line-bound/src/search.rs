@@ -34,7 +34,7 @@
 //! The work counters do depend on the order (how early good lines are found).
 
 use crate::cell::{Cell, Family, Half};
-use crate::classify::{Soa, keep_not_above, keep_not_below};
+use crate::classify::Soa;
 use crate::give_up;
 use crate::hash::points_sha256;
 use crate::leaf::Leaf;
@@ -673,10 +673,10 @@ impl<'a, 's> Search<'a, 's> {
         if self.arena.len() < o + 3 * k {
             self.arena.resize(o + 3 * k);
         }
-        let (a, s) = lo.high_line();
-        let (k_lo, above_w) = keep_not_above(&mut self.arena, o, k, o + k, a, s);
-        let (a, s) = hi.low_line();
-        let (k_hi, below_w) = keep_not_below(&mut self.arena, o, k, o + k + k_lo, a, s);
+        let (k_lo, above_w) = self.arena.keep_not_above(o..o + k, o + k, lo.high_line());
+        let (k_hi, below_w) = self
+            .arena
+            .keep_not_below(o..o + k, o + k + k_lo, hi.low_line());
         self.tracker.stats.classifications += 2 * k as u64;
         let child = |cell: Cell, len: usize, below: u64, und: u64| Frame {
             cell,
@@ -796,10 +796,8 @@ pub fn search(
             // (no-ops for the whole roots, whose lines run below and above the square).
             let k = pts.len();
             pts.resize(3 * k);
-            let (a, sl) = cell.high_line();
-            let (k1, above) = keep_not_above(&mut pts, 0, k, k, a, sl);
-            let (a, sl) = cell.low_line();
-            let (k2, below) = keep_not_below(&mut pts, k, k1, 2 * k, a, sl);
+            let (k1, above) = pts.keep_not_above(0..k, k, cell.high_line());
+            let (k2, below) = pts.keep_not_below(k..k + k1, 2 * k, cell.low_line());
             first.tracker.stats.classifications += (k + k1) as u64;
             let mut undecided = Soa::default();
             for i in 2 * k..2 * k + k2 {
