@@ -763,76 +763,150 @@ pub fn search(
     // When pruning does not pay, the sweep instead (crate::give_up): on the work for a whole
     // run, on the probe alone for a shard (whose decision must be every shard's).
     let may_give_up = opts.prune && opts.collect_above.is_none();
-    let budget = give_up::budget(distinct.len() as u64);
     if may_give_up && shard.is_none() {
-        shared.work_budget = budget;
+        shared.work_budget = give_up::budget(distinct.len() as u64);
         shared.sweep_work = give_up::sweep_cost(distinct.len() as u64);
     }
     let probe = may_give_up && opts.separating.is_none();
-    // Phase 1: one thread, down to TASK_DEPTH.
-    let (mut tracker_stats, max, first_collected, tasks, stopped_open, mut terminals) = {
-        let mut first = Search::new(n, opts, &shared);
-        first.emit_depth = Some(TASK_DEPTH);
-        for [a, b] in Point::CORNER_PAIRS {
-            first
-                .tracker
-                .offer_always([a, b], count_left(all, a, b), CandidateKind::CornerPair);
+    let mut first = first_phase(distinct, all, roots, opts, &shared, probe);
+    let tasks = ordered_tasks(std::mem::take(&mut first.tasks), shard);
+    shared.open = tasks
+        .iter()
+        .map(|t| AtomicU64::new(t.ub.to_bits()))
+        .collect();
+    shared.task_weight = tasks.iter().map(Task::weight).sum();
+    let merged = second_phase(first, tasks, n, opts, &shared);
+    let whole = shard.is_none()
+        && opts.separating.is_none()
+        && roots == Family::BOTH.map(Cell::root).as_slice();
+    if shared.give_up.load(Ordering::Relaxed) {
+        return swept_instead(merged, all, shard, opts, &shared, whole);
+    }
+    let Merged {
+        mut tracker,
+        open,
+        stopped,
+        terminals,
+    } = merged;
+    let mut collected = std::mem::take(&mut tracker.collected);
+    collected.sort_by_key(|(c, _)| description_key(c));
+    collected.dedup_by_key(|(c, _)| description_key(c));
+    let (certificate, stats) = tracker.finish()?;
+    let proof = terminals.filter(|_| whole && !stopped).map(|cells| Proof {
+        n: n as u64,
+        points_sha256: points_sha256(all),
+        value: certificate.value.clone(),
+        trees: trees(cells),
+    });
+    Ok(Outcome {
+        certificate,
+        stats,
+        open: stopped.then_some(open),
+        proof,
+        collected,
+    })
+}
+
+/// What the first phase of [`search`] leaves: its counters, its best line and collected lines,
+/// the tasks it handed out, its open bound when a stop rule fired, and its terminal cells (when
+/// a proof is recorded).
+struct FirstPhase {
+    stats: BoundStats,
+    max: FilteredMax<Candidate>,
+    collected: Vec<(Candidate, Enclosure)>,
+    tasks: Vec<Task>,
+    open: Option<f64>,
+    terminals: Option<Vec<u128>>,
+}
+
+/// Phase 1 of [`search`]: one thread, from the roots (last first, so that the first is searched
+/// first) down to [`TASK_DEPTH`], after the six lines through two corners. A root that is
+/// clipped, or that separates neither point of [`Options::separating`], holds no line to
+/// search. With `probe`, each root's first leaf decides whether to give up for the sweep
+/// ([`crate::give_up`]).
+fn first_phase(
+    distinct: &[(Point, u32)],
+    all: &[Point],
+    roots: &[Cell],
+    opts: &Options,
+    shared: &Shared,
+    probe: bool,
+) -> FirstPhase {
+    let n = all.len();
+    let mut first = Search::new(n, opts, shared);
+    first.emit_depth = Some(TASK_DEPTH);
+    for [a, b] in Point::CORNER_PAIRS {
+        first
+            .tracker
+            .offer_always([a, b], count_left(all, a, b), CandidateKind::CornerPair);
+    }
+    for &cell in roots.iter().rev() {
+        if cell.is_clipped()
+            || opts
+                .separating
+                .is_some_and(|[a, b]| cell.separates_neither(a, b))
+        {
+            continue;
         }
-        for &cell in roots.iter().rev() {
-            if cell.is_clipped()
-                || opts
-                    .separating
-                    .is_some_and(|[a, b]| cell.separates_neither(a, b))
-            {
-                continue;
+        let stats = &mut first.tracker.stats;
+        let (undecided, below, und) = root_points(&cell, distinct, n, &mut stats.classifications);
+        if probe {
+            let k0 = give_up::first_leaf(
+                cell,
+                &undecided,
+                (below, und),
+                n,
+                opts,
+                &mut stats.classifications,
+            );
+            if give_up::probe_gives_up(k0 as u64, distinct.len() as u64) {
+                shared.give_up.store(true, Ordering::Relaxed);
             }
-            let mut pts = Soa::default();
-            for &(p, w) in distinct {
-                let q = cell.family.frame(p);
-                pts.push(q.x(), q.y(), w);
-            }
-            // A root smaller than the family's (a shard's cells, a search's region): its
-            // points proven above its highest line or below its lowest line are decided
-            // (no-ops for the whole roots, whose lines run below and above the square).
-            let k = pts.len();
-            pts.resize(3 * k);
-            let (k1, above) = pts.keep_not_above(0..k, k, cell.high_line());
-            let (k2, below) = pts.keep_not_below(k..k + k1, 2 * k, cell.low_line());
-            first.tracker.stats.classifications += (k + k1) as u64;
-            let mut undecided = Soa::default();
-            for i in 2 * k..2 * k + k2 {
-                undecided.push(pts.xs[i], pts.ys[i], pts.ws[i]);
-            }
-            let und = n as u64 - above - below;
-            if probe {
-                let stats = &mut first.tracker.stats;
-                let k0 = give_up::first_leaf(
-                    cell,
-                    &undecided,
-                    (below, und),
-                    n,
-                    opts,
-                    &mut stats.classifications,
-                );
-                if give_up::probe_gives_up(k0 as u64, distinct.len() as u64) {
-                    shared.give_up.store(true, Ordering::Relaxed);
-                }
-            }
-            first.push_root(cell, &undecided, below, und, 0);
         }
-        let done = first.run();
-        let open = (!done).then(|| first.open_bound());
-        (
-            first.tracker.stats,
-            first.tracker.max,
-            first.tracker.collected,
-            first.tasks,
-            open,
-            first.terminals,
-        )
-    };
-    // Highest bound first (ties by the cell, a fixed order): good lines early.
-    let mut tasks = tasks;
+        first.push_root(cell, &undecided, below, und, 0);
+    }
+    let done = first.run();
+    FirstPhase {
+        open: (!done).then(|| first.open_bound()),
+        stats: first.tracker.stats,
+        max: first.tracker.max,
+        collected: first.tracker.collected,
+        tasks: first.tasks,
+        terminals: first.terminals,
+    }
+}
+
+/// The undecided points of the root `cell` (in its family's frame), the weight proven strictly
+/// below its lowest line, and the undecided weight. A root smaller than the family's (a shard's
+/// cells, a search's region): its points proven above its highest line or below its lowest line
+/// are decided (no-ops for the whole roots, whose lines run below and above the square).
+fn root_points(
+    cell: &Cell,
+    distinct: &[(Point, u32)],
+    n: usize,
+    classifications: &mut u64,
+) -> (Soa, u64, u64) {
+    let mut pts = Soa::default();
+    for &(p, w) in distinct {
+        let q = cell.family.frame(p);
+        pts.push(q.x(), q.y(), w);
+    }
+    let k = pts.len();
+    pts.resize(3 * k);
+    let (k1, above) = pts.keep_not_above(0..k, k, cell.high_line());
+    let (k2, below) = pts.keep_not_below(k..k + k1, 2 * k, cell.low_line());
+    *classifications += (k + k1) as u64;
+    let mut undecided = Soa::default();
+    for i in 2 * k..2 * k + k2 {
+        undecided.push(pts.xs[i], pts.ys[i], pts.ws[i]);
+    }
+    (undecided, below, n as u64 - above - below)
+}
+
+/// The first phase's tasks that this run searches (with `shard`, those of its shard cells), in
+/// the order they are handed out: highest bound first (ties by the cell, a fixed order), so
+/// that good lines come early.
+fn ordered_tasks(mut tasks: Vec<Task>, shard: Option<(usize, usize)>) -> Vec<Task> {
     if let Some((i, k)) = shard {
         tasks.retain(|t| crate::shard::shard_of(&t.cell, k) == Some(i));
     }
@@ -840,12 +914,29 @@ pub fn search(
         b.ub.total_cmp(&a.ub)
             .then_with(|| cell_key(&a.cell).cmp(&cell_key(&b.cell)))
     });
-    shared.open = tasks
-        .iter()
-        .map(|t| AtomicU64::new(t.ub.to_bits()))
-        .collect();
-    shared.task_weight = tasks.iter().map(Task::weight).sum();
-    let shared = &shared;
+    tasks
+}
+
+/// Both phases merged: one tracker (the first phase's best line and collected lines, every
+/// search's counters), the largest open bound of a stopped search, whether any stopped, and
+/// the terminal cells (when a proof is recorded).
+struct Merged<'s> {
+    tracker: Tracker<'s>,
+    open: f64,
+    stopped: bool,
+    terminals: Option<Vec<u128>>,
+}
+
+/// Phase 2 of [`search`]: one search per task on the pool (work stealing), merged in task order
+/// whatever the threads (a pool that cannot start runs the tasks here, in order, as on one
+/// thread: `primal_sweep::threads`), with the first phase.
+fn second_phase<'s>(
+    first: FirstPhase,
+    tasks: Vec<Task>,
+    n: usize,
+    opts: &Options,
+    shared: &'s Shared,
+) -> Merged<'s> {
     let run_task = |(i, t): (usize, Task)| {
         let mut s = Search::new(n, opts, shared);
         s.slot = Some(i);
@@ -859,16 +950,15 @@ pub fn search(
         let open = if done { 0.0 } else { s.open_bound() };
         (s.tracker, open, s.terminals)
     };
-    // In task order whatever the threads; a pool that cannot start runs the tasks here, in
-    // order, as on one thread (primal_sweep::threads).
     let tasks: Vec<(usize, Task)> = tasks.into_iter().enumerate().collect();
     let results: Vec<(Tracker<'_>, f64, Option<Vec<u128>>)> =
         map_in_order(opts.threads, tasks, run_task);
     let mut merged = Tracker::new(n, shared);
-    merged.max = max;
-    merged.collected = first_collected;
-    let mut open = stopped_open.unwrap_or(0.0);
-    let mut stopped = stopped_open.is_some();
+    merged.max = first.max;
+    merged.collected = first.collected;
+    let mut terminals = first.terminals;
+    let mut open = first.open.unwrap_or(0.0);
+    let mut stopped = first.open.is_some();
     for (t, o, cells) in results {
         if o > 0.0 {
             stopped = true;
@@ -879,79 +969,77 @@ pub fn search(
             all.extend(cells);
         }
     }
-    tracker_stats.add(&merged.stats);
-    merged.stats = tracker_stats;
-    if shared.give_up.load(Ordering::Relaxed) {
-        // Pruning does not pay on this input (points on few lines): the exact sweep instead,
-        // under the same stop rules (checked after each of its chunks).
-        let halt = AtomicBool::new(false);
-        // A shard gives up only on the probe, as every shard does: each sweeps its share of
-        // the pivots, and the shares merge into the whole sweep (crate::give_up).
-        let swept = primal_sweep::sweep_part_until(all, shard, opts.threads, &halt, |_, _| {
-            if shared
-                .stop
-                .as_ref()
-                .is_some_and(|s| s.load(Ordering::Relaxed))
-                || shared.deadline.is_some_and(|d| Instant::now() >= d)
-            {
-                halt.store(true, Ordering::Relaxed);
-            }
-        })?;
-        let mut stats = merged.stats;
-        stats.sweep_fallback = true;
-        if let Some(r) = swept {
-            stats.exact_evaluations += r.stats.exact_evaluations;
-            stats.offered += r.stats.candidates;
-            // A proof of a search that gave up: each family's root as one leaf, which the
-            // verifier checks by a radial sweep about every point (about two sweeps' work).
-            let whole = shard.is_none()
-                && opts.separating.is_none()
-                && roots == Family::BOTH.map(Cell::root).as_slice();
-            let proof = (opts.proof && whole).then(|| Proof {
-                n: n as u64,
-                points_sha256: points_sha256(all),
-                value: r.certificate.value.clone(),
-                trees: [vec![Node::Leaf], vec![Node::Leaf]],
-            });
-            return Ok(Outcome {
-                certificate: r.certificate,
-                stats,
-                open: None,
-                proof,
-                collected: Vec::new(),
-            });
+    let mut stats = first.stats;
+    stats.add(&merged.stats);
+    merged.stats = stats;
+    Merged {
+        tracker: merged,
+        open,
+        stopped,
+        terminals,
+    }
+}
+
+/// The end of a search that gave up (pruning does not pay on this input: points on few
+/// lines): the exact sweep instead, under the same stop rules (checked after each of its
+/// chunks). A shard gives up only on the probe, as every shard does: each sweeps its share of
+/// the pivots, and the shares merge into the whole sweep (crate::give_up). With `whole` (a
+/// whole run), its proof is each family's root as one leaf.
+fn swept_instead(
+    merged: Merged<'_>,
+    all: &[Point],
+    shard: Option<(usize, usize)>,
+    opts: &Options,
+    shared: &Shared,
+    whole: bool,
+) -> Result<Outcome, EngineError> {
+    let Merged {
+        tracker: mut merged,
+        open,
+        ..
+    } = merged;
+    let halt = AtomicBool::new(false);
+    let swept = primal_sweep::sweep_part_until(all, shard, opts.threads, &halt, |_, _| {
+        if shared
+            .stop
+            .as_ref()
+            .is_some_and(|s| s.load(Ordering::Relaxed))
+            || shared.deadline.is_some_and(|d| Instant::now() >= d)
+        {
+            halt.store(true, Ordering::Relaxed);
         }
-        // Stopped: the interval of the branch and bound when it gave up (its unfinished cells
-        // are all open, including the leaf it gave up on).
-        merged.stats = stats;
-        let (certificate, stats) = merged.finish()?;
+    })?;
+    let mut stats = merged.stats;
+    stats.sweep_fallback = true;
+    if let Some(r) = swept {
+        stats.exact_evaluations += r.stats.exact_evaluations;
+        stats.offered += r.stats.candidates;
+        // A proof of a search that gave up: each family's root as one leaf, which the
+        // verifier checks by a radial sweep about every point (about two sweeps' work).
+        let proof = (opts.proof && whole).then(|| Proof {
+            n: all.len() as u64,
+            points_sha256: points_sha256(all),
+            value: r.certificate.value.clone(),
+            trees: [vec![Node::Leaf], vec![Node::Leaf]],
+        });
         return Ok(Outcome {
-            certificate,
+            certificate: r.certificate,
             stats,
-            open: Some(open),
-            proof: None,
+            open: None,
+            proof,
             collected: Vec::new(),
         });
     }
-    let mut collected = std::mem::take(&mut merged.collected);
-    collected.sort_by_key(|(c, _)| description_key(c));
-    collected.dedup_by_key(|(c, _)| description_key(c));
+    // Stopped: the interval of the branch and bound when it gave up (its unfinished cells
+    // are all open, including the leaf it gave up on).
+    merged.stats = stats;
     let (certificate, stats) = merged.finish()?;
-    let whole = shard.is_none()
-        && opts.separating.is_none()
-        && roots == Family::BOTH.map(Cell::root).as_slice();
-    let proof = terminals.filter(|_| whole && !stopped).map(|cells| Proof {
-        n: n as u64,
-        points_sha256: points_sha256(all),
-        value: certificate.value.clone(),
-        trees: trees(cells),
-    });
     Ok(Outcome {
         certificate,
         stats,
-        open: stopped.then_some(open),
-        proof,
-        collected,
+        open: Some(open),
+        proof: None,
+        collected: Vec::new(),
     })
 }
 
