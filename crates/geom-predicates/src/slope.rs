@@ -256,25 +256,21 @@ mod tests {
         let flat = (p(0.0, 0.5), p(1.0, 0.5));
         let tiny = (p(0.0, 0.0), p(1.0, e));
         let tiny_neg = (p(0.0, e), p(1.0, 0.0));
-        assert_eq!(
-            compare_slopes(tiny.0, tiny.1, flat.0, flat.1),
-            Ok(Ordering::Greater)
-        );
-        assert_eq!(
-            compare_slopes(tiny_neg.0, tiny_neg.1, flat.0, flat.1),
-            Ok(Ordering::Less)
-        );
         let huge = (p(0.0, 0.0), p(e, 1.0));
         let huge_neg = (p(e, 0.0), p(0.0, 1.0));
         let vertical = (p(0.5, 0.0), p(0.5, 1.0));
-        assert_eq!(
-            compare_slopes(huge.0, huge.1, vertical.0, vertical.1),
-            Ok(Ordering::Less)
-        );
-        assert_eq!(
-            compare_slopes(huge_neg.0, huge_neg.1, huge.0, huge.1),
-            Ok(Ordering::Less)
-        );
+        for (s, t, want) in [
+            (tiny, flat, Ordering::Greater),
+            (tiny_neg, flat, Ordering::Less),
+            (huge, vertical, Ordering::Less),
+            (huge_neg, huge, Ordering::Less),
+        ] {
+            assert_eq!(
+                compare_slopes(s.0, s.1, t.0, t.1),
+                Ok(want),
+                "{s:?} vs {t:?}"
+            );
+        }
     }
 
     #[test]
