@@ -1,8 +1,12 @@
 //! `edisc edge --engine bound` end to end: the exact value, the certified interval of a run
 //! stopped by `--time-limit` or `--gap`, the work counters, and flags refused elsewhere.
 
+mod common;
+
+use common::interrupt;
 use num_rational::BigRational;
 use std::process::{Command, Output};
+use std::time::Duration;
 
 fn edisc(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_edisc"))
@@ -287,12 +291,7 @@ fn ctrl_c_clears_the_bound_progress() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    let killed = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(killed.success());
+    interrupt(&child, Duration::from_millis(1500));
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(130), "{err:?}");

@@ -2,6 +2,8 @@
 
 mod common;
 use common::{edisc, text};
+use std::path::{Path, PathBuf};
+use std::process::Output;
 
 fn temp_file(name: &str, content: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("edisc-cli-{}", std::process::id()));
@@ -71,12 +73,32 @@ fn one_point_is_valid_and_its_value_is_derived_by_hand() {
     assert_eq!(v["value_f64"], 0.5);
 }
 
-#[test]
-fn json_has_the_documented_fields_and_its_certificate_verifies() {
-    let pts = "0.1 0.2\n0.7 0.3\n0.4 0.9\n0.4 0.9\n0 0\n1 0.5\n";
-    let out = edisc(&["edge", "-", "--json"], pts);
+/// The points of the JSON tests: a repeated point, a corner and a point on an edge among them.
+const JSON_POINTS: &str = "0.1 0.2\n0.7 0.3\n0.4 0.9\n0.4 0.9\n0 0\n1 0.5\n";
+
+/// `edisc edge --json` on [`JSON_POINTS`] (which must succeed): the parsed output, and files
+/// of the points and of the certificate, named by `tag` (each test its own: they run in
+/// parallel).
+fn certified(tag: &str) -> (serde_json::Value, PathBuf, PathBuf) {
+    let out = edisc(&["edge", "-", "--json"], JSON_POINTS);
     assert_eq!(out.status.code(), Some(0));
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = serde_json::from_slice(&out.stdout).unwrap();
+    let points = temp_file(&format!("{tag}-pts.txt"), JSON_POINTS);
+    let cert = temp_file(&format!("{tag}-cert.json"), &text(&out.stdout));
+    (v, points, cert)
+}
+
+/// `edisc verify POINTS CERT`.
+fn verify(points: &Path, cert: &Path) -> Output {
+    edisc(
+        &["verify", points.to_str().unwrap(), cert.to_str().unwrap()],
+        "",
+    )
+}
+
+#[test]
+fn json_has_the_documented_fields() {
+    let (v, _, _) = certified("fields");
     for key in ["n", "engine", "value", "value_f64", "certificate"] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
@@ -84,27 +106,24 @@ fn json_has_the_documented_fields_and_its_certificate_verifies() {
     for key in ["through", "side", "count", "counts_on_line", "area", "kind"] {
         assert!(c.get(key).is_some(), "missing certificate.{key}");
     }
-    let points = temp_file("pts.txt", pts);
-    let cert = temp_file("cert.json", &text(&out.stdout));
-    let ok = edisc(
-        &["verify", points.to_str().unwrap(), cert.to_str().unwrap()],
-        "",
-    );
+}
+
+#[test]
+fn the_json_certificate_verifies() {
+    let (_, points, cert) = certified("verifies");
+    let ok = verify(&points, &cert);
     assert_eq!(ok.status.code(), Some(0), "{}", text(&ok.stderr));
     assert!(text(&ok.stdout).starts_with("ok: "));
+}
 
-    // Tamper with the count: verify must name it and exit 1.
+#[test]
+fn a_tampered_count_is_named_and_exits_1() {
+    let (v, points, _) = certified("tampered");
     let mut bad = v.clone();
-    bad["certificate"]["count"] = serde_json::json!(c["count"].as_u64().unwrap() + 1);
-    let bad_cert = temp_file("bad.json", &bad.to_string());
-    let out = edisc(
-        &[
-            "verify",
-            points.to_str().unwrap(),
-            bad_cert.to_str().unwrap(),
-        ],
-        "",
-    );
+    bad["certificate"]["count"] =
+        serde_json::json!(v["certificate"]["count"].as_u64().unwrap() + 1);
+    let bad_cert = temp_file("tampered-bad.json", &bad.to_string());
+    let out = verify(&points, &bad_cert);
     assert_eq!(out.status.code(), Some(1));
     assert!(
         text(&out.stderr).contains("count: claimed"),
@@ -112,13 +131,16 @@ fn json_has_the_documented_fields_and_its_certificate_verifies() {
         text(&out.stderr)
     );
     assert!(out.stdout.is_empty());
+}
 
-    // A malformed certificate is bad input, exit 2.
-    let junk = temp_file("junk.json", "{\"n\": 3");
-    let out = edisc(
-        &["verify", points.to_str().unwrap(), junk.to_str().unwrap()],
-        "",
-    );
+/// A certificate cut short: malformed JSON.
+const CUT_SHORT: &str = "{\"n\": 3";
+
+#[test]
+fn a_malformed_certificate_is_bad_input_exit_2() {
+    let (_, points, _) = certified("malformed");
+    let junk = temp_file("malformed-junk.json", CUT_SHORT);
+    let out = verify(&points, &junk);
     assert_eq!(out.status.code(), Some(2));
 }
 

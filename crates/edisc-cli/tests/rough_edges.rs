@@ -3,10 +3,11 @@
 //! progress and its clearing, long-run estimates, input edge cases and wording.
 
 mod common;
-use common::{edisc, run, text};
+use common::{edisc, interrupt, run, text};
 
 use std::io::{BufRead, BufReader, Write};
 use std::process::{Command, Output, Stdio};
+use std::time::Duration;
 
 fn temp_file(name: &str, content: &[u8]) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("edisc-rough-{}", std::process::id()));
@@ -296,12 +297,7 @@ fn a_long_run_is_announced_and_ctrl_c_clears_the_progress() {
         "{first}"
     );
     // Let the bar draw, then interrupt as Ctrl-C would.
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    let killed = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(killed.success());
+    interrupt(&child, Duration::from_millis(1500));
     let mut rest = String::new();
     std::io::Read::read_to_string(&mut err, &mut rest).unwrap();
     let status = child.wait().unwrap();

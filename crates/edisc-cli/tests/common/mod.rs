@@ -3,7 +3,8 @@
 #![allow(dead_code)] // each test crate uses the helpers it needs
 
 use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::Duration;
 
 /// Runs `edisc ARGS` with `stdin` on its standard input and `env` set. A command that exits
 /// before reading its input (a refused flag) may break the pipe: that is not an error here.
@@ -29,4 +30,14 @@ pub fn edisc(args: &[&str], stdin: &str) -> Output {
 /// Bytes of output as text.
 pub fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
+}
+
+/// Waits `after`, then interrupts `child` as Ctrl-C would (`kill -INT`).
+pub fn interrupt(child: &Child, after: Duration) {
+    std::thread::sleep(after);
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
 }
