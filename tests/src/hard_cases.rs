@@ -447,165 +447,220 @@ fn uniform_2e53(n: usize, seed: u64) -> Vec<Point> {
         .collect()
 }
 
-/// All the hard cases, in a fixed order.
+/// All the hard cases, in a fixed order: by family, in the order below (`docs/hard-cases.md`
+/// lists them in this order).
 pub fn hard_cases() -> Vec<HardCase> {
-    let c = |name, stresses, points| HardCase {
+    [
+        grid_cases(),
+        line_cases(),
+        boundary_and_duplicate_cases(),
+        scale_cases(),
+        decimal_cases(),
+        steep_line_cases(),
+        pattern_cases(),
+    ]
+    .concat()
+}
+
+/// A hard case.
+fn case(name: &'static str, stresses: &'static str, points: Vec<Point>) -> HardCase {
+    HardCase {
         name,
         stresses,
         points,
-    };
+    }
+}
+
+/// Grids: exact collinearity and concurrency, and grids perturbed by one ulp.
+fn grid_cases() -> Vec<HardCase> {
     vec![
-        c(
+        case(
             "dyadic-grid-9x9",
             "The closed grid {0, 1/8, ..., 1}^2: exact collinearity and concurrency everywhere, corners and edges included.",
             closed_grid(8),
         ),
-        c(
+        case(
             "dyadic-grid-17x17",
             "The closed grid {0, 1/16, ..., 1}^2 (289 points): long collinear runs in many directions, vertices of high degree.",
             closed_grid(16),
         ),
-        c(
+        case(
             "dyadic-grid-centred-16x16",
             "The cell-centred grid ((i + 1/2) / 16)^2: collinear runs, no boundary points; special-slope chords pass through other points.",
             centred_grid(16),
         ),
-        c(
+        case(
             "dyadic-grid-ulp-diagonals",
             "The centred 16 x 16 grid with the diagonal moved one ulp right and the anti-diagonal one ulp down: collinear runs broken by the smallest amount.",
             dyadic_grid_ulp_diagonal(),
         ),
-        c(
+        case(
             "dyadic-grid-ulp-scattered",
             "The closed 17 x 17 grid with a pseudo-random third of the interior coordinates moved one ulp: near-collinear triples off by a few ulps.",
             dyadic_grid_ulp_scattered(),
         ),
-        c(
+        case(
             "dyadic-grid-ulp-centre",
             "The closed 9 x 9 grid with only the centre moved one ulp up and right: one tiny perturbation among exact collinearity.",
             dyadic_grid_ulp_one_point(),
         ),
-        c(
+        case(
             "ulp-inside-edges",
             "The closed 5 x 5 grid with each 0 moved up to 2^-1074 and each 1 down to 1 - 2^-53, plus the exact corners: lines almost equal to the edges.",
             ulp_inside_edges(),
         ),
-        c(
+    ]
+}
+
+/// Points on lines (exact, rounded, vertical, three at once) and a close pair between which the worst line passes.
+fn line_cases() -> Vec<HardCase> {
+    vec![
+        case(
             "line-diagonal",
             "100 points (t, t), t = i / 99: all exactly on the diagonal, non-dyadic positions along it.",
             on_diagonal(),
         ),
-        c(
+        case(
             "line-anti-diagonal-rounded",
             "100 points (t, 1 - t), t = i / 99, with 1 - t rounded: nearly collinear, each within half an ulp of the anti-diagonal.",
             on_anti_diagonal(),
         ),
-        c(
+        case(
             "line-x-half",
             "64 points on x = 1/2: all dual lines parallel; the worst lines are vertical.",
             on_half_vertical(),
         ),
-        c(
+        case(
             "line-vertical-run-and-two",
             "32 points on the vertical x = 11/128 and two off it: the search gives up for the sweep, and a stopped run's interval must still hold D.",
             vertical_run_and_two(),
         ),
-        c(
+        case(
             "lines-three-exact",
             "197 points on three exact lines (150 on a vertical, a horizontal, the diagonal): long collinear runs in three directions, leaves of over a hundred collinear points.",
             three_exact_lines(),
         ),
-        c(
+        case(
             "close-pair",
             "Two points 1.2e-15 apart: the worst line passes between them, in a cell that a lower bound above D drops.",
             close_pair(),
         ),
-        c(
+        case(
             "line-slope-half",
             "65 points exactly on y = x/2 + 1/4: one line holds every point.",
             on_general_line(),
         ),
-        c(
+    ]
+}
+
+/// Points on the boundary and repeated points.
+fn boundary_and_duplicate_cases() -> Vec<HardCase> {
+    vec![
+        case(
             "edges-and-corners",
             "Each corner twice and 9 non-dyadic points on each edge: dual lines equal to the boundary lines, vertices on them.",
             edges_and_corners(),
         ),
-        c(
+        case(
             "corners-only",
             "The four corners: every candidate is an edge or a diagonal of the square.",
             corners_only(),
         ),
-        c(
+        case(
             "duplicates-heavy",
             "150, 100 and 45 copies of three points: coincident dual lines of high multiplicity.",
             many_duplicates(),
         ),
-        c(
+        case(
             "duplicates-single-point",
             "One point 257 times: a single distinct point with N > 1.",
             single_point_repeated(),
         ),
-        c(
+    ]
+}
+
+/// Tight clusters, extreme and subnormal coordinates: the ill-conditioned and the exact big-integer paths.
+fn scale_cases() -> Vec<HardCase> {
+    vec![
+        case(
             "clusters-1e-15",
             "Three 5 x 5 clusters of spacing 1e-15 at (0.5, 0.5), (0.1, 0.9), (0.9, 0.2): slopes between cluster points are ill-conditioned.",
             clusters_1e15(),
         ),
-        c(
+        case(
             "clusters-1e-15-corners",
             "6 x 6 clusters of spacing 1e-15 in the corners (0, 0) and (1, 1), and the centre: tiny areas next to near-total ones.",
             clusters_1e15_corner(),
         ),
-        c(
+        case(
             "extreme-coordinates",
             "All 64 pairs of 0, 2^-1074, the largest subnormal, 1e-300, 2^-300, 1/2, 1 - 2^-53 and 1: subnormals (the exact big-integer path) next to 1.",
             extreme_coordinates(),
         ),
-        c(
+        case(
             "subnormals-only",
             "64 points with subnormal or zero coordinates, and (1, 1): the exact big-integer path, areas within 2^-1022 of a corner.",
             subnormals_only(),
         ),
-        c(
+        case(
             "tiny-and-near-one",
             "Coordinates 1e-300 ... 1e-50 and 1 - k 2^-53: near both corners (0, 0) and (1, 1) at very different scales.",
             tiny_and_near_one(),
         ),
-        c(
+    ]
+}
+
+/// Non-dyadic decimals and fractions rounded to binary64: near-collinear triples that are not exact.
+fn decimal_cases() -> Vec<HardCase> {
+    vec![
+        case(
             "decimals-grid",
             "{0.1, ..., 0.9}^2 as rounded decimals, with 0.1 + 0.2: nearly a grid, near-collinear triples everywhere.",
             decimals_grid(),
         ),
-        c(
+        case(
             "decimals-thirds-sevenths",
             "Multiples of 1/6, 1/3 and 1/7 rounded to binary64: nearly collinear triples that are not exact.",
             decimals_thirds(),
         ),
-        c(
+    ]
+}
+
+/// Near-vertical and near-horizontal worst lines, and near-vertical pairs.
+fn steep_line_cases() -> Vec<HardCase> {
+    vec![
+        case(
             "near-vertical-worst-line",
             "The worst line has slope 0.75 * 2^50 and its d = 2/5 + 2^-51 beats the vertical x = 1/2 (d = 2/5) by 2^-51.",
             near_vertical_worst_line(),
         ),
-        c(
+        case(
             "near-horizontal-worst-line",
             "The transpose: the worst line has slope 2^-50 / 0.75 and beats the horizontal y = 1/2 by 2^-51.",
             near_horizontal_worst_line(),
         ),
-        c(
+        case(
             "near-vertical-pairs",
             "20 pairs of points 1 to 5 ulps apart in x: slopes of 2^40 to 2^53 between them.",
             near_vertical_pairs(),
         ),
-        c(
+    ]
+}
+
+/// The paper's 1600-point patterns and a uniform baseline.
+fn pattern_cases() -> Vec<HardCase> {
+    vec![
+        case(
             "zaremba-1600",
             "The paper's 1600-point Zaremba pattern: x = i / 1600 (non-dyadic), many near-collinear triples.",
             sampling_patterns::zaremba(1600),
         ),
-        c(
+        case(
             "jittered-40x40",
             "The paper's 1600-point jittered pattern (one point per cell of a 40 x 40 grid, seed 1993).",
             sampling_patterns::jittered(40, 1993).expect("40 strata are allowed"),
         ),
-        c(
+        case(
             "uniform-256",
             "256 uniform points on the 2^-53 grid: a baseline with no designed degeneracy.",
             uniform_2e53(256, 0x1993),
