@@ -80,12 +80,7 @@ pub fn run(args: Args) -> Result<(), Error> {
         bits,
         ..
     } = args;
-    let RunArgs {
-        n,
-        iterations,
-        seed,
-        ..
-    } = args.run;
+    let (n, iterations, seed) = (args.run.n, args.run.iterations, args.run.seed);
     let out = args.run.out;
     if !(t0 > 0.0 && t1 > 0.0 && sigma > 0.0 && (1..=52).contains(&bits)) {
         return Err("t0, t1 and sigma must be positive and bits in 1..=52".into());
