@@ -237,20 +237,18 @@ mod tests {
 
     #[test]
     fn the_slope_line_names_each_patterns_own_slope() {
-        let entry = |n: usize| RecordEntry {
-            n,
-            value: "1/2".into(),
-            value_f64: 0.5,
-            file: String::new(),
-            certificate: String::new(),
-            method: String::new(),
-            seed: 1,
-            seconds: None,
-            iterations: None,
-            evaluations: None,
-        };
         let sizes = [64usize, 128, 256, 512, 1024, 4096];
-        let entries: Vec<RecordEntry> = sizes.iter().map(|&n| entry(n)).collect();
+        // Index rows as records.json holds them.
+        let entries: Vec<RecordEntry> = sizes
+            .iter()
+            .map(|&n| {
+                let row = format!(
+                    r#"{{"n": {n}, "value": "1/2", "value_f64": 0.5, "file": "", "certificate": "",
+                        "method": "", "seed": 1}}"#
+                );
+                serde_json::from_str(&row).expect("an index row")
+            })
+            .collect();
         let by_pattern: Vec<Vec<(String, f64)>> = sizes
             .iter()
             .map(|&n| vec![("a".to_string(), (n as f64).powf(-0.7))])
