@@ -35,7 +35,9 @@
 //!
 //! # Cost
 //! [`profile`]: `N` pivot sweeps, O(N^2 log N), for the bin estimates, one sweep for the
-//! worst line, and at most `2K + 1` exact directions, O(K N log N).
+//! worst line, and at most `2K + 1` exact directions, O(K N log N). [`profile_with`] takes the
+//! worst line from the caller (the run layer finds it with the bound engine, far faster than a
+//! sweep on large N) and shares the pivot sweeps and the directions among threads.
 //!
 //! ```
 //! use primal_sweep::profile::profile;
