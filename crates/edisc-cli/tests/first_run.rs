@@ -138,3 +138,23 @@ fn a_certificate_of_another_point_set_says_so() {
     assert!(err.contains("written for another point set"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_relative_gap_stops_the_search_within_that_share_of_its_lower_end() {
+    let pts = text(&edisc(&["gen", "jittered", "-n", "20000", "--seed", "2"], "").stdout);
+    let out = edisc(&["edge", "-", "--json", "-q", "--gap", "10%"], &pts);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    if json["exact"] == false {
+        let ratio = |s: &serde_json::Value| {
+            let (p, q) = s.as_str().unwrap().split_once('/').unwrap();
+            p.parse::<f64>().unwrap() / q.parse::<f64>().unwrap()
+        };
+        let (lo, up) = (ratio(&json["lower"]), ratio(&json["upper"]));
+        // The stop rule reads f64 enclosures of the ends: within 10% up to their rounding.
+        assert!(up - lo <= 0.1 * lo * (1.0 + 1e-9), "[{lo}, {up}]");
+    }
+    let bad = edisc(&["edge", "-q", "--gap", "ten%"], "");
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(text(&bad.stderr).contains("neither a width G nor a percentage"));
+}

@@ -242,6 +242,24 @@ fn threads_from(threads: Option<i64>) -> Result<Option<usize>, OptionError> {
     }
 }
 
+/// `gap` as a number (a width) or a string: `"1%"` (relative to the lower end) or a width.
+fn gap_from(gap: Option<&Bound<'_, PyAny>>) -> Result<Option<edisc::edge::Gap>, OptionError> {
+    let Some(gap) = gap else { return Ok(None) };
+    if let Ok(s) = gap.cast::<PyString>() {
+        let s = s
+            .to_cow()
+            .map_err(|_| OptionError::about(Opt::Gap).name(Opt::Gap))?;
+        return edisc::edge::Gap::parse(&s).map(Some);
+    }
+    gap.extract::<f64>()
+        .map(|g| Some(edisc::edge::Gap::Absolute(g)))
+        .map_err(|_| {
+            OptionError::about(Opt::Gap)
+                .name(Opt::Gap)
+                .text(": give a width (a number) or a percentage of the lower end ('1%')")
+        })
+}
+
 /// `shard` as `(i, k)`: a pair of ints, or the CLI's `"i/k"`.
 fn shard_from(shard: Option<&Bound<'_, PyAny>>) -> PyResult<Option<(usize, usize)>> {
     let Some(shard) = shard else { return Ok(None) };
@@ -346,7 +364,8 @@ fn progress_hook(callback: Py<PyAny>) -> edisc::hooks::ProgressFn {
 /// The other arguments are those of `edisc edge`, checked by the same rules with the same
 /// messages: `threads` (the sweep's and the bound engine's; absent or 0: all cores; the answer
 /// does not depend on it); `time_limit` and `gap` (the bound engine stops after that many
-/// seconds, or once its proven interval is at most that wide: the result has `exact=False`
+/// seconds, or once its proven interval is at most that wide, or with `gap="1%"` at most 1% of
+/// its lower end: the result has `exact=False`
 /// and `lower <= D <= upper`); `shard` (`(i, k)` or `"i/k"`: only part i of k of the line
 /// space, for `edisc merge`); `lower_bound` (a Fraction, int or `"p/q"` to prune with: if D
 /// is below it the result says so, `below_lower_bound=True`, with a RuntimeWarning);
@@ -374,7 +393,7 @@ pub fn edge(
     threads: Option<i64>,
     time_limit: Option<f64>,
     memory_limit_mib: Option<u64>,
-    gap: Option<f64>,
+    gap: Option<&Bound<'_, PyAny>>,
     shard: Option<&Bound<'_, PyAny>>,
     lower_bound: Option<&Bound<'_, PyAny>>,
     proof: Option<PathBuf>,
@@ -389,7 +408,7 @@ pub fn edge(
         threads: threads_from(threads).map_err(bad)?,
         memory_limit_mib,
         time_limit,
-        gap,
+        gap: gap_from(gap).map_err(bad)?,
         shard: shard_from(shard)?,
         lower_bound: lower_bound_from(lower_bound)?,
         proof,

@@ -87,6 +87,9 @@ pub struct Options {
     pub deadline: Option<Instant>,
     /// Stop once the proven upper bound is within this of the best value found.
     pub gap: Option<f64>,
+    /// Stop once the proven upper bound is within this fraction of the best value found
+    /// (`0.01`: within 1% of it). A stop rule only: the interval returned is proven either way.
+    pub gap_relative: Option<f64>,
     /// Worker threads: `0` all available cores, `1` the calling thread, `n` a pool of `n`
     /// ([`primal_sweep::threads`], the meaning every engine gives it; the sweep it falls back
     /// to runs on as many). Neither the value nor the certificate depends on it.
@@ -142,6 +145,7 @@ impl Default for Options {
             stall_splits: 4,
             deadline: None,
             gap: None,
+            gap_relative: None,
             threads: 0,
             lower_bound: None,
             stop: None,
@@ -207,6 +211,7 @@ pub struct Shared {
     best_lo: AtomicU64,
     deadline: Option<Instant>,
     gap: Option<f64>,
+    gap_relative: Option<f64>,
     stop: Option<Arc<AtomicBool>>,
     target: Option<f64>,
     progress: Option<ProgressFn>,
@@ -252,6 +257,7 @@ impl Shared {
             best_lo: AtomicU64::new(lower_bound_f64(opts).to_bits()),
             deadline: opts.deadline,
             gap: opts.gap,
+            gap_relative: opts.gap_relative,
             stop: opts.stop.clone(),
             target: opts.target,
             progress: opts.progress.clone(),
@@ -605,11 +611,11 @@ impl<'a, 's> Search<'a, 's> {
         if shared.stopped_from_outside(&self.tracker.stats) {
             return true;
         }
-        if let Some(g) = shared.gap
-            && self.slot.is_some()
-        {
+        if self.slot.is_some() && (shared.gap.is_some() || shared.gap_relative.is_some()) {
             // best_lo is a proven lower bound of the best: the real gap is at most this.
-            return shared.open_bound() - shared.best_lo() <= g;
+            let (lo, gap) = (shared.best_lo(), shared.open_bound() - shared.best_lo());
+            return shared.gap.is_some_and(|g| gap <= g)
+                || shared.gap_relative.is_some_and(|r| gap <= r * lo);
         }
         false
     }

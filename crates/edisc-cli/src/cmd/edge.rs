@@ -69,9 +69,11 @@ pub struct EdgeArgs {
     /// (JSON `"exact": false`, `"lower"`, `"upper"`) unless the search finishes first.
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     time_limit: Option<f64>,
-    /// Bound engine: stop once the proven interval is at most G wide.
-    #[arg(long, value_name = "G", allow_negative_numbers = true)]
-    gap: Option<f64>,
+    /// Bound engine: stop once the proven interval is at most G wide, or (`P%`) at most P
+    /// percent of its lower end.
+    #[arg(long, value_name = "G|P%", allow_negative_numbers = true,
+          value_parser = |s: &str| edisc::edge::Gap::parse(s).map_err(|e| e.to_string()))]
+    gap: Option<edisc::edge::Gap>,
     /// Bound engine: solve only part I of K of the line space (I from 0 to K-1, K at most
     /// 128); combine the K results with `edisc merge`.
     #[arg(long, value_name = "I/K", value_parser = super::flags::parse_shard)]

@@ -151,7 +151,7 @@ def edge(
     time_limit: Optional[float] = None,
     *,
     memory_limit_mib: Optional[int] = None,
-    gap: Optional[float] = None,
+    gap: Union[float, str, None] = None,
     shard: Union[tuple[int, int], str, None] = None,
     lower_bound: Union[Fraction, int, str, None] = None,
     proof: Union[str, os.PathLike[str], None] = None,

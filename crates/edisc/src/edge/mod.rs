@@ -5,7 +5,7 @@
 mod options;
 mod report;
 
-pub use options::{EdgeOptions, MAX_TIME_LIMIT, Plan, RmsOptions};
+pub use options::{EdgeOptions, Gap, MAX_TIME_LIMIT, Plan, RmsOptions};
 pub use report::{EdgeReport, Outcome};
 
 use crate::engine::Engine;
@@ -108,7 +108,14 @@ fn run_engine(
         Engine::Bound => {
             let o = line_bound::Options {
                 deadline: plan.time_limit.map(|d| Instant::now() + d),
-                gap: opts.gap,
+                gap: match opts.gap {
+                    Some(Gap::Absolute(g)) => Some(g),
+                    _ => None,
+                },
+                gap_relative: match opts.gap {
+                    Some(Gap::Relative(r)) => Some(r),
+                    _ => None,
+                },
                 threads: plan.threads,
                 lower_bound: opts.lower_bound.clone(),
                 proof: opts.proof.is_some(),

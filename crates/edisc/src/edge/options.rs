@@ -61,6 +61,55 @@ impl Default for RmsOptions {
     }
 }
 
+/// How close the bound engine's interval must get before it stops.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Gap {
+    /// At most this wide.
+    Absolute(f64),
+    /// At most this fraction of its lower end wide (`0.01`: 1%).
+    Relative(f64),
+}
+
+impl Gap {
+    /// `G` (absolute) or `P%` (relative to the lower end), as both front ends take it.
+    ///
+    /// ```
+    /// use edisc::edge::Gap;
+    /// assert_eq!(Gap::parse("0.01").unwrap(), Gap::Absolute(0.01));
+    /// assert_eq!(Gap::parse("1%").unwrap(), Gap::Relative(0.01));
+    /// assert!(Gap::parse("1 percent").is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// A text that is neither form.
+    pub fn parse(s: &str) -> Result<Gap, OptionError> {
+        let t = s.trim();
+        let parsed = match t.strip_suffix('%') {
+            Some(p) => p.trim().parse::<f64>().map(|p| Gap::Relative(p / 100.0)),
+            None => t.parse::<f64>().map(Gap::Absolute),
+        };
+        parsed.map_err(|_| {
+            OptionError::about(Opt::Gap)
+                .given(Opt::Gap, text(t))
+                .text(" is neither a width G nor a percentage P% of the lower end")
+        })
+    }
+
+    /// The gap as given: `0.5` or `1%`.
+    pub fn shown(self) -> Value {
+        match self {
+            Gap::Absolute(g) => number(g),
+            Gap::Relative(r) => Value::Number(format!("{}%", r * 100.0)),
+        }
+    }
+
+    fn value(self) -> f64 {
+        match self {
+            Gap::Absolute(g) | Gap::Relative(g) => g,
+        }
+    }
+}
+
 /// What to compute for one point set. `Default` is the bound engine on every core, exact.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct EdgeOptions {
@@ -74,7 +123,7 @@ pub struct EdgeOptions {
     /// Bound engine: stop after this many seconds with a certified interval.
     pub time_limit: Option<f64>,
     /// Bound engine: stop once the proven interval is at most this wide.
-    pub gap: Option<f64>,
+    pub gap: Option<Gap>,
     /// Bound engine: solve only part `I` of `K` of the line space (`(I, K)`).
     pub shard: Option<(usize, usize)>,
     /// Bound engine: a known lower bound of the value to prune with.
@@ -186,7 +235,7 @@ impl EdgeOptions {
         if let Some(path) = &self.proof {
             let excluded = [
                 (Opt::TimeLimit, self.time_limit.map(number)),
-                (Opt::Gap, self.gap.map(number)),
+                (Opt::Gap, self.gap.map(Gap::shown)),
                 (Opt::Shard, self.shard.map(|(i, k)| shard_value(i, k))),
             ];
             if let Some((opt, Some(v))) = excluded.into_iter().find(|(_, v)| v.is_some()) {
@@ -196,11 +245,15 @@ impl EdgeOptions {
                     .given(opt, v));
             }
         }
-        for (opt, v) in [(Opt::TimeLimit, self.time_limit), (Opt::Gap, self.gap)] {
-            let Some(v) = v else { continue };
+        let numbers = [
+            (Opt::TimeLimit, self.time_limit.map(|t| (t, number(t)))),
+            (Opt::Gap, self.gap.map(|g| (g.value(), g.shown()))),
+        ];
+        for (opt, v) in numbers {
+            let Some((v, shown)) = v else { continue };
             if !(v.is_finite() && v >= 0.0) || (opt == Opt::TimeLimit && v > MAX_TIME_LIMIT) {
                 return Err(OptionError::about(opt)
-                    .given(opt, number(v))
+                    .given(opt, shown)
                     .text(" is not a non-negative number of reasonable size"));
             }
         }
