@@ -142,10 +142,6 @@ pub enum SearchError {
     NoCandidates,
     /// The pattern would have `u32::MAX` points or more.
     TooManyPoints,
-    /// A search parameter is outside its documented range (which one, and the range).
-    /// [`online`] and [`offline`] have no such parameter; searches built on [`OfflineSearch`]
-    /// report theirs with it.
-    InvalidParameter(&'static str),
 }
 
 impl fmt::Display for SearchError {
@@ -154,7 +150,6 @@ impl fmt::Display for SearchError {
             SearchError::EmptyPattern => "the pattern must have at least one point",
             SearchError::NoCandidates => "candidates_per_point must be at least 1",
             SearchError::TooManyPoints => "the pattern must have fewer than 2^32 - 1 points",
-            SearchError::InvalidParameter(what) => what,
         })
     }
 }

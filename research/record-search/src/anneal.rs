@@ -45,6 +45,7 @@
 //! assert_eq!(r.budget.iterations, 2_000);
 //! ```
 
+use crate::SearchError;
 use crate::threshold::{Best, Schedule, move_across, propose_move, schedule_from_params};
 use edge_core::EdgeDiscrepancy;
 use geom_predicates::Point;
@@ -52,7 +53,7 @@ use geom_predicates::exact::rational;
 use num_rational::BigRational;
 use pattern_search::OfflineSearch;
 use pattern_search::rng::SearchRng;
-use pattern_search::{SearchError, SearchStats, TraceStep};
+use pattern_search::{SearchStats, TraceStep};
 use std::time::Instant;
 
 /// Parameters of [`anneal`]; see the module doc for their meaning.
@@ -138,9 +139,7 @@ schedule_from_params!(AnnealParams);
 fn check(params: &AnnealParams) -> Result<(), SearchError> {
     Schedule::from(params).check()?;
     if params.near_lines == 0 {
-        return Err(SearchError::InvalidParameter(
-            "near_lines must be at least 1",
-        ));
+        return Err(SearchError::invalid("near_lines", "must be at least 1"));
     }
     Ok(())
 }

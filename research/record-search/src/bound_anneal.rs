@@ -93,6 +93,7 @@
 //! assert_eq!(r.discrepancy.certificate.value, primal_sweep::sweep(&r.points).unwrap().certificate.value);
 //! ```
 
+use crate::SearchError;
 use crate::anneal::Budget;
 use crate::band::{Band, strictly_one_side};
 use crate::threshold::{Best, Schedule, move_across, propose_move, schedule_from_params};
@@ -102,7 +103,6 @@ use edge_core::{Candidate, Certificate, EdgeDiscrepancy, Side, count_left};
 use geom_predicates::exact::{f64_at_least, rational, to_f64};
 use geom_predicates::{Enclosure, Point};
 use num_rational::BigRational;
-use pattern_search::SearchError;
 use pattern_search::rng::SearchRng;
 use std::collections::VecDeque;
 use std::time::Instant;
@@ -210,15 +210,13 @@ schedule_from_params!(BoundAnnealParams);
 fn check(params: &BoundAnnealParams) -> Result<(), SearchError> {
     Schedule::from(params).check()?;
     if params.pool == 0 {
-        return Err(SearchError::InvalidParameter("pool must be at least 1"));
+        return Err(SearchError::invalid("pool", "must be at least 1"));
     }
     if !(0.0..=0.5).contains(&params.band) {
-        return Err(SearchError::InvalidParameter("band must be in [0, 0.5]"));
+        return Err(SearchError::invalid("band", "must be in [0, 0.5]"));
     }
     if !(0.0..=1.0).contains(&params.worst_share) {
-        return Err(SearchError::InvalidParameter(
-            "worst_share must be in [0, 1]",
-        ));
+        return Err(SearchError::invalid("worst_share", "must be in [0, 1]"));
     }
     Ok(())
 }

@@ -24,7 +24,7 @@
 //! In every search the floats only propose: each acceptance is an exact comparison of
 //! rationals, and the returned pattern is re-evaluated from scratch (asserted equal). Every run
 //! is reproducible from its seed ([`pattern_search::rng::SearchRng`]); the searches report
-//! [`pattern_search::SearchError`] for an empty start or a parameter out of its range.
+//! [`SearchError`] for an empty start or a parameter out of its range.
 //!
 //! The programs that ran them are one binary, `record-search`, with a subcommand per search
 //! (`anneal`, `bound_anneal`, `minimax`, `population`, `metropolis`, `symmetric`,
@@ -51,6 +51,7 @@
 pub mod anneal;
 mod band;
 pub mod bound_anneal;
+mod error;
 pub mod fan;
 mod line_gradient;
 mod lp;
@@ -63,4 +64,5 @@ mod threshold;
 
 pub use anneal::{AnnealParams, AnnealResult, Budget, anneal, anneal_observed};
 pub use bound_anneal::{BoundAnnealParams, BoundAnnealResult, bound_anneal, bound_anneal_observed};
+pub use error::{Parameter, SearchError};
 pub use minimax::{MinimaxParams, MinimaxResult, MinimaxStats, minimax, minimax_observed};

@@ -57,6 +57,7 @@
 //! counts and only moves that change the counts can lower it (`docs/records.md`, "the midline
 //! floor").
 
+use crate::SearchError;
 use crate::line_gradient::{area_gradient_pivot, area_gradient_translation, orientation_gradient};
 use crate::lp::{Choice, Lp};
 use crate::threshold::grid_snap;
@@ -64,7 +65,7 @@ use edge_core::{Candidate, CandidateKind, EdgeDiscrepancy};
 use geom_predicates::exact::{f64_at_least, to_f64};
 use geom_predicates::{Enclosure, Point, area_left_f64};
 use num_rational::BigRational;
-use pattern_search::{SearchError, TraceStep};
+use pattern_search::TraceStep;
 use std::collections::HashMap;
 use std::time::Instant;
 
@@ -150,21 +151,21 @@ pub struct MinimaxResult {
 }
 
 fn check(p: &MinimaxParams) -> Result<(), SearchError> {
-    let bad = |what| Err(SearchError::InvalidParameter(what));
+    let bad = |name, rule| Err(SearchError::invalid(name, rule));
     if !(p.level > 0.0 && p.level < 1.0) {
-        return bad("level must be in (0, 1)");
+        return bad("level", "must be in (0, 1)");
     }
     if !(p.radius > 0.0 && p.radius.is_finite()) {
-        return bad("radius must be positive and finite");
+        return bad("radius", "must be positive and finite");
     }
     if !(p.guard >= 0.0 && p.guard.is_finite()) {
-        return bad("guard must be non-negative and finite");
+        return bad("guard", "must be non-negative and finite");
     }
     if p.first_order_iterations == 0 {
-        return bad("first_order_iterations must be positive");
+        return bad("first_order_iterations", "must be positive");
     }
     if !(1..=52).contains(&p.grid_bits) {
-        return bad("grid_bits must be in 1..=52");
+        return bad("grid_bits", "must be in 1..=52");
     }
     Ok(())
 }

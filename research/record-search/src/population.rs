@@ -35,13 +35,13 @@
 //! assert!(r.discrepancy.certificate.value <= r.start_best);
 //! ```
 
+use crate::SearchError;
 use crate::anneal::Budget;
 use crate::threshold::grid_snap;
 use edge_core::EdgeDiscrepancy;
 use geom_predicates::Point;
 use geom_predicates::exact::to_f64;
 use num_rational::BigRational;
-use pattern_search::SearchError;
 use pattern_search::rng::SearchRng;
 use std::time::Instant;
 
@@ -183,23 +183,23 @@ fn check(params: &PopulationParams, start: Option<&[Point]>) -> Result<(), Searc
     }
     let positive = |v: f64| v.is_finite() && v > 0.0;
     let bad = if params.chains == 0 {
-        Some("chains must be at least 1")
+        Some(("chains", "must be at least 1"))
     } else if params.steps == 0 {
-        Some("steps must be at least 1")
+        Some(("steps", "must be at least 1"))
     } else if !positive(params.t0) || !positive(params.t1) {
-        Some("t0 and t1 must be finite and positive")
+        Some(("t0 and t1", "must be finite and positive"))
     } else if params.t1 > params.t0 {
-        Some("t1 must not exceed t0: the temperatures fall")
+        Some(("t1", "must not exceed t0: the temperatures fall"))
     } else if !positive(params.sigma) {
-        Some("sigma must be finite and positive")
+        Some(("sigma", "must be finite and positive"))
     } else if !(params.target > 0.0 && params.target < 1.0) {
-        Some("target must be in (0, 1)")
+        Some(("target", "must be in (0, 1)"))
     } else if !(1..=52).contains(&params.grid_bits) {
-        Some("grid_bits must be in 1 to 52")
+        Some(("grid_bits", "must be in 1 to 52"))
     } else {
         None
     };
-    bad.map_or(Ok(()), |what| Err(SearchError::InvalidParameter(what)))
+    bad.map_or(Ok(()), |(name, rule)| Err(SearchError::invalid(name, rule)))
 }
 
 /// Population annealing (module doc) from `start` (every chain a copy) or from uniform sets of

@@ -20,8 +20,8 @@
 //! assert_eq!(pts.len(), 100);
 //! ```
 
+use crate::SearchError;
 use geom_predicates::Point;
-use pattern_search::SearchError;
 use pattern_search::rng::SearchRng;
 
 /// `n` points of the lattice of `angle` (radians), `shear` and `aspect`, jittered by `jitter` in
@@ -43,12 +43,13 @@ pub fn lattice(
         return Err(SearchError::EmptyPattern);
     }
     if !(angle.is_finite() && shear.is_finite() && aspect.is_finite() && aspect > 0.0) {
-        return Err(SearchError::InvalidParameter(
-            "angle and shear must be finite and aspect finite and > 0",
+        return Err(SearchError::invalid(
+            "angle and shear",
+            "must be finite and aspect finite and > 0",
         ));
     }
     if !(0.0..=1.0).contains(&jitter) {
-        return Err(SearchError::InvalidParameter("jitter must be in [0, 1]"));
+        return Err(SearchError::invalid("jitter", "must be in [0, 1]"));
     }
     let (c, s) = (angle.cos(), angle.sin());
     let rot = |x: f64, y: f64| (c * x - s * y, s * x + c * y);
@@ -94,9 +95,7 @@ pub fn lattice(
             .collect();
         return Ok(pts);
     }
-    Err(SearchError::InvalidParameter(
-        "no offset gave exactly n lattice points in the square",
-    ))
+    Err(SearchError::NoLatticeOffset)
 }
 
 /// The points `h ((i + o1) b1 + (j + o2) b2)` in `[0, 1)^2`, for the `i, j` that can reach it.

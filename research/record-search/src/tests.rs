@@ -1,9 +1,9 @@
 //! The research searches track the exact value of every accepted state (against the
 //! from-scratch sweep) and check their parameters, on random and degenerate patterns.
 
+use crate::SearchError;
 use geom_predicates::Point;
 use num_rational::BigRational;
-use pattern_search::SearchError;
 
 fn p(x: f64, y: f64) -> Point {
     Point::new(x, y).unwrap()

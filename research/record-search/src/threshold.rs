@@ -5,12 +5,13 @@
 //! grid that every search which moves points uses. The floats here only propose; every
 //! acceptance stays the searches' own exact test.
 
+use crate::SearchError;
 use crate::anneal::{AnnealResult, Budget};
 use edge_core::EdgeDiscrepancy;
 use geom_predicates::Point;
 use num_rational::BigRational;
+use pattern_search::TraceStep;
 use pattern_search::rng::SearchRng;
-use pattern_search::{SearchError, TraceStep};
 
 /// The threshold-accepting schedule that [`anneal`](crate::anneal()) and
 /// [`bound_anneal`](crate::bound_anneal()) share (their module docs): its parameters,
@@ -26,22 +27,22 @@ pub(crate) struct Schedule {
 
 impl Schedule {
     pub(crate) fn check(&self) -> Result<(), SearchError> {
-        let bad = |what| Err(SearchError::InvalidParameter(what));
+        let bad = |name, rule| Err(SearchError::invalid(name, rule));
         if self.stages == 0 {
-            return bad("stages must be at least 1");
+            return bad("stages", "must be at least 1");
         }
         if !(self.slack_start >= 0.0 && self.slack_start.is_finite()) {
-            return bad("slack_start must be a finite number >= 0");
+            return bad("slack_start", "must be a finite number >= 0");
         }
         let positive = |v: f64| v > 0.0 && v.is_finite();
         if !(positive(self.step_start) && positive(self.step_end)) {
-            return bad("step_start and step_end must be finite and > 0");
+            return bad("step_start and step_end", "must be finite and > 0");
         }
         if !(0.0..=1.0).contains(&self.aimed_fraction) {
-            return bad("aimed_fraction must be in [0, 1]");
+            return bad("aimed_fraction", "must be in [0, 1]");
         }
         if !(1..=52).contains(&self.grid_bits) {
-            return bad("grid_bits must be in 1..=52");
+            return bad("grid_bits", "must be in 1..=52");
         }
         Ok(())
     }
