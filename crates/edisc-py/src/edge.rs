@@ -308,7 +308,7 @@ fn lower_bound_from(lb: Option<&Bound<'_, PyAny>>) -> PyResult<Option<BigRationa
 }
 
 /// The progress callback as the run layer's hook: called with a dict, at most ten times a
-/// second, from the engine's threads (holding the GIL for the call). An exception it
+/// second (and at the end of each phase), from the engine's threads (holding the GIL for the call). An exception it
 /// raises is reported as unraisable and the run goes on.
 fn progress_hook(callback: Py<PyAny>) -> edisc::hooks::ProgressFn {
     let last = std::sync::Mutex::new(None::<std::time::Instant>);
@@ -316,7 +316,10 @@ fn progress_hook(callback: Py<PyAny>) -> edisc::hooks::ProgressFn {
         {
             let mut last = last.lock().unwrap_or_else(|e| e.into_inner());
             let now = std::time::Instant::now();
-            if last.is_some_and(|t| now.duration_since(t).as_secs_f64() < 0.1) {
+            // The last event of a phase always passes, so a display reaches its end.
+            let last_of_phase =
+                matches!(event, edisc::Progress::Work { done, total, .. } if done == total);
+            if !last_of_phase && last.is_some_and(|t| now.duration_since(t).as_secs_f64() < 0.1) {
                 return;
             }
             *last = Some(now);

@@ -157,9 +157,8 @@ pub fn verify<'py>(
     let pts = points_from(points)?;
     let claim = claim_from(py, certificate)?;
     let proof = proof.map(crate::proof::read).transpose()?;
-    let (report, seconds) = off_the_gil(py, None, move || {
-        let t = std::time::Instant::now();
-        let r = edisc::verify(
+    let report = off_the_gil(py, None, move || {
+        edisc::verify(
             &pts,
             &claim,
             proof.as_ref().map(|(name, bytes)| ProofInput {
@@ -167,8 +166,7 @@ pub fn verify<'py>(
                 bytes,
                 max_replay,
             }),
-        );
-        (r, t.elapsed().as_secs_f64())
+        )
     })?;
     let report = report.map_err(|e| to_py(py, e))?;
     let d = PyDict::new(py);
@@ -188,7 +186,7 @@ pub fn verify<'py>(
             r.set_item("classifications", s.classifications)?;
             r.set_item("exact_fallbacks", s.exact_fallbacks)?;
             r.set_item("leaf_work", s.leaf_work)?;
-            r.set_item("seconds", p.seconds.min(seconds))?;
+            r.set_item("seconds", p.seconds)?;
             Some(r)
         }
     };

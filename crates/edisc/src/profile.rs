@@ -81,9 +81,10 @@ pub fn profile(points: &[Point], opts: &ProfileOptions, hooks: &Hooks) -> Result
             threads: opts.threads,
             ..crate::EdgeOptions::default()
         },
+        // Its notes would repeat the profile's own (the thread count); only the stop is shared.
         &Hooks {
-            progress: None,
-            ..hooks.clone()
+            stop: hooks.stop.clone(),
+            ..Hooks::default()
         },
     )?;
     let worst = worst
