@@ -307,12 +307,41 @@ pub fn check_engines(points: &[Point]) -> Result<(), CheckFailure> {
     if let Some((_, r)) = &reference {
         crate::claims::check_claims(points, &r.certificate.value)?;
         check_proof(points)?;
+        check_kernels(points)?;
     }
     if points.len() >= 3 {
         check_region_move(points)?;
     }
     if !points.is_empty() {
         check_collection(points)?;
+    }
+    Ok(())
+}
+
+/// Every classification kernel this CPU runs (`line_bound::classify::Kernel`) gives the bound
+/// engine the same outcome on `points`: value, certificate, interval and every work counter
+/// (one thread, so that the counters are defined to match; the kernels make the same
+/// decisions). The scalar kernel is the reference.
+pub fn check_kernels(points: &[Point]) -> Result<(), CheckFailure> {
+    use line_bound::classify::Kernel;
+    let run = |kernel: Kernel| {
+        let opts = line_bound::Options {
+            kernel,
+            threads: 1,
+            ..line_bound::Options::default()
+        };
+        line_bound::bound_with(points, &opts)
+            .map(|o| (o.result.certificate, o.upper, o.below_lower_bound, o.stats))
+    };
+    let reference = run(Kernel::Scalar);
+    for kernel in Kernel::ALL.into_iter().filter(|k| k.available()) {
+        let other = run(kernel);
+        if other != reference {
+            return Err(CheckFailure(format!(
+                "the {kernel} kernel gives {other:?}, the scalar kernel {reference:?}\npoints: {:?}",
+                PointSet(points.to_vec())
+            )));
+        }
     }
     Ok(())
 }

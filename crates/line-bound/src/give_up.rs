@@ -137,10 +137,10 @@ mod tests {
 
     fn probe(points: &[Point]) -> usize {
         let set = primal_sweep::Multiset::new(points);
-        let mut soa = Soa::default();
-        for &(p, w) in set.distinct() {
-            soa.push(p.x(), p.y(), w);
-        }
+        let soa = Soa::from_points(
+            crate::classify::Kernel::configured(),
+            set.distinct().iter().map(|&(p, w)| (p.x(), p.y(), w)),
+        );
         let mut cls = 0;
         let root = Cell::root(Family::Shallow);
         first_leaf(

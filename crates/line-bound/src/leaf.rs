@@ -34,24 +34,22 @@ pub struct Leaf {
 }
 
 impl Leaf {
-    /// Evaluates every candidate line in `cell` through the points `(xs[i], ys[i])` (frame
-    /// coordinates, weights `ws`, all undecided in the cell), with `below` the weight proven
-    /// below it, and offers those in the cell to `tracker`.
+    /// Evaluates every candidate line in `cell` through the `points` `(x, y, weight)` (frame
+    /// coordinates, all undecided in the cell), with `below` the weight proven below it, and
+    /// offers those in the cell to `tracker`.
     pub fn evaluate(
         &mut self,
         cell: &Cell,
-        xs: &[f64],
-        ys: &[f64],
-        ws: &[u32],
+        points: impl Iterator<Item = (f64, f64, u32)>,
         below: u64,
         tracker: &mut Tracker,
     ) {
         self.pts.clear();
         let mut total = 0u64;
-        for i in 0..xs.len() {
-            let p = Point::new(xs[i], ys[i]).expect("frame points lie in the square");
-            self.pts.push((p, ws[i]));
-            total += u64::from(ws[i]);
+        for (x, y, w) in points {
+            let p = Point::new(x, y).expect("frame points lie in the square");
+            self.pts.push((p, w));
+            total += u64::from(w);
         }
         let pts = &self.pts;
         for (i, &(p, w)) in pts.iter().enumerate() {

@@ -34,7 +34,7 @@
 //! The work counters do depend on the order (how early good lines are found).
 
 use crate::cell::{Cell, Family, Half};
-use crate::classify::Soa;
+use crate::classify::{Kernel, Soa, Table};
 use crate::give_up;
 use crate::hash::points_sha256;
 use crate::leaf::Leaf;
@@ -135,6 +135,10 @@ pub struct Options {
     /// line of the cells searched with `d >= collect_above` (and some below it whose
     /// enclosure reaches it). No fallback to the sweep.
     pub collect_above: Option<f64>,
+    /// The classification loop ([`Kernel`]): by default [`Kernel::configured`], the widest the
+    /// CPU has unless the environment variable `EDISC_SIMD` says otherwise. Every kernel makes
+    /// the same decisions, so neither the value, the certificate nor the counters depend on it.
+    pub kernel: Kernel,
 }
 
 impl Default for Options {
@@ -154,6 +158,7 @@ impl Default for Options {
             proof: false,
             separating: None,
             collect_above: None,
+            kernel: Kernel::configured(),
         }
     }
 }
@@ -567,7 +572,7 @@ impl<'a, 's> Search<'a, 's> {
         Search {
             opts,
             nf: n as f64,
-            arena: Soa::default(),
+            arena: Soa::new(opts.kernel),
             stack: Vec::new(),
             leaf: Leaf::default(),
             tracker: Tracker::new(n, shared),
@@ -597,9 +602,7 @@ impl<'a, 's> Search<'a, 's> {
 
     pub(crate) fn push_root(&mut self, cell: Cell, points: &Soa, below: u64, und: u64, stall: u8) {
         let off = self.arena.len();
-        for i in 0..points.len() {
-            self.arena.push(points.xs[i], points.ys[i], points.ws[i]);
-        }
+        self.arena.append(points);
         self.stack.push(Frame {
             cell,
             off,
@@ -684,13 +687,9 @@ impl<'a, 's> Search<'a, 's> {
             return;
         }
         if self.emits(&f) {
-            let mut points = Soa::default();
-            for i in f.off..f.off + f.len {
-                points.push(self.arena.xs[i], self.arena.ys[i], self.arena.ws[i]);
-            }
             self.tasks.push(Task {
                 cell: f.cell,
-                points,
+                points: self.arena.slice(f.off..f.off + f.len),
                 below: f.below,
                 und: f.und,
                 ub: f.ub,
@@ -716,11 +715,10 @@ impl<'a, 's> Search<'a, 's> {
             self.tracker.stats.leaves += 1;
             self.record(&f.cell, Node::Leaf);
             let lines = self.tracker.stats.leaf_lines;
+            let arena = &self.arena;
             self.leaf.evaluate(
                 &f.cell,
-                &self.arena.xs[o..o + k],
-                &self.arena.ys[o..o + k],
-                &self.arena.ws[o..o + k],
+                (o..o + k).map(|i| arena.point(i)),
                 f.below,
                 &mut self.tracker,
             );
@@ -871,6 +869,7 @@ pub(crate) fn first_phase(
             .tracker
             .offer_always([a, b], count_left(all, a, b), CandidateKind::CornerPair);
     }
+    let table = Table::both_frames(distinct);
     for &cell in roots.iter().rev() {
         if cell.is_clipped()
             || opts
@@ -880,7 +879,8 @@ pub(crate) fn first_phase(
             continue;
         }
         let stats = &mut first.tracker.stats;
-        let (undecided, below, und) = root_points(&cell, distinct, n, &mut stats.classifications);
+        let (undecided, below, und) =
+            root_points(&cell, &table, n, opts.kernel, &mut stats.classifications);
         if probe {
             let k0 = give_up::first_leaf(
                 cell,
@@ -913,25 +913,22 @@ pub(crate) fn first_phase(
 /// are decided (no-ops for the whole roots, whose lines run below and above the square).
 fn root_points(
     cell: &Cell,
-    distinct: &[(Point, u32)],
+    table: &Arc<Table>,
     n: usize,
+    kernel: Kernel,
     classifications: &mut u64,
 ) -> (Soa, u64, u64) {
-    let mut pts = Soa::default();
-    for &(p, w) in distinct {
-        let q = cell.family.frame(p);
-        pts.push(q.x(), q.y(), w);
-    }
+    let mut pts = Soa::for_family(kernel, table, cell.family);
     let k = pts.len();
     pts.resize(3 * k);
     let (k1, above) = pts.keep_not_above(0..k, k, cell.high_line());
     let (k2, below) = pts.keep_not_below(k..k + k1, 2 * k, cell.low_line());
     *classifications += (k + k1) as u64;
-    let mut undecided = Soa::default();
-    for i in 2 * k..2 * k + k2 {
-        undecided.push(pts.xs[i], pts.ys[i], pts.ws[i]);
-    }
-    (undecided, below, n as u64 - above - below)
+    (
+        pts.slice(2 * k..2 * k + k2),
+        below,
+        n as u64 - above - below,
+    )
 }
 
 /// The first phase's tasks in the order they are handed out: highest bound first (ties by the
