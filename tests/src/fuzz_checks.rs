@@ -321,7 +321,7 @@ pub fn check_engines(points: &[Point]) -> Result<(), CheckFailure> {
 /// Every classification kernel this CPU runs (`line_bound::classify::Kernel`) gives the bound
 /// engine the same outcome on `points`: value, certificate, interval and every work counter
 /// (one thread, so that the counters are defined to match; the kernels make the same
-/// decisions). The scalar kernel is the reference.
+/// decisions), all but the kernel's own name. The scalar kernel is the reference.
 pub fn check_kernels(points: &[Point]) -> Result<(), CheckFailure> {
     use line_bound::classify::Kernel;
     let run = |kernel: Kernel| {
@@ -330,8 +330,13 @@ pub fn check_kernels(points: &[Point]) -> Result<(), CheckFailure> {
             threads: 1,
             ..line_bound::Options::default()
         };
-        line_bound::bound_with(points, &opts)
-            .map(|o| (o.result.certificate, o.upper, o.below_lower_bound, o.stats))
+        line_bound::bound_with(points, &opts).map(|o| {
+            let stats = line_bound::BoundStats {
+                kernel: None,
+                ..o.stats
+            };
+            (o.result.certificate, o.upper, o.below_lower_bound, stats)
+        })
     };
     let reference = run(Kernel::Scalar);
     for kernel in Kernel::ALL.into_iter().filter(|k| k.available()) {

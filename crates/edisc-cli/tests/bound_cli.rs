@@ -596,3 +596,45 @@ fn on_inputs_that_give_up_every_shard_split_merges_into_the_single_runs_certific
         assert_eq!(merged["certificate"], single["certificate"], "{f}, bound");
     }
 }
+
+/// `EDISC_SIMD` chooses the classification kernel: the JSON names the one that ran, every
+/// kernel gives the same value, certificate and counters, and a name that is no kernel is
+/// refused with a message naming the variable, before any work.
+#[test]
+fn the_classification_kernel_is_chosen_by_edisc_simd_and_changes_nothing_else() {
+    let file = points_file(500);
+    let f = file.to_str().unwrap();
+    let run = |simd: &str| {
+        let out = common::run(
+            &["edge", f, "--json", "--threads", "1"],
+            "",
+            &[("EDISC_SIMD", simd)],
+        );
+        json(&out)
+    };
+    let scalar = run("scalar");
+    assert_eq!(scalar["search"]["kernel"], "scalar");
+    let auto = run("auto");
+    let kernel = auto["search"]["kernel"]
+        .as_str()
+        .expect("a kernel name")
+        .to_string();
+    assert!(["scalar", "avx2"].contains(&kernel.as_str()), "{kernel}");
+    for key in ["value", "certificate", "points_hash"] {
+        assert_eq!(auto[key], scalar[key], "{key}");
+    }
+    let strip = |v: &serde_json::Value| {
+        let mut s = v["search"].clone();
+        s.as_object_mut().unwrap().remove("kernel");
+        s
+    };
+    assert_eq!(strip(&auto), strip(&scalar));
+    let bad = common::run(&["edge", f], "", &[("EDISC_SIMD", "sse9")]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains("EDISC_SIMD") && err.contains("auto, scalar or avx2"),
+        "{err}"
+    );
+    assert!(bad.stdout.is_empty());
+}

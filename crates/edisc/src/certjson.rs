@@ -229,6 +229,11 @@ pub struct SearchStatsJson {
     /// Whether the search gave up for the exact sweep (points on very few lines).
     #[serde(default)]
     pub sweep_fallback: bool,
+    /// The classification kernel that ran (`scalar`, `avx2`: the environment variable
+    /// `EDISC_SIMD` chooses; the narrowest when several ran); absent in files written before
+    /// it was recorded.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kernel: Option<String>,
 }
 
 /// A rational as `"p/q"` with `q > 0`, in lowest terms.

@@ -52,6 +52,8 @@ pub enum Opt {
     Sizes,
     Functions,
     EdgeTrials,
+    /// The environment variable `EDISC_SIMD` (the same name in every front end).
+    Simd,
 }
 
 impl Opt {
@@ -90,6 +92,7 @@ impl Opt {
             Opt::Sizes => ("--sizes", "sizes"),
             Opt::Functions => ("--functions", "functions"),
             Opt::EdgeTrials => ("--edge-trials", "edge_trials"),
+            Opt::Simd => (line_bound::classify::ENV, line_bound::classify::ENV),
         };
         match front {
             Front::Cli => cli,

@@ -230,5 +230,18 @@ fn add_work(out: &mut EdgeJson, shards: &[Shard]) {
         sweep_fallback: shards
             .iter()
             .any(|s| s.json.search.as_ref().is_some_and(|x| x.sweep_fallback)),
+        kernel: narrowest_kernel(
+            shards
+                .iter()
+                .filter_map(|s| s.json.search.as_ref()?.kernel.as_deref()),
+        ),
     });
+}
+
+/// The narrowest of the shards' kernels (by `line_bound::classify::Kernel`'s order; a name it
+/// does not know counts as narrowest), or `None` when no shard names one.
+fn narrowest_kernel<'a>(names: impl Iterator<Item = &'a str>) -> Option<String> {
+    use line_bound::classify::Kernel;
+    let rank = |n: &str| Kernel::ALL.iter().position(|k| k.name() == n);
+    names.min_by_key(|n| rank(n)).map(str::to_string)
 }

@@ -39,7 +39,7 @@
 
 use crate::cell::Cell;
 use crate::classify::Soa;
-use crate::search::{Frame, Options, upper_bound};
+use crate::search::{Frame, Options};
 
 /// A candidate line visited by a radial sweep, in classifications (module doc).
 pub const LINE: u64 = 48;
@@ -99,15 +99,7 @@ pub fn first_leaf(
 ) -> usize {
     let nf = n as f64;
     let mut arena = points.clone();
-    let mut f = Frame {
-        cell,
-        off: 0,
-        len: points.len(),
-        below,
-        und,
-        ub: upper_bound(&cell, below, und, nf),
-        stall: 0,
-    };
+    let mut f = Frame::new(cell, (0, points.len()), (below, und), 0, nf);
     loop {
         let splits = f.len > opts.leaf_size && f.stall < opts.stall_splits;
         let Some(along_u) = f.cell.split_axis().filter(|_| splits) else {

@@ -34,7 +34,7 @@
 //! The work counters do depend on the order (how early good lines are found).
 
 use crate::cell::{Cell, Family, Half};
-use crate::classify::{Kernel, Soa, Table};
+use crate::classify::{Kernel, PAD, Soa, Table};
 use crate::give_up;
 use crate::hash::points_sha256;
 use crate::leaf::Leaf;
@@ -180,6 +180,9 @@ pub struct BoundStats {
     pub exact_evaluations: u64,
     /// Whether the search gave up for the sweep (module doc of [`crate`]).
     pub sweep_fallback: bool,
+    /// The kernel that classified the points ([`Options::kernel`], or the scalar loop where
+    /// the CPU cannot run it); merged counters keep the narrowest. `None` before any search.
+    pub kernel: Option<Kernel>,
 }
 
 impl BoundStats {
@@ -191,6 +194,10 @@ impl BoundStats {
         self.offered += o.offered;
         self.exact_evaluations += o.exact_evaluations;
         self.sweep_fallback |= o.sweep_fallback;
+        self.kernel = match (self.kernel, o.kernel) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
     }
 }
 
@@ -473,42 +480,86 @@ pub(crate) struct Frame {
     pub(crate) und: u64,
     pub(crate) ub: f64,
     pub(crate) stall: u8,
+    /// The outward enclosure of the area below the lowest line (its `lo`) and below the
+    /// highest (its `hi`), [`corner_areas`]: a half shares one corner with its parent.
+    pub(crate) area: [f64; 2],
+}
+
+/// The lower end of the enclosure of the area below the cell's lowest line and the upper end
+/// of that below its highest line.
+pub(crate) fn corner_areas(cell: &Cell) -> [f64; 2] {
+    [
+        area_below_uv_enclosure(cell.u[0], cell.v[0]).lo,
+        area_below_uv_enclosure(cell.u[1], cell.v[1]).hi,
+    ]
 }
 
 impl Frame {
-    /// Halves the cell along `u` (`along_u`) or `v`, the one rule of a split: the two halves
-    /// (low first), each with its undecided points classified into the arena above the frame's
-    /// (the low half's at `off + len`, the high half's after them; the arena grows as needed),
-    /// the weight proven strictly below its lowest line, its undecided weight, its proven bound
-    /// for `nf` points, and its stall count (splits in a row that kept every point). Makes
-    /// `2 * len` classifications.
-    pub(crate) fn halve(&self, arena: &mut Soa, along_u: bool, nf: f64) -> [Frame; 2] {
-        let lo = self.cell.half(along_u, Half::Low);
-        let hi = self.cell.half(along_u, Half::High);
-        let (o, k) = (self.off, self.len);
-        if arena.len() < o + 3 * k {
-            arena.resize(o + 3 * k);
-        }
-        let (k_lo, above_w) = arena.keep_not_above(o..o + k, o + k, lo.high_line());
-        let (k_hi, below_w) = arena.keep_not_below(o..o + k, o + k + k_lo, hi.low_line());
-        let child = |cell: Cell, off: usize, len: usize, below: u64, und: u64| Frame {
+    /// The frame of `cell` with `len` points at `off`, `below` the weight proven strictly
+    /// below it, `und` the undecided weight, `stall` splits in a row that kept every point,
+    /// for `nf` points in all.
+    pub(crate) fn new(
+        cell: Cell,
+        (off, len): (usize, usize),
+        (below, und): (u64, u64),
+        stall: u8,
+        nf: f64,
+    ) -> Frame {
+        let area = corner_areas(&cell);
+        Frame {
             cell,
             off,
             len,
             below,
             und,
-            ub: upper_bound(&cell, below, und, nf),
-            stall: if len == k { self.stall + 1 } else { 0 },
-        };
+            ub: bound_from_areas(area, below, und, nf),
+            stall,
+            area,
+        }
+    }
+
+    /// Halves the cell along `u` (`along_u`) or `v`, the one rule of a split: the two halves
+    /// (low first), each with its undecided points classified into the arena, the weight
+    /// proven strictly below its lowest line, its undecided weight, its proven bound for `nf`
+    /// points, and its stall count (splits in a row that kept every point). One pass
+    /// ([`Soa::split`]): the high half's points go above the frame's, at `off + len + PAD` (the
+    /// arena grows as needed), the low half's are compacted in place, at `off` (overwriting
+    /// the parent's, and the [`PAD`] points after them). Makes `2 * len` classifications.
+    pub(crate) fn halve(&self, arena: &mut Soa, along_u: bool, nf: f64) -> [Frame; 2] {
+        let lo = self.cell.half(along_u, Half::Low);
+        let hi = self.cell.half(along_u, Half::High);
+        let (o, k) = (self.off, self.len);
+        let hi_off = o + k + PAD;
+        let [(k_lo, above_w), (k_hi, below_w)] =
+            arena.split(o..o + k, (lo.high_line(), hi.low_line()), hi_off);
+        let stall = |len: usize| if len == k { self.stall + 1 } else { 0 };
+        // Each half shares one corner (and its area) with the parent.
+        let [lo_low, hi_high] = self.area;
+        let lo_area = [lo_low, area_below_uv_enclosure(lo.u[1], lo.v[1]).hi];
+        let hi_area = [area_below_uv_enclosure(hi.u[0], hi.v[0]).lo, hi_high];
+        let (lo_below, lo_und) = (self.below, self.und - above_w);
+        let (hi_below, hi_und) = (self.below + below_w, self.und - below_w);
         [
-            child(lo, o + k, k_lo, self.below, self.und - above_w),
-            child(
-                hi,
-                o + k + k_lo,
-                k_hi,
-                self.below + below_w,
-                self.und - below_w,
-            ),
+            Frame {
+                cell: lo,
+                off: o,
+                len: k_lo,
+                below: lo_below,
+                und: lo_und,
+                ub: bound_from_areas(lo_area, lo_below, lo_und, nf),
+                stall: stall(k_lo),
+                area: lo_area,
+            },
+            Frame {
+                cell: hi,
+                off: hi_off,
+                len: k_hi,
+                below: hi_below,
+                und: hi_und,
+                ub: bound_from_areas(hi_area, hi_below, hi_und, nf),
+                stall: stall(k_hi),
+                area: hi_area,
+            },
         ]
     }
 }
@@ -538,8 +589,12 @@ impl Task {
 /// of its value (both integers are exact in f64 below 2^53), each subtraction adds at most `2u`
 /// (operands at most 2), and the final `+ 8u` covers these and its own rounding.
 pub fn upper_bound(cell: &Cell, below: u64, und: u64, nf: f64) -> f64 {
-    let a_hi = area_below_uv_enclosure(cell.u[1], cell.v[1]).hi;
-    let a_lo = area_below_uv_enclosure(cell.u[0], cell.v[0]).lo;
+    bound_from_areas(corner_areas(cell), below, und, nf)
+}
+
+/// [`upper_bound`] from the cell's [`corner_areas`].
+#[inline]
+fn bound_from_areas([a_lo, a_hi]: [f64; 2], below: u64, und: u64, nf: f64) -> f64 {
     let b = below as f64 / nf;
     let c = (below + und) as f64 / nf;
     (a_hi - b).max(c - a_lo) + 8.0 * U
@@ -569,13 +624,15 @@ pub(crate) struct Search<'a, 's> {
 
 impl<'a, 's> Search<'a, 's> {
     pub(crate) fn new(n: usize, opts: &'a Options, shared: &'s Shared) -> Search<'a, 's> {
+        let mut tracker = Tracker::new(n, shared);
+        tracker.stats.kernel = Some(opts.kernel.or_scalar());
         Search {
             opts,
             nf: n as f64,
             arena: Soa::new(opts.kernel),
             stack: Vec::new(),
             leaf: Leaf::default(),
-            tracker: Tracker::new(n, shared),
+            tracker,
             emit_depth: None,
             emit_points: None,
             tasks: Vec::new(),
@@ -603,15 +660,13 @@ impl<'a, 's> Search<'a, 's> {
     pub(crate) fn push_root(&mut self, cell: Cell, points: &Soa, below: u64, und: u64, stall: u8) {
         let off = self.arena.len();
         self.arena.append(points);
-        self.stack.push(Frame {
+        self.stack.push(Frame::new(
             cell,
-            off,
-            len: points.len(),
-            below,
-            und,
-            ub: upper_bound(&cell, below, und, self.nf),
+            (off, points.len()),
+            (below, und),
             stall,
-        });
+            self.nf,
+        ));
     }
 
     pub(crate) fn open_bound(&self) -> f64 {
@@ -736,27 +791,31 @@ impl<'a, 's> Search<'a, 's> {
                     .separating
                     .is_some_and(|[a, b]| c.cell.separates_neither(a, b)))
         };
-        let mut kids: [Option<(Frame, usize)>; 2] = [None, None];
-        for (slot, c) in kids.iter_mut().zip(halves) {
-            if keep(&c) {
-                *slot = Some((c, c.off));
-            } else {
+        let [lo, hi] = halves;
+        let (keep_lo, keep_hi) = (keep(&lo), keep(&hi));
+        for (c, kept) in [(&lo, keep_lo), (&hi, keep_hi)] {
+            if !kept {
                 self.record(&c.cell, Node::Dropped);
             }
         }
         // Lower bound first (pushed first, popped last); on ties the lower half is pushed
-        // first, a fixed rule.
-        if let [Some(a), Some(b)] = &kids
-            && a.0.ub > b.0.ub
-        {
-            kids.swap(0, 1);
-        }
-        let mut top = f.off;
-        for (mut c, src) in kids.into_iter().flatten() {
-            self.arena.copy_within(src, c.len, top);
-            c.off = top;
-            top += c.len;
-            self.stack.push(c);
+        // first, a fixed rule. The arena must hold the stack's frames in stack order: the low
+        // half lies at the frame's offset and the high half above it, so only when the high
+        // half is pushed first is the low half's data moved, to above the high half's.
+        match (keep_lo, keep_hi) {
+            (true, true) if lo.ub > hi.ub => {
+                let moved = hi.off + hi.len;
+                self.arena.copy_within(lo.off, lo.len, moved);
+                self.stack.push(hi);
+                self.stack.push(Frame { off: moved, ..lo });
+            }
+            (true, true) => {
+                self.stack.push(lo);
+                self.stack.push(hi);
+            }
+            (true, false) => self.stack.push(lo),
+            (false, true) => self.stack.push(hi),
+            (false, false) => {}
         }
     }
 }

@@ -208,6 +208,7 @@ pub(crate) fn bound_options(opts: &EdgeOptions, plan: &Plan, hooks: &Hooks) -> l
         proof: opts.proof.is_some(),
         progress: hooks.interval_fn(),
         stop: hooks.stop.clone(),
+        kernel: plan.kernel,
         ..line_bound::Options::default()
     }
 }

@@ -154,6 +154,9 @@ pub struct Plan {
     pub memory_limit: Option<u64>,
     /// The bound engine's time budget.
     pub time_limit: Option<Duration>,
+    /// The bound engine's classification kernel, as the environment variable `EDISC_SIMD`
+    /// asks (`auto`, the default: the widest the CPU has).
+    pub kernel: line_bound::classify::Kernel,
     /// What was adjusted, or is worth knowing before the run (front ends show these first).
     pub notes: Vec<Note>,
 }
@@ -323,11 +326,14 @@ impl EdgeOptions {
                 .text(" must be at least 2"));
         }
         notes.extend(crate::estimate::warning(engine, n, threads));
+        let kernel = line_bound::classify::Kernel::from_env()
+            .map_err(|e| OptionError::about(Opt::Simd).text(e.to_string()))?;
         Ok(Plan {
             engine,
             threads,
             memory_limit,
             time_limit: self.time_limit.map(Duration::from_secs_f64),
+            kernel,
             notes,
         })
     }

@@ -175,5 +175,6 @@ fn add_bound_fields(json: &mut EdgeJson, o: &line_bound::BoundOutcome) {
         leaf_lines: s.leaf_lines,
         exact_evaluations: s.exact_evaluations,
         sweep_fallback: s.sweep_fallback,
+        kernel: s.kernel.map(|k| k.name().to_string()),
     });
 }

@@ -62,6 +62,9 @@ pub struct StatsRecord {
     pub exact_evaluations: u64,
     /// A sweep part.
     pub sweep_fallback: bool,
+    /// The classification kernel that ran it (`scalar`, `avx2`), absent for a sweep part.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kernel: Option<String>,
 }
 
 impl TaskRecord {
@@ -91,6 +94,7 @@ impl TaskRecord {
                 offered: s.offered,
                 exact_evaluations: s.exact_evaluations,
                 sweep_fallback: s.sweep_fallback,
+                kernel: s.kernel.map(|k| k.name().to_string()),
             },
             level: r.level,
             open: r.open,
@@ -164,6 +168,15 @@ impl TaskRecord {
                 offered: s.offered,
                 exact_evaluations: s.exact_evaluations,
                 sweep_fallback: s.sweep_fallback,
+                kernel: match &s.kernel {
+                    None => None,
+                    Some(name) => Some(
+                        line_bound::classify::Kernel::ALL
+                            .into_iter()
+                            .find(|k| k.name() == name)
+                            .ok_or_else(|| bad(format!("unknown kernel {name:?}")))?,
+                    ),
+                },
             },
             level: self.level,
             open: self.open,

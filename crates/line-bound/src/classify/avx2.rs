@@ -41,22 +41,24 @@ const fn pack_table() -> [[u32; 8]; 256] {
 }
 
 /// [`keep_undecided`](super::keep_undecided) with AVX2: copies the points `src..src + len` of
-/// the arrays not proven strictly above (`ABOVE`) or below the line to `dst..`; returns how
-/// many, and the total weight of the others. The last step reads up to [`PAD`] points past the
-/// source's end and writes up to as many past the result's (its lanes past the source are
-/// masked out).
+/// the arrays not proven strictly above (`ABOVE`) or below the line to `dst..` (`dst <= src`,
+/// or `dst >= src + len`); returns how many, and the total weight of the others. The last step
+/// reads up to [`PAD`] points past the source's end and writes up to as many past the result's
+/// (its lanes past the source are masked out).
 ///
 /// # Panics
-/// Unless `src + len <= dst` and the arrays hold `dst + len + PAD` points (the caller's
-/// invariants), or if the CPU has no AVX2 (the kernel is chosen only where it has).
+/// Unless `dst <= src` or `src + len <= dst`, and the arrays hold `max(src, dst) + len + PAD`
+/// points (the caller's invariants), or if the CPU has no AVX2 (the kernel is chosen only
+/// where it has).
 pub(super) fn keep_undecided<const ABOVE: bool>(
     (xs, ys, ids): Arrays<'_>,
     (src, len, dst): (usize, usize, usize),
     line: Line,
     table: &Table,
 ) -> (usize, u64) {
-    let room = dst + len + PAD;
-    assert!(src + len <= dst && xs.len() >= room && ys.len() >= room && ids.len() >= room);
+    let room = dst.max(src) + len + PAD;
+    assert!(dst <= src || src + len <= dst);
+    assert!(xs.len() >= room && ys.len() >= room && ids.len() >= room);
     assert!(
         super::Kernel::Avx2.available(),
         "bug: the AVX2 kernel chosen on a CPU without AVX2"
@@ -76,8 +78,8 @@ pub(super) fn keep_undecided<const ABOVE: bool>(
 /// number of points dropped.
 ///
 /// # Safety
-/// The CPU has AVX2, POPCNT and BMI1; `src + len <= dst` and the three arrays hold at least
-/// `dst + len + PAD` points.
+/// The CPU has AVX2, POPCNT and BMI1; `dst <= src` or `src + len <= dst`, and the three
+/// arrays hold at least `max(src, dst) + len + PAD` points.
 #[target_feature(enable = "avx2,popcnt,bmi1")]
 unsafe fn keep_undecided_avx2<const ABOVE: bool, const UNIT: bool>(
     (xs, ys, ids): Arrays<'_>,
@@ -99,10 +101,11 @@ unsafe fn keep_undecided_avx2<const ABOVE: bool, const UNIT: bool>(
         } else {
             (1u32 << (end - a)) - 1
         };
-        // SAFETY: a < end = src + len, so this step reads [a, a + 8), below
-        // src + len + PAD <= dst + PAD; and b < dst + len, so it writes [b, b + 8), below
-        // dst + len + PAD: inside the arrays. Lanes read past the source's end hold some earlier
-        // point or a result of this loop, and are masked out of every decision and weight.
+        // SAFETY: a < end = src + len, so this step reads [a, a + 8), below src + len + PAD;
+        // and b - dst <= a - src < len, so it writes [b, b + 8), below dst + len + PAD: inside
+        // the arrays. In place or lower (dst <= src), b <= a: the step has loaded every point
+        // it overwrites. Lanes read past the source's end hold some earlier point or a result
+        // of this loop, and are masked out of every decision and weight.
         unsafe {
             let x = _mm256_loadu_ps(px.add(a));
             let y = _mm256_loadu_ps(py.add(a));
@@ -119,16 +122,17 @@ unsafe fn keep_undecided_avx2<const ABOVE: bool, const UNIT: bool>(
             if near != 0 {
                 decided |= decided_near::<ABOVE>(table, pi.add(a), near, line);
             }
+            // Weighed before the stores, which in place overwrite these indices.
+            if !UNIT {
+                let lane_ids = std::slice::from_raw_parts(pi.add(a), 8);
+                dropped += table.weight_of(lane_ids, decided & valid);
+            }
             let kept = !decided & valid;
             let p = _mm256_loadu_si256(PACK[kept as usize].as_ptr().cast());
             _mm256_storeu_ps(px.add(b), _mm256_permutevar8x32_ps(x, p));
             _mm256_storeu_ps(py.add(b), _mm256_permutevar8x32_ps(y, p));
             let ik = _mm256_permutevar8x32_epi32(id, p);
             _mm256_storeu_si256(pi.add(b).cast(), ik);
-            if !UNIT {
-                let lane_ids = std::slice::from_raw_parts(pi.add(a), 8);
-                dropped += table.weight_of(lane_ids, decided & valid);
-            }
             b += kept.count_ones() as usize;
         }
         a += 8;
@@ -138,6 +142,116 @@ unsafe fn keep_undecided_avx2<const ABOVE: bool, const UNIT: bool>(
         dropped = (len - k) as u64;
     }
     (k, dropped)
+}
+
+/// [`Soa::split`](super::Soa::split) with AVX2: both halves of a split in one pass over the
+/// points `src..src + len`, the low half's compacted in place from `src`, the high half's from
+/// `hi_dst`; returns each half's count and the weight it dropped.
+///
+/// # Panics
+/// Unless `src + len + PAD <= hi_dst` and the arrays hold `hi_dst + len + PAD` points (the
+/// caller's invariants), or if the CPU has no AVX2.
+pub(super) fn split(
+    (xs, ys, ids): Arrays<'_>,
+    (src, len, hi_dst): (usize, usize, usize),
+    lines: (Line, Line),
+    table: &Table,
+) -> [(usize, u64); 2] {
+    let room = hi_dst + len + PAD;
+    assert!(src + len + PAD <= hi_dst);
+    assert!(xs.len() >= room && ys.len() >= room && ids.len() >= room);
+    assert!(
+        super::Kernel::Avx2.available(),
+        "bug: the AVX2 kernel chosen on a CPU without AVX2"
+    );
+    // SAFETY: as for `keep_undecided`: checked above.
+    unsafe {
+        if table.unit {
+            split_avx2::<true>((xs, ys, ids), (src, len, hi_dst), lines, table)
+        } else {
+            split_avx2::<false>((xs, ys, ids), (src, len, hi_dst), lines, table)
+        }
+    }
+}
+
+/// The loop of [`split`].
+///
+/// # Safety
+/// The CPU has AVX2, POPCNT and BMI1; `src + len + PAD <= hi_dst`, and the three arrays hold
+/// at least `hi_dst + len + PAD` points.
+#[target_feature(enable = "avx2,popcnt,bmi1")]
+unsafe fn split_avx2<const UNIT: bool>(
+    (xs, ys, ids): Arrays<'_>,
+    (src, len, hi_dst): (usize, usize, usize),
+    (lo_line, hi_line): (Line, Line),
+    table: &Table,
+) -> [(usize, u64); 2] {
+    let (px, py, pi) = (xs.as_mut_ptr(), ys.as_mut_ptr(), ids.as_mut_ptr());
+    let (la, ls) = (
+        _mm256_set1_ps(lo_line.0 as f32),
+        _mm256_set1_ps(lo_line.1 as f32),
+    );
+    let (ha, hs) = (
+        _mm256_set1_ps(hi_line.0 as f32),
+        _mm256_set1_ps(hi_line.1 as f32),
+    );
+    let (vm, sign) = (_mm256_set1_ps(MARGIN32), _mm256_set1_ps(-0.0));
+    let (mut w_lo, mut w_hi) = (0u64, 0u64);
+    // The next point read (a), and written for each half (b_lo in place, b_hi above).
+    let (mut a, mut b_lo, mut b_hi, end) = (src, src, hi_dst, src + len);
+    while a < end {
+        let valid = if end - a >= 8 {
+            0xFF
+        } else {
+            (1u32 << (end - a)) - 1
+        };
+        // SAFETY: a < end, so this step reads [a, a + 8), below src + len + PAD <= hi_dst.
+        // b_lo <= a: the low half's store [b_lo, b_lo + 8) lies below a + 8 (never past
+        // src + len + PAD, never on the high half's points) and overwrites only points this
+        // step has loaded. b_hi - hi_dst <= a - src < len: the high half's store lies below
+        // hi_dst + len + PAD. Lanes past the source's end are masked out of every decision.
+        unsafe {
+            let x = _mm256_loadu_ps(px.add(a));
+            let y = _mm256_loadu_ps(py.add(a));
+            let id = _mm256_loadu_si256(pi.add(a).cast());
+            let d_lo = _mm256_sub_ps(y, _mm256_add_ps(la, _mm256_mul_ps(ls, x)));
+            let d_hi = _mm256_sub_ps(_mm256_add_ps(ha, _mm256_mul_ps(hs, x)), y);
+            let mut above = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(d_lo, vm)) as u32;
+            let mut below = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(d_hi, vm)) as u32;
+            let near_lo = _mm256_cmp_ps::<_CMP_LE_OQ>(_mm256_andnot_ps(sign, d_lo), vm);
+            let near_hi = _mm256_cmp_ps::<_CMP_LE_OQ>(_mm256_andnot_ps(sign, d_hi), vm);
+            let near_lo = _mm256_movemask_ps(near_lo) as u32 & valid;
+            let near_hi = _mm256_movemask_ps(near_hi) as u32 & valid;
+            if (near_lo | near_hi) != 0 {
+                above |= decided_near::<true>(table, pi.add(a), near_lo, lo_line);
+                below |= decided_near::<false>(table, pi.add(a), near_hi, hi_line);
+            }
+            let kept_hi = !below & valid;
+            let p = _mm256_loadu_si256(PACK[kept_hi as usize].as_ptr().cast());
+            _mm256_storeu_ps(px.add(b_hi), _mm256_permutevar8x32_ps(x, p));
+            _mm256_storeu_ps(py.add(b_hi), _mm256_permutevar8x32_ps(y, p));
+            let ik = _mm256_permutevar8x32_epi32(id, p);
+            _mm256_storeu_si256(pi.add(b_hi).cast(), ik);
+            if !UNIT {
+                let lane_ids = std::slice::from_raw_parts(pi.add(a), 8);
+                w_lo += table.weight_of(lane_ids, above & valid);
+                w_hi += table.weight_of(lane_ids, below & valid);
+            }
+            let kept_lo = !above & valid;
+            let p = _mm256_loadu_si256(PACK[kept_lo as usize].as_ptr().cast());
+            _mm256_storeu_ps(px.add(b_lo), _mm256_permutevar8x32_ps(x, p));
+            _mm256_storeu_ps(py.add(b_lo), _mm256_permutevar8x32_ps(y, p));
+            _mm256_storeu_si256(pi.add(b_lo).cast(), _mm256_permutevar8x32_epi32(id, p));
+            b_hi += kept_hi.count_ones() as usize;
+            b_lo += kept_lo.count_ones() as usize;
+        }
+        a += 8;
+    }
+    let (k_lo, k_hi) = (b_lo - src, b_hi - hi_dst);
+    if UNIT {
+        (w_lo, w_hi) = ((len - k_lo) as u64, (len - k_hi) as u64);
+    }
+    [(k_lo, w_lo), (k_hi, w_hi)]
 }
 
 /// The lanes of `near` (within the f32 margin) that the f64 filter decides, on the table's

@@ -13,8 +13,8 @@ use std::sync::OnceLock;
 /// has), `scalar`, or `avx2`.
 pub const ENV: &str = "EDISC_SIMD";
 
-/// A classification loop.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+/// A classification loop; ordered narrowest first.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Kernel {
     /// The portable loop, one point at a time.
     #[default]

@@ -70,8 +70,8 @@ pub const MARGIN32: f32 = 16.0 * (f32::EPSILON / 2.0);
 /// The exact points of one frame: coordinates and weights by index.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Table {
-    xs: Vec<f64>,
-    ys: Vec<f64>,
+    /// `(x, y)` side by side: the f64 filter's one lookup per point is one cache line.
+    xy: Vec<[f64; 2]>,
     ws: Vec<u32>,
     /// Every weight is 1, so a decided block's weight is its number of points.
     unit: bool,
@@ -88,8 +88,7 @@ impl Table {
         for family in Family::BOTH {
             for &(p, w) in distinct {
                 let q = family.frame(p);
-                t.xs.push(q.x());
-                t.ys.push(q.y());
+                t.xy.push([q.x(), q.y()]);
                 t.ws.push(w);
             }
         }
@@ -100,7 +99,8 @@ impl Table {
     #[inline]
     pub fn point(&self, i: u32) -> (f64, f64, u32) {
         let i = i as usize;
-        (self.xs[i], self.ys[i], self.ws[i])
+        let [x, y] = self.xy[i];
+        (x, y, self.ws[i])
     }
 
     /// The weight of point `i` (1 without a lookup when every weight is 1).
@@ -117,7 +117,7 @@ impl Table {
     /// strictly below it.
     #[inline]
     pub(crate) fn decides<const ABOVE: bool>(&self, i: u32, (a, s): Line) -> bool {
-        let (x, y) = (self.xs[i as usize], self.ys[i as usize]);
+        let [x, y] = self.xy[i as usize];
         if ABOVE {
             y - (a + s * x) > MARGIN
         } else {
@@ -176,16 +176,15 @@ impl Soa {
             ..Table::default()
         };
         for (x, y, w) in points {
-            t.xs.push(x);
-            t.ys.push(y);
+            t.xy.push([x, y]);
             t.ws.push(w);
             t.unit &= w == 1;
         }
-        let n = u32::try_from(t.xs.len()).expect("at most u32::MAX points");
+        let n = u32::try_from(t.xy.len()).expect("at most u32::MAX points");
         Soa {
             kernel: kernel.or_scalar(),
-            xs: t.xs.iter().map(|&x| x as f32).collect(),
-            ys: t.ys.iter().map(|&y| y as f32).collect(),
+            xs: t.xy.iter().map(|p| p[0] as f32).collect(),
+            ys: t.xy.iter().map(|p| p[1] as f32).collect(),
             ids: (0..n).collect(),
             table: Arc::new(t),
         }
@@ -196,7 +195,7 @@ impl Soa {
     /// # Panics
     /// With more than `u32::MAX / 2` distinct points.
     pub fn for_family(kernel: Kernel, table: &Arc<Table>, family: Family) -> Soa {
-        let n = table.xs.len() / 2;
+        let n = table.xy.len() / 2;
         let start = match family {
             Family::Shallow => 0,
             Family::Steep => n,
@@ -204,8 +203,8 @@ impl Soa {
         let ids = start..start + n;
         Soa {
             kernel: kernel.or_scalar(),
-            xs: table.xs[ids.clone()].iter().map(|&x| x as f32).collect(),
-            ys: table.ys[ids.clone()].iter().map(|&y| y as f32).collect(),
+            xs: table.xy[ids.clone()].iter().map(|p| p[0] as f32).collect(),
+            ys: table.xy[ids.clone()].iter().map(|p| p[1] as f32).collect(),
             ids: ids
                 .map(|i| u32::try_from(i).expect("at most u32::MAX / 2 distinct points"))
                 .collect(),
@@ -271,24 +270,29 @@ impl Soa {
     pub fn resize(&mut self, len: usize) {
         let (x, y) = self
             .table
-            .xs
+            .xy
             .first()
-            .map_or((0.0, 0.0), |&x| (x as f32, self.table.ys[0] as f32));
+            .map_or((0.0, 0.0), |p| (p[0] as f32, p[1] as f32));
         self.xs.resize(len, x);
         self.ys.resize(len, y);
         self.ids.resize(len, 0);
     }
 
-    /// Copies the points `src..src + len` to `dst..` (the ranges may overlap).
+    /// Copies the points `src..src + len` to `dst..` (the ranges may overlap; the arrays grow
+    /// as needed).
     pub fn copy_within(&mut self, src: usize, len: usize, dst: usize) {
+        if self.xs.len() < dst + len {
+            self.resize(dst + len);
+        }
         self.xs.copy_within(src..src + len, dst);
         self.ys.copy_within(src..src + len, dst);
         self.ids.copy_within(src..src + len, dst);
     }
 
     /// Copies the points `src` that are NOT proven strictly above the `line`, `y = a + s x`,
-    /// to `dst..` (with `dst >= src.end`, and room for `src.len()` points there); returns how
-    /// many, and the total weight of those proven above.
+    /// to `dst..`, in place or lower (`dst <= src.start`: the [`PAD`] points after the source
+    /// are overwritten) or above the source (`dst >= src.end`; the arrays grow as needed);
+    /// returns how many, and the total weight of those proven above.
     #[inline]
     pub fn keep_not_above(&mut self, src: Range<usize>, dst: usize, line: Line) -> (usize, u64) {
         keep_undecided::<true>(self, src, dst, line)
@@ -303,15 +307,47 @@ impl Soa {
     }
 }
 
-/// The source and destination arrays of one compaction: `(xs, ys, ids)` each.
-pub(crate) type From<'a> = (&'a [f32], &'a [f32], &'a [u32]);
-/// The destination, at least as long as the source.
-pub(crate) type To<'a> = (&'a mut [f32], &'a mut [f32], &'a mut [u32]);
-/// A whole Soa's arrays, for a kernel that reads and writes past a range's end.
-pub(crate) type Arrays<'a> = To<'a>;
+impl Soa {
+    /// Both halves of a split in one pass over the points `src`: the low half keeps those not
+    /// proven strictly above `lo_line` (compacted in place, from `src.start`: the [`PAD`]
+    /// points after the source are overwritten), the high half those not proven strictly below
+    /// `hi_line` (from `hi_dst >= src.end + PAD`; the arrays grow as needed). Returns each
+    /// half's count and the weight it dropped: the same as [`keep_not_below`](Soa::keep_not_below)
+    /// to `hi_dst` and then [`keep_not_above`](Soa::keep_not_above) in place, reading each
+    /// point once.
+    pub fn split(
+        &mut self,
+        src: Range<usize>,
+        (lo_line, hi_line): (Line, Line),
+        hi_dst: usize,
+    ) -> [(usize, u64); 2] {
+        let (src, len) = (src.start, src.end - src.start);
+        assert!(
+            src + len + PAD <= hi_dst,
+            "bug: a split's high half onto its source"
+        );
+        if self.xs.len() < hi_dst + len + PAD {
+            self.resize(hi_dst + len + PAD);
+        }
+        let table = &*self.table;
+        let arrays = (&mut self.xs[..], &mut self.ys[..], &mut self.ids[..]);
+        let lines = (lo_line, hi_line);
+        match self.kernel {
+            Kernel::Scalar => scalar::split(arrays, (src, len, hi_dst), lines, table),
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => avx2::split(arrays, (src, len, hi_dst), lines, table),
+            #[cfg(not(target_arch = "x86_64"))]
+            Kernel::Avx2 => unreachable!("bug: the AVX2 kernel off x86-64"),
+        }
+    }
+}
 
-/// The points past a destination's end that a vector kernel may read and write (one vector).
-pub(crate) const PAD: usize = 8;
+/// A whole Soa's arrays `(xs, ys, ids)`, which a kernel reads and writes by index.
+pub(crate) type Arrays<'a> = (&'a mut [f32], &'a mut [f32], &'a mut [u32]);
+
+/// The points past the end of a source or a result that a vector kernel may read and write
+/// (one vector): a compaction in place overwrites up to this many points after its source.
+pub const PAD: usize = 8;
 
 /// The one compaction loop: drops the points proven strictly above the line (`ABOVE`) or
 /// strictly below it (`!ABOVE`), by the two filters of the module doc, and weighs them, with
@@ -327,30 +363,20 @@ fn keep_undecided<const ABOVE: bool>(
     // A start and a length by subtraction: `src.len()` (the iterator's length) instead cost
     // about 15% of a whole single-threaded search (measured with the `engines` example).
     let (src, len) = (src.start, src.end - src.start);
-    assert!(src + len <= dst, "bug: a compaction onto its own source");
-    if soa.xs.len() < dst + len + PAD {
-        soa.resize(dst + len + PAD);
+    assert!(
+        dst <= src || src + len <= dst,
+        "bug: a compaction onto a later part of its own source"
+    );
+    let room = dst.max(src) + len + PAD;
+    if soa.xs.len() < room {
+        soa.resize(room);
     }
     let table = &*soa.table;
+    let arrays = (&mut soa.xs[..], &mut soa.ys[..], &mut soa.ids[..]);
     match soa.kernel {
-        Kernel::Scalar => {
-            let (sx, dx) = soa.xs.split_at_mut(dst);
-            let (sy, dy) = soa.ys.split_at_mut(dst);
-            let (si, di) = soa.ids.split_at_mut(dst);
-            let from = (
-                &sx[src..src + len],
-                &sy[src..src + len],
-                &si[src..src + len],
-            );
-            scalar::keep_undecided::<ABOVE>(from, (dx, dy, di), line, table)
-        }
+        Kernel::Scalar => scalar::keep_undecided::<ABOVE>(arrays, (src, len, dst), line, table),
         #[cfg(target_arch = "x86_64")]
-        Kernel::Avx2 => avx2::keep_undecided::<ABOVE>(
-            (&mut soa.xs, &mut soa.ys, &mut soa.ids),
-            (src, len, dst),
-            line,
-            table,
-        ),
+        Kernel::Avx2 => avx2::keep_undecided::<ABOVE>(arrays, (src, len, dst), line, table),
         #[cfg(not(target_arch = "x86_64"))]
         Kernel::Avx2 => unreachable!("bug: the AVX2 kernel off x86-64"),
     }
@@ -373,7 +399,8 @@ mod tests {
     }
 
     /// Classifies every point of `points` against `line` with `kernel`, both ways: the ids kept
-    /// by `keep_not_above` and `keep_not_below` and the weights dropped.
+    /// by `keep_not_above` and `keep_not_below` and the weights dropped (checking that in
+    /// place gives the same).
     fn run(kernel: Kernel, points: &[(f64, f64, u32)], line: Line) -> [(Vec<u32>, u64); 2] {
         let mut soa = Soa::from_points(kernel, points.iter().copied());
         let n = soa.len();
@@ -381,7 +408,22 @@ mod tests {
         let (ka, wa) = soa.keep_not_above(0..n, n, line);
         let above = (soa.ids[n..n + ka].to_vec(), wa);
         let (kb, wb) = soa.keep_not_below(0..n, n, line);
-        [above, (soa.ids[n..n + kb].to_vec(), wb)]
+        let below = (soa.ids[n..n + kb].to_vec(), wb);
+        // In place, each way: the same points and weights.
+        for (side, expect) in [(true, &above), (false, &below)] {
+            let mut soa = Soa::from_points(kernel, points.iter().copied());
+            let (k, w) = if side {
+                soa.keep_not_above(0..n, 0, line)
+            } else {
+                soa.keep_not_below(0..n, 0, line)
+            };
+            assert_eq!(
+                (&soa.ids[..k], w),
+                (&expect.0[..], expect.1),
+                "{kernel} in place"
+            );
+        }
+        [above, below]
     }
 
     /// Every kernel this CPU runs makes exactly the f64 filter's decisions, and every decision
@@ -524,6 +566,47 @@ mod tests {
             }
         }
         assert!(beyond > 1000, "only {beyond} points beyond the margin");
+    }
+
+    /// The one-pass split is the two compactions: the same points kept, in the same order, with
+    /// the same weights, for every kernel, on points around both lines.
+    #[test]
+    fn a_split_is_the_two_compactions() {
+        let mut seed = 5u64;
+        for n in [0, 1, 7, 8, 9, 31, 200] {
+            for _ in 0..20 {
+                let lo = (lcg(&mut seed) as f64 / (1u64 << 53) as f64 * 0.5, 0.25);
+                let hi = (lo.0 + (lcg(&mut seed) % 64) as f64 * 2f64.powi(-30), 0.25);
+                let pts: Vec<(f64, f64, u32)> = (0..n)
+                    .map(|i| {
+                        let x = lcg(&mut seed) as f64 / (1u64 << 53) as f64;
+                        let t = if i % 2 == 0 { lo.0 } else { hi.0 } + 0.25 * x;
+                        let y = match i % 3 {
+                            0 => t,
+                            1 => t + (lcg(&mut seed) % 1024) as f64 * 2f64.powi(-32),
+                            _ => lcg(&mut seed) as f64 / (1u64 << 53) as f64,
+                        };
+                        (x, y.clamp(0.0, 1.0), 1 + (i % 3) as u32)
+                    })
+                    .collect();
+                for kernel in Kernel::ALL.into_iter().filter(|k| k.available()) {
+                    let mut two = Soa::from_points(kernel, pts.iter().copied());
+                    let hi_dst = n + PAD;
+                    let (k_hi, w_hi) = two.keep_not_below(0..n, hi_dst, hi);
+                    let (k_lo, w_lo) = two.keep_not_above(0..n, 0, lo);
+                    let mut one = Soa::from_points(kernel, pts.iter().copied());
+                    let got = one.split(0..n, (lo, hi), hi_dst);
+                    assert_eq!(got, [(k_lo, w_lo), (k_hi, w_hi)], "{kernel}, {n} points");
+                    assert_eq!(one.ids[..k_lo], two.ids[..k_lo]);
+                    assert_eq!(
+                        one.ids[hi_dst..hi_dst + k_hi],
+                        two.ids[hi_dst..hi_dst + k_hi]
+                    );
+                    assert_eq!(one.xs[..k_lo], two.xs[..k_lo]);
+                    assert_eq!(one.ys[hi_dst..hi_dst + k_hi], two.ys[hi_dst..hi_dst + k_hi]);
+                }
+            }
+        }
     }
 
     #[test]

@@ -432,15 +432,13 @@ impl TaskPlan {
         let base = &self.bases[t.base];
         let nf = self.all.len() as f64;
         let mut arena = base.points.clone();
-        let mut f = Frame {
-            cell: base.cell,
-            off: 0,
-            len: base.points.len(),
-            below: base.below,
-            und: base.und,
-            ub: base.ub,
-            stall: base.stall,
-        };
+        let mut f = Frame::new(
+            base.cell,
+            (0, base.points.len()),
+            (base.below, base.und),
+            base.stall,
+            nf,
+        );
         while f.cell != t.cell {
             let Some(along_u) = f.cell.split_axis() else {
                 break;
