@@ -1,6 +1,12 @@
 //! Log-log line plots as SVG (plotters' SVG backend, no system fonts needed): the scaling of
 //! the edge discrepancy with N, and speed against error.
+//!
+//! The axis ranges are padded beyond the data by a twentieth of their span in decades (at least
+//! a factor 1.3 in x, 1.5 in y) so that no marker at the extremes, such as the errors of 0 the
+//! speed plot draws at 1e-17, is cut by the plot's edge. Each reference line has its own colour
+//! and dash pattern, drawn the same way in the legend.
 
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 /// One named series of `(x, y)` points, all positive.
@@ -14,7 +20,8 @@ pub struct Series {
     pub joined: bool,
 }
 
-/// A dashed reference line `y = c x^slope` through the point `through`.
+/// A dashed reference line `y = c x^slope` through the point `through`; the `i`-th of a plot is
+/// drawn in the `i`-th of [`REFERENCE_STYLES`].
 #[derive(Clone, Debug)]
 pub struct Reference {
     /// The legend label.
@@ -37,6 +44,18 @@ const PALETTE: [RGBColor; 10] = [
     RGBColor(188, 189, 34),
     RGBColor(23, 190, 207),
 ];
+
+/// The colour, dash length and gap (pixels) of the reference lines, in order: black long dashes,
+/// then purple short dashes, then these again.
+pub const REFERENCE_STYLES: [(RGBColor, u32, u32); 2] =
+    [(RGBColor(0, 0, 0), 10, 5), (RGBColor(117, 40, 160), 3, 3)];
+
+/// The range `[lo, hi]` of positive values widened on a log scale by a twentieth of its span in
+/// decades on each side, and at least by the factor `min`.
+fn pad_log(lo: f64, hi: f64, min: f64) -> (f64, f64) {
+    let f = (hi / lo).powf(0.05).max(min);
+    (lo / f, hi * f)
+}
 
 /// A tick label: whole numbers as they are, others in short scientific form.
 fn tick(v: f64) -> String {
@@ -70,7 +89,7 @@ pub fn loglog_svg(
     if all.is_empty() {
         (x0, x1, y0, y1) = (1.0, 10.0, 1.0, 10.0);
     }
-    let (x0, x1, y0, y1) = (x0 / 1.3, x1 * 1.3, y0 / 1.5, y1 * 1.5);
+    let ((x0, x1), (y0, y1)) = (pad_log(x0, x1, 1.3), pad_log(y0, y1, 1.5));
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, (900, 620)).into_drawing_area();
@@ -117,7 +136,7 @@ pub fn loglog_svg(
                     .legend(move |(x, y)| Circle::new((x + 9, y), 4, color.filled()));
             }
         }
-        for r in refs {
+        for (i, r) in refs.iter().enumerate() {
             let (px, py) = r.through;
             let c = py / px.powf(r.slope);
             let steps = 40;
@@ -128,19 +147,30 @@ pub fn loglog_svg(
                 })
                 .filter(|&(_, y)| y >= y0 && y <= y1)
                 .collect();
-            let color = BLACK.mix(0.6);
+            let (color, dash, gap) = REFERENCE_STYLES[i % REFERENCE_STYLES.len()];
             chart
-                .draw_series(DashedLineSeries::new(line, 6, 4, color.stroke_width(1)))
+                .draw_series(DashedLineSeries::new(
+                    line,
+                    dash,
+                    gap,
+                    color.stroke_width(2),
+                ))
                 .expect("drawing to a string cannot fail")
                 .label(r.name.clone())
                 .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(1))
+                    DashedPathElement::new(
+                        vec![(x, y), (x + 28, y)],
+                        dash,
+                        gap,
+                        color.stroke_width(2),
+                    )
                 });
         }
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.4))
+            .legend_area_size(36)
             .position(SeriesLabelPosition::LowerLeft)
             .draw()
             .expect("drawing to a string cannot fail");

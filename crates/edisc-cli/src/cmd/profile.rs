@@ -115,7 +115,9 @@ pub fn run(points: &[Point], opts: &ProfileOptions) -> Result<String, Failure> {
     Ok(s)
 }
 
-/// A Cartesian plot of `D(theta)` against `theta` in degrees, the worst direction marked.
+/// A Cartesian plot of `D(theta)` against `theta` in degrees, the worst direction marked. The
+/// axes reach a little beyond `[0, 180]` degrees and below 0 so that a marker at theta = 0 or
+/// at the edge of the range (the worst direction of a grid is often 0) is drawn whole.
 pub fn svg(p: &Profile, title: &str) -> String {
     let pts: Vec<(f64, f64)> = p
         .directions
@@ -133,7 +135,7 @@ pub fn svg(p: &Profile, title: &str) -> String {
             .margin(16)
             .x_label_area_size(44)
             .y_label_area_size(70)
-            .build_cartesian_2d(0.0..180.0, 0.0..top)
+            .build_cartesian_2d(-3.0..183.0, (-0.02 * top)..top)
             .expect("a valid range");
         chart
             .configure_mesh()
