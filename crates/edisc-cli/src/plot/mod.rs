@@ -4,9 +4,12 @@
 //! The axis ranges are padded beyond the data by a twentieth of their span in decades (at least
 //! a factor 1.3 in x, 1.5 in y) so that no marker at the extremes, such as the errors of 0 the
 //! speed plot draws at 1e-17, is cut by the plot's edge. Each reference line has its own colour
-//! and dash pattern, drawn the same way in the legend.
+//! and dash pattern, drawn the same way in the key, which stands right of the plotting area
+//! (`legend`) so that it hides no point.
 
-use plotters::element::DashedPathElement;
+mod legend;
+
+use legend::{Entry, Sample};
 use plotters::prelude::*;
 
 /// One named series of `(x, y)` points, all positive.
@@ -66,7 +69,11 @@ fn tick(v: f64) -> String {
     }
 }
 
-/// A log-log plot of the series and reference lines, as an SVG document.
+/// The width of the plot beside its key, in pixels.
+const PLOT_WIDTH: u32 = 900;
+
+/// A log-log plot of the series and reference lines with its key on the right, as an SVG
+/// document.
 pub fn loglog_svg(
     title: &str,
     x_label: &str,
@@ -90,11 +97,36 @@ pub fn loglog_svg(
         (x0, x1, y0, y1) = (1.0, 10.0, 1.0, 10.0);
     }
     let ((x0, x1), (y0, y1)) = (pad_log(x0, x1, 1.3), pad_log(y0, y1, 1.5));
+    let mut key: Vec<Entry> = series
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let color = PALETTE[i % PALETTE.len()];
+            Entry {
+                label: s.name.clone(),
+                sample: if s.joined {
+                    Sample::Line(color)
+                } else {
+                    Sample::Marker(color)
+                },
+            }
+        })
+        .collect();
+    key.extend(refs.iter().enumerate().map(|(i, r)| {
+        let (color, dash, gap) = REFERENCE_STYLES[i % REFERENCE_STYLES.len()];
+        Entry {
+            label: r.name.clone(),
+            sample: Sample::Dashed(color, dash, gap),
+        }
+    }));
+    let ok = "drawing to a string cannot fail";
     let mut out = String::new();
     {
-        let root = SVGBackend::with_string(&mut out, (900, 620)).into_drawing_area();
-        root.fill(&WHITE).expect("drawing to a string cannot fail");
-        let mut chart = ChartBuilder::on(&root)
+        let width = PLOT_WIDTH + legend::width(&key);
+        let root = SVGBackend::with_string(&mut out, (width, 620)).into_drawing_area();
+        root.fill(&WHITE).expect(ok);
+        let (left, right) = root.split_horizontally(PLOT_WIDTH);
+        let mut chart = ChartBuilder::on(&left)
             .caption(title, ("sans-serif", 22))
             .margin(16)
             .x_label_area_size(48)
@@ -108,7 +140,7 @@ pub fn loglog_svg(
             .x_label_formatter(&|v| tick(*v))
             .y_label_formatter(&|v| tick(*v))
             .draw()
-            .expect("drawing to a string cannot fail");
+            .expect(ok);
         for (i, s) in series.iter().enumerate() {
             let color = PALETTE[i % PALETTE.len()];
             let pts: Vec<(f64, f64)> = s
@@ -117,24 +149,17 @@ pub fn loglog_svg(
                 .copied()
                 .filter(|&(x, y)| x > 0.0 && y > 0.0)
                 .collect();
-            if s.joined {
+            let radius = if s.joined {
                 chart
                     .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
-                    .expect("drawing to a string cannot fail")
-                    .label(s.name.clone())
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
-                    });
-                chart
-                    .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                    .expect("drawing to a string cannot fail");
+                    .expect(ok);
+                3
             } else {
-                chart
-                    .draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled())))
-                    .expect("drawing to a string cannot fail")
-                    .label(s.name.clone())
-                    .legend(move |(x, y)| Circle::new((x + 9, y), 4, color.filled()));
-            }
+                4
+            };
+            chart
+                .draw_series(pts.iter().map(|&p| Circle::new(p, radius, color.filled())))
+                .expect(ok);
         }
         for (i, r) in refs.iter().enumerate() {
             let (px, py) = r.through;
@@ -155,26 +180,10 @@ pub fn loglog_svg(
                     gap,
                     color.stroke_width(2),
                 ))
-                .expect("drawing to a string cannot fail")
-                .label(r.name.clone())
-                .legend(move |(x, y)| {
-                    DashedPathElement::new(
-                        vec![(x, y), (x + 28, y)],
-                        dash,
-                        gap,
-                        color.stroke_width(2),
-                    )
-                });
+                .expect(ok);
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .legend_area_size(36)
-            .position(SeriesLabelPosition::LowerLeft)
-            .draw()
-            .expect("drawing to a string cannot fail");
-        root.present().expect("drawing to a string cannot fail");
+        legend::draw(&right, &key, 60);
+        root.present().expect(ok);
     }
     out
 }
