@@ -21,6 +21,7 @@ use edge_core::{Certificate, Side};
 use edisc::certjson::rational_string;
 use geom_predicates::area::left_polygon_f64;
 use geom_predicates::{Orientation, Point, orient};
+use num_traits::Zero;
 use plotters::prelude::*;
 
 /// Above this many points the points are drawn as a density image, not one disc each.
@@ -150,7 +151,8 @@ pub fn worst_line_svg(points: &[Point], cert: &Certificate, title: &str) -> Stri
             Side::Left => left_polygon_f64(a, b),
             Side::Right => left_polygon_f64(b, a),
         };
-        if side.len() >= 3 {
+        // A side of zero area (the line along an edge) has nothing to shade.
+        if !cert.area.is_zero() && side.len() >= 3 {
             let poly: Vec<(i32, i32)> = side.iter().map(|&q| px(q)).collect();
             root.draw(&Polygon::new(poly, SHADE.mix(0.55).filled()))
                 .expect(OK);
