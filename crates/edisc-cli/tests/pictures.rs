@@ -208,21 +208,37 @@ fn tallest_column(pm: &tiny_skia::Pixmap, xs: std::ops::Range<u32>, want: Rgb) -
     (best, bottom)
 }
 
-/// The top row of the x axis: the lowest rows of the plot, left of its key, more than half
-/// dark are the axis (a 1 pixel line between two rows, each drawn half dark).
+/// Whether more than half of the `len` pixels of `line` (a row, or a column when `column`) are
+/// dark: an axis, a 1 pixel line drawn half dark on the two rows (or columns) it lies between.
+fn dark_line(pm: &tiny_skia::Pixmap, line: u32, len: u32, column: bool) -> bool {
+    let dark = (0..len)
+        .filter(|&k| {
+            let (x, y) = if column { (line, k) } else { (k, line) };
+            pixel(pm, x, y).iter().all(|&c| c < 170)
+        })
+        .count() as u32;
+    dark > len / 2
+}
+
+/// The top row of the x axis: the lowest dark rows left of the key.
 fn x_axis_row(pm: &tiny_skia::Pixmap) -> u32 {
-    let dark = |y: u32| {
-        (0..PLOT_WIDTH)
-            .filter(|&x| pixel(pm, x, y).iter().all(|&c| c < 170))
-            .count() as u32
-            > PLOT_WIDTH / 2
-    };
+    let dark = |y| dark_line(pm, y, PLOT_WIDTH, false);
     let bottom = (0..pm.height())
         .rev()
         .find(|&y| dark(y))
         .expect("the plot has an x axis");
     (0..=bottom).rev().take_while(|&y| dark(y)).last().unwrap()
 }
+
+/// The right column of the y axis: the leftmost dark columns.
+fn y_axis_column(pm: &tiny_skia::Pixmap) -> u32 {
+    let dark = |x| dark_line(pm, x, pm.height(), true);
+    let left = (0..pm.width())
+        .find(|&x| dark(x))
+        .expect("the plot has a y axis");
+    (left..pm.width()).take_while(|&x| dark(x)).last().unwrap()
+}
+
 #[test]
 fn speed_plot_draws_its_errors_of_zero_whole_above_the_axis() {
     let dir = scratch("speed");
@@ -240,13 +256,15 @@ fn speed_plot_draws_its_errors_of_zero_whole_above_the_axis() {
         "",
     );
     let pm = render(&svg);
-    // The exact engines (blue, the first series) are all at error 0: the lowest markers.
-    // A marker of radius 4 cut by the plot's edge would be about 5 pixels tall, not 9.
+    // The exact engines (blue, the first series) are all at error 0: the lowest markers. A
+    // marker of radius 4 cut by the plot's edge would be about 5 pixels tall, not 9; a whole
+    // one stands clear of the axis by at least its radius.
     let (tall, bottom) = tallest_column(&pm, 0..PLOT_WIDTH, BLUE);
     assert!(tall >= 8, "the markers at error 0 are {tall} pixels tall");
+    let axis = x_axis_row(&pm);
     assert!(
-        bottom < x_axis_row(&pm),
-        "a marker at error 0 reaches the axis"
+        bottom + 4 < axis,
+        "a marker at error 0 ends at row {bottom}, the axis at {axis}"
     );
 }
 
@@ -267,7 +285,8 @@ fn profile_draws_a_worst_direction_at_0_degrees_whole() {
     );
     let pm = render(&svg);
     // The red marker of radius 6 at theta = 0, left of the key (lower right): 13 pixels wide
-    // when whole, about 7 when the plot's left edge cuts it.
+    // when whole, about 7 when the plot's left edge cuts it, and clear of the y axis by at
+    // least its radius.
     let red = find(&pm, 0..300, LINE_RED);
     let (lo, hi) = (
         red.iter()
@@ -281,11 +300,17 @@ fn profile_draws_a_worst_direction_at_0_degrees_whole() {
         "the marker at theta = 0 is {} pixels wide",
         hi - lo + 1
     );
+    let axis = y_axis_column(&pm);
+    assert!(
+        lo > axis + 6,
+        "the marker at theta = 0 starts at column {lo}, the axis at {axis}"
+    );
 }
 
 /// Checks that the key right of the plot shows the two reference lines apart: black long
 /// dashes and purple short ones, each broken into dashes.
 fn references_keyed_apart(pm: &tiny_skia::Pixmap) {
+    assert!(pm.width() > PLOT_WIDTH + 60, "no key right of the plot");
     for (colour, name) in [([0, 0, 0], "black"), (PURPLE, "purple")] {
         let px = find(pm, PLOT_WIDTH..PLOT_WIDTH + 60, colour);
         let row = px
