@@ -53,7 +53,8 @@ pub struct EdgeArgs {
     /// No progress display on stderr.
     #[arg(long, short)]
     quiet: bool,
-    /// Also draw the points and the worst line (counted side shaded) into this SVG file.
+    /// Also draw the points and the worst line on top of them (counted side shaded) into this
+    /// SVG file; above 20,000 points the points are drawn as a density image.
     #[arg(long, value_name = "OUT.svg")]
     svg: Option<PathBuf>,
     /// Memory limit of the dual engine in MiB (default: half of the machine's memory or
