@@ -85,10 +85,13 @@ pub struct Options {
     pub stall_splits: u8,
     /// Stop at this instant with a certified interval instead of the exact value.
     pub deadline: Option<Instant>,
-    /// Stop once the proven upper bound is within this of the best value found.
+    /// Stop once the proven upper bound is within this of the best value found; meanwhile a
+    /// cell whose bound is within it of the best line found is dropped unsearched, its bound
+    /// kept as part of the upper end (so the run ends long before the exact run would).
     pub gap: Option<f64>,
     /// Stop once the proven upper bound is within this fraction of the best value found
-    /// (`0.01`: within 1% of it). A stop rule only: the interval returned is proven either way.
+    /// (`0.01`: within 1% of it), dropping cells within it as [`Options::gap`] does. A stop
+    /// rule only: the interval returned is proven either way.
     pub gap_relative: Option<f64>,
     /// Worker threads: `0` all available cores, `1` the calling thread, `n` a pool of `n`
     /// ([`primal_sweep::threads`], the meaning every engine gives it; the sweep it falls back
@@ -221,6 +224,9 @@ pub fn description_key(c: &Candidate) -> [u64; 6] {
 #[derive(Debug)]
 pub struct Shared {
     best_lo: AtomicU64,
+    /// The proven lower bound of the best value found (f64 bits): `best_lo` without the
+    /// [`Options::lower_bound`], the level a gap is measured from.
+    found_lo: AtomicU64,
     deadline: Option<Instant>,
     gap: Option<f64>,
     gap_relative: Option<f64>,
@@ -267,6 +273,7 @@ impl Shared {
     pub(crate) fn new(opts: &Options) -> Shared {
         Shared {
             best_lo: AtomicU64::new(lower_bound_f64(opts).to_bits()),
+            found_lo: AtomicU64::new(0),
             deadline: opts.deadline,
             gap: opts.gap,
             gap_relative: opts.gap_relative,
@@ -303,7 +310,24 @@ impl Shared {
     fn raise(&self, lo: f64) {
         if lo > 0.0 {
             self.best_lo.fetch_max(lo.to_bits(), Ordering::Relaxed);
+            self.found_lo.fetch_max(lo.to_bits(), Ordering::Relaxed);
         }
+    }
+
+    /// Whether a cell of proven bound `ub` is within the gap of [`Options::gap`] or
+    /// [`Options::gap_relative`] of the best line found: every line of it is then proven
+    /// within the gap of that line, so the search drops it and keeps `ub` as part of its open
+    /// bound ([`Search::gap_open`]) rather than search it. A stop rule: the interval returned
+    /// stays proven.
+    #[inline]
+    fn within_gap(&self, ub: f64) -> bool {
+        if self.gap.is_none() && self.gap_relative.is_none() || self.collect_above.is_some() {
+            return false;
+        }
+        let found = f64::from_bits(self.found_lo.load(Ordering::Relaxed));
+        found > 0.0
+            && (self.gap.is_some_and(|g| ub <= found + g)
+                || self.gap_relative.is_some_and(|r| ub <= found * (1.0 + r)))
     }
 
     fn open_bound(&self) -> f64 {
@@ -620,6 +644,9 @@ pub(crate) struct Search<'a, 's> {
     pub(crate) terminals: Option<Vec<u128>>,
     /// The work of cells and classifications already added to [`Shared`]'s.
     flushed: u64,
+    /// The largest bound of a cell dropped within the gap ([`Shared::within_gap`]), 0 when
+    /// none was: part of the open bound, and a search that dropped one has not finished.
+    gap_open: f64,
 }
 
 impl<'a, 's> Search<'a, 's> {
@@ -639,6 +666,7 @@ impl<'a, 's> Search<'a, 's> {
             slot: None,
             terminals: opts.proof.then(Vec::new),
             flushed: 0,
+            gap_open: 0.0,
         }
     }
 
@@ -670,11 +698,15 @@ impl<'a, 's> Search<'a, 's> {
     }
 
     pub(crate) fn open_bound(&self) -> f64 {
-        self.stack.iter().map(|f| f.ub).fold(0.0, f64::max)
+        self.stack
+            .iter()
+            .map(|f| f.ub)
+            .fold(self.gap_open, f64::max)
     }
 
-    /// Runs until the stack is empty (returns `true`) or a stop rule fires (`false`, with
-    /// every unfinished frame still on the stack, so that `open_bound` bounds them).
+    /// Runs until the stack is empty (returns `true`, or `false` when it dropped cells within
+    /// the gap, whose bound `open_bound` keeps) or a stop rule fires (`false`, with every
+    /// unfinished frame still on the stack, so that `open_bound` bounds them).
     pub(crate) fn run(&mut self) -> bool {
         let mut since_check = u32::MAX - 1;
         while let Some(f) = self.stack.pop() {
@@ -696,10 +728,11 @@ impl<'a, 's> Search<'a, 's> {
             self.tracker.stats.cells += 1;
             self.step(f);
         }
+        // Cells dropped within the gap stay open: their bound is the search's.
         if let Some(s) = self.slot {
-            self.tracker.shared.open[s].store(0, Ordering::Relaxed);
+            self.tracker.shared.open[s].store(self.gap_open.to_bits(), Ordering::Relaxed);
         }
-        true
+        self.gap_open == 0.0
     }
 
     fn should_stop(&self) -> bool {
@@ -739,6 +772,10 @@ impl<'a, 's> Search<'a, 's> {
         let opts = self.opts;
         if opts.prune && f.ub < self.tracker.shared.drop_below() {
             self.record(&f.cell, Node::Dropped);
+            return;
+        }
+        if opts.prune && self.tracker.shared.within_gap(f.ub) {
+            self.gap_open = self.gap_open.max(f.ub);
             return;
         }
         if self.emits(&f) {

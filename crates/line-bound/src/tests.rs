@@ -441,3 +441,44 @@ fn a_collection_holds_every_line_at_or_above_its_level() {
         }
     }
 }
+
+/// A gap drops the cells whose bound is within it of the best line found: the run returns an
+/// interval that holds `D`, is about as narrow as asked (its upper end is the largest bound
+/// dropped), and costs fewer classifications than the exact run.
+#[test]
+fn a_gap_drops_the_cells_within_it_and_returns_a_proven_interval() {
+    let pts = random(5000, 71);
+    let one = Options {
+        threads: 1,
+        ..Options::default()
+    };
+    let exact = bound_with(&pts, &one).unwrap();
+    let d = exact.result.certificate.value.clone();
+    let df = geom_predicates::exact::to_f64(&d);
+    for (gap, relative) in [
+        (Some(0.1), None),
+        (Some(df * 0.05), None),
+        (None, Some(0.02)),
+    ] {
+        let opts = Options {
+            gap,
+            gap_relative: relative,
+            ..one.clone()
+        };
+        let o = bound_with(&pts, &opts).unwrap();
+        let (lo, hi) = interval(&o);
+        assert!(lo <= d && d <= hi, "{gap:?} {relative:?}: {lo} {d} {hi}");
+        let width = geom_predicates::exact::to_f64(&(hi.clone() - lo.clone()));
+        let asked = gap.unwrap_or_else(|| relative.unwrap() * geom_predicates::exact::to_f64(&lo));
+        assert!(
+            width <= asked * 1.000001,
+            "{gap:?} {relative:?}: width {width} > {asked}"
+        );
+        assert!(
+            o.stats.classifications < exact.stats.classifications,
+            "{gap:?} {relative:?}: {} classifications, the exact run {}",
+            o.stats.classifications,
+            exact.stats.classifications
+        );
+    }
+}
