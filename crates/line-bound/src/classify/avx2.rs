@@ -16,7 +16,7 @@
 
 #![allow(unsafe_code)]
 
-use super::{Arrays, Line, MARGIN32, PAD, Table};
+use super::{Arrays, Line, PAD, Table, margin32};
 use std::arch::x86_64::*;
 
 /// For each 8-bit mask of kept lanes, the lane indices that move the kept 32-bit lanes to the
@@ -89,7 +89,7 @@ unsafe fn keep_undecided_avx2<const ABOVE: bool, const UNIT: bool>(
 ) -> (usize, u64) {
     let (px, py, pi) = (xs.as_mut_ptr(), ys.as_mut_ptr(), ids.as_mut_ptr());
     let (va, vs) = (_mm256_set1_ps(line.0 as f32), _mm256_set1_ps(line.1 as f32));
-    let (vm, sign) = (_mm256_set1_ps(MARGIN32), _mm256_set1_ps(-0.0));
+    let (vm, sign) = (_mm256_set1_ps(margin32(line)), _mm256_set1_ps(-0.0));
     let mut dropped = 0u64;
     // The next point read (a) and written (b); a step writes at most as many as it reads, so
     // b - dst <= a - src.
@@ -195,7 +195,11 @@ unsafe fn split_avx2<const UNIT: bool>(
         _mm256_set1_ps(hi_line.0 as f32),
         _mm256_set1_ps(hi_line.1 as f32),
     );
-    let (vm, sign) = (_mm256_set1_ps(MARGIN32), _mm256_set1_ps(-0.0));
+    let (vm_lo, vm_hi) = (
+        _mm256_set1_ps(margin32(lo_line)),
+        _mm256_set1_ps(margin32(hi_line)),
+    );
+    let sign = _mm256_set1_ps(-0.0);
     let (mut w_lo, mut w_hi) = (0u64, 0u64);
     // The next point read (a), and written for each half (b_lo in place, b_hi above).
     let (mut a, mut b_lo, mut b_hi, end) = (src, src, hi_dst, src + len);
@@ -216,10 +220,10 @@ unsafe fn split_avx2<const UNIT: bool>(
             let id = _mm256_loadu_si256(pi.add(a).cast());
             let d_lo = _mm256_sub_ps(y, _mm256_add_ps(la, _mm256_mul_ps(ls, x)));
             let d_hi = _mm256_sub_ps(_mm256_add_ps(ha, _mm256_mul_ps(hs, x)), y);
-            let mut above = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(d_lo, vm)) as u32;
-            let mut below = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(d_hi, vm)) as u32;
-            let near_lo = _mm256_cmp_ps::<_CMP_LE_OQ>(_mm256_andnot_ps(sign, d_lo), vm);
-            let near_hi = _mm256_cmp_ps::<_CMP_LE_OQ>(_mm256_andnot_ps(sign, d_hi), vm);
+            let mut above = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(d_lo, vm_lo)) as u32;
+            let mut below = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(d_hi, vm_hi)) as u32;
+            let near_lo = _mm256_cmp_ps::<_CMP_LE_OQ>(_mm256_andnot_ps(sign, d_lo), vm_lo);
+            let near_hi = _mm256_cmp_ps::<_CMP_LE_OQ>(_mm256_andnot_ps(sign, d_hi), vm_hi);
             let near_lo = _mm256_movemask_ps(near_lo) as u32 & valid;
             let near_hi = _mm256_movemask_ps(near_hi) as u32 & valid;
             if (near_lo | near_hi) != 0 {
@@ -255,7 +259,7 @@ unsafe fn split_avx2<const UNIT: bool>(
 }
 
 /// The lanes of `near` (within the f32 margin) that the f64 filter decides, on the table's
-/// exact coordinates: rare (about 0.2% of the points of a 10^5-point Halton set), so kept out
+/// exact coordinates: rare (under 0.2% of the classifications of a 10^5-point Halton set), so kept out
 /// of the loop, whose registers it would otherwise take.
 ///
 /// # Safety

@@ -35,13 +35,16 @@
 //! exact value is within `10v` of `t`, `|t| <= 2`): the computed `t'` is within `9.51v` of
 //! `t` (plus `2^-149` of underflow). So `fl32(y' - t') > MARGIN32 = 16v = 2^-20` gives
 //! `y' - t' > 16v` (monotone rounding) and `y - t > 16v - v/2 - 9.51v - 2^-149 > 5.9v > 0`:
-//! strictly above. Likewise below.
+//! strictly above. Likewise below. When `a` and `s` are exact in `f32` (`a' = a`, `s' = s`: a
+//! cell's corners at most about 22 halvings deep), the operands add only `1.5v` and the sum's
+//! exact value is within `4.5v` of `t`, so `t'` is within `6.51v` of `t`, and the margin
+//! `MARGIN32_EXACT = 8v` leaves `y - t > 8v - v/2 - 6.51v > 0.98v > 0` ([`margin32`] picks).
 //!
 //! # The two filters decide as the f64 filter alone
-//! A point the `f32` filter decides has `|y - t| > 5.9v`, about `3.5e-7`, far beyond the
+//! A point the `f32` filter decides has `|y - t| > 0.98v`, about `5.8e-8`, far beyond the
 //! `f64` filter's `8u + 6u`: the `f64` filter decides it too, the same way. A point within the
-//! `f32` margin (`|fl32(y' - t')| <= MARGIN32`) is decided by the `f64` filter alone; one
-//! beyond it on the far side (`fl32(y' - t') < -MARGIN32`) is strictly on the other side, which
+//! `f32` margin (`|fl32(y' - t')| <= margin`) is decided by the `f64` filter alone; one
+//! beyond it on the far side (`fl32(y' - t') < -margin`) is strictly on the other side, which
 //! the `f64` filter cannot decide for this side either. So the decisions are exactly those of
 //! the `f64` filter on every point, whatever the kernel: the counters do not depend on it.
 
@@ -66,6 +69,21 @@ pub const MARGIN: f64 = 8.0 * (f64::EPSILON / 2.0);
 
 /// The f32 filter's margin of a proven strict side (module doc): `16 * 2^-24 = 2^-20`.
 pub const MARGIN32: f32 = 16.0 * (f32::EPSILON / 2.0);
+
+/// The f32 filter's margin for a line whose `a` and `s` are exact in `f32` (module doc): `8 *
+/// 2^-24`. The corners of cells at most about 22 halvings deep are.
+pub const MARGIN32_EXACT: f32 = 8.0 * (f32::EPSILON / 2.0);
+
+/// The f32 filter's margin for `line`: [`MARGIN32_EXACT`] when its `a` and `s` round to `f32`
+/// exactly, else [`MARGIN32`].
+#[inline]
+pub fn margin32((a, s): Line) -> f32 {
+    if f64::from(a as f32) == a && f64::from(s as f32) == s {
+        MARGIN32_EXACT
+    } else {
+        MARGIN32
+    }
+}
 
 /// The exact points of one frame: coordinates and weights by index.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -487,9 +505,10 @@ mod tests {
         }
     }
 
-    /// Points at the edges of both margins, on both sides: `y = t +- m` for `m` at and near the
-    /// f32 margin (`2^-20`), the band where the f32 filter defers (`5.9 * 2^-24` to `2^-20`
-    /// plus its error), and the f64 margin (`8 * 2^-53`), each a few ulps either way.
+    /// Points at the edges of every margin, on both sides: `y = t +- m` for `m` at and near the
+    /// f32 margins (`16 * 2^-24`, and `8 * 2^-24` for lines exact in f32: these have 20-bit
+    /// fractions), the bands where the f32 filter defers (down to `5.9` and `0.98 * 2^-24`),
+    /// and the f64 margin (`8 * 2^-53`), each a few ulps either way.
     #[test]
     fn points_at_the_margins_are_decided_exactly() {
         let v = f64::from(f32::EPSILON) / 2.0;
@@ -498,7 +517,9 @@ mod tests {
             16.0 * v,
             26.0 * v,
             10.0 * v,
+            8.0 * v,
             5.9 * v,
+            0.98 * v,
             14.0 * u,
             8.0 * u,
             2.0 * u,
@@ -531,24 +552,33 @@ mod tests {
         }
     }
 
-    /// The f32 margin's claim itself (module doc): whenever the f32 difference, computed as the
-    /// kernels compute it, is beyond `MARGIN32`, the exact difference is beyond `5.9 v` on the
-    /// same side, on points placed around the margin.
+    /// The f32 margins' claims themselves (module doc): whenever the f32 difference, computed as
+    /// the kernels compute it, is beyond the line's margin, the exact difference is beyond
+    /// `5.9 v` (`MARGIN32`) or `0.98 v` (`MARGIN32_EXACT`) on the same side, on points placed
+    /// around the margins, for lines exact in f32 and not.
     #[test]
     fn the_f32_margin_leaves_the_proven_distance() {
         let v = f64::from(f32::EPSILON) / 2.0;
-        let floor = rational(5.9 * v);
         let mut seed = 11u64;
-        let mut beyond = 0;
-        for _ in 0..3000 {
-            let a = -1.0 + 3.0 * (lcg(&mut seed) % (1 << 30)) as f64 / (1u64 << 30) as f64;
-            let s = -3.0 + 6.0 * (lcg(&mut seed) % (1 << 30)) as f64 / (1u64 << 30) as f64;
+        let mut beyond = [0, 0];
+        for round in 0..6000 {
+            // Half the lines exact in f32 (20-bit fractions), half not (40-bit).
+            let bits = if round % 2 == 0 { 20 } else { 40 };
+            let scale = (1u64 << bits) as f64;
+            let a = -1.0 + 3.0 * (lcg(&mut seed) % (1 << bits)) as f64 / scale;
+            let s = -3.0 + 6.0 * (lcg(&mut seed) % (1 << bits)) as f64 / scale;
+            let line = (a, s);
+            let (margin, floor) = if margin32(line) == MARGIN32_EXACT {
+                (MARGIN32_EXACT, rational(0.98 * v))
+            } else {
+                (MARGIN32, rational(5.9 * v))
+            };
             let x = lcg(&mut seed) as f64 / (1u64 << 53) as f64;
             let t = a + s * x;
             if !(-1.0..=2.0).contains(&t) {
                 continue;
             }
-            let m = (12.0 + (lcg(&mut seed) % 16) as f64) * v;
+            let m = (4.0 + (lcg(&mut seed) % 24) as f64) * v;
             for y in [t + m, t - m] {
                 if !(0.0..=1.0).contains(&y) {
                     continue;
@@ -556,16 +586,20 @@ mod tests {
                 let (a32, s32, x32, y32) = (a as f32, s as f32, x as f32, y as f32);
                 let d = y32 - (a32 + s32 * x32);
                 let exact = rational(y) - (rational(a) + rational(s) * rational(x));
-                if d > MARGIN32 {
-                    beyond += 1;
+                let slot = usize::from(margin == MARGIN32);
+                if d > margin {
+                    beyond[slot] += 1;
                     assert!(exact > floor, "({x}, {y}) against {a} + {s} x");
-                } else if d < -MARGIN32 {
-                    beyond += 1;
+                } else if d < -margin {
+                    beyond[slot] += 1;
                     assert!(exact < -floor.clone(), "({x}, {y}) against {a} + {s} x");
                 }
             }
         }
-        assert!(beyond > 1000, "only {beyond} points beyond the margin");
+        assert!(
+            beyond.iter().all(|&b| b > 500),
+            "points beyond the margins: {beyond:?}"
+        );
     }
 
     /// The one-pass split is the two compactions: the same points kept, in the same order, with

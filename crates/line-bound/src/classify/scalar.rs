@@ -1,6 +1,6 @@
 //! The portable classification loop, one point at a time.
 
-use super::{Arrays, Line, MARGIN32, Table};
+use super::{Arrays, Line, Table, margin32};
 
 /// Copies the points `src..src + len` of the arrays not proven strictly above (`ABOVE`) or below
 /// the line to `dst..` (`dst <= src`, in place or lower, or `dst >= src + len`); returns how
@@ -16,6 +16,7 @@ pub(super) fn keep_undecided<const ABOVE: bool>(
     table: &Table,
 ) -> (usize, u64) {
     let (a, s) = (line.0 as f32, line.1 as f32);
+    let margin = margin32(line);
     let mut k = 0;
     let mut dropped_w = 0u64;
     for i in src..src + len {
@@ -25,9 +26,9 @@ pub(super) fn keep_undecided<const ABOVE: bool>(
         } else {
             (a + s * x) - y
         };
-        let mut decided = d > MARGIN32;
+        let mut decided = d > margin;
         // Within the f32 margin (rare; a test of `d` alone, so that the branch is predictable).
-        if d.abs() <= MARGIN32 {
+        if d.abs() <= margin {
             decided = table.decides::<ABOVE>(id, line);
         }
         xs[dst + k] = x;
@@ -57,20 +58,21 @@ pub(super) fn split(
 ) -> [(usize, u64); 2] {
     let (la, ls) = (lo_line.0 as f32, lo_line.1 as f32);
     let (ha, hs) = (hi_line.0 as f32, hi_line.1 as f32);
+    let (m_lo, m_hi) = (margin32(lo_line), margin32(hi_line));
     let (mut k_lo, mut k_hi) = (0, 0);
     let (mut w_lo, mut w_hi) = (0u64, 0u64);
     for i in src..src + len {
         let (x, y, id) = (xs[i], ys[i], ids[i]);
         let d_lo = y - (la + ls * x);
         let d_hi = (ha + hs * x) - y;
-        let mut above = d_lo > MARGIN32;
-        let mut below = d_hi > MARGIN32;
+        let mut above = d_lo > m_lo;
+        let mut below = d_hi > m_hi;
         // Within the f32 margin (rare; tests of `d` alone, so that the branches are
         // predictable).
-        if d_lo.abs() <= MARGIN32 {
+        if d_lo.abs() <= m_lo {
             above = table.decides::<true>(id, lo_line);
         }
-        if d_hi.abs() <= MARGIN32 {
+        if d_hi.abs() <= m_hi {
             below = table.decides::<false>(id, hi_line);
         }
         xs[hi_dst + k_hi] = x;
