@@ -5,10 +5,11 @@
 //! coordinates and weights (12 bytes a point; see [`Soa`]). Splitting a cell halves one side;
 //! the lower half keeps the parent's lowest line and gets a new highest line, the upper half
 //! the reverse. So each child tests every undecided point of the parent against ONE line
-//! `y = a + s x`: [`Soa::keep_not_above`] drops the points proven strictly above it (for the
-//! lower child), [`Soa::keep_not_below`] drops and weighs the points proven strictly below it
-//! (for the upper child). Both compact branch-free into a destination range, with the
-//! [`Kernel`] of the CPU (the portable loop or AVX2, eight points a step).
+//! `y = a + s x`: the lower child drops the points proven strictly above its new line, the
+//! upper child drops and weighs those proven strictly below its new one. [`Soa::split`] makes
+//! both in one pass, compacting branch-free (the lower half in place), with the [`Kernel`] of
+//! the CPU (the portable loop or AVX2, eight points a step); [`Soa::keep_not_above`] and
+//! [`Soa::keep_not_below`] are the one-sided compactions of a root's points.
 //!
 //! Each point is decided by two filters in turn. The `f32` filter decides almost all of them
 //! at eight lanes a step; a point it leaves within its margin goes to the `f64` filter on the
@@ -367,10 +368,10 @@ pub(crate) type Arrays<'a> = (&'a mut [f32], &'a mut [f32], &'a mut [u32]);
 /// (one vector): a compaction in place overwrites up to this many points after its source.
 pub const PAD: usize = 8;
 
-/// The one compaction loop: drops the points proven strictly above the line (`ABOVE`) or
-/// strictly below it (`!ABOVE`), by the two filters of the module doc, and weighs them, with
-/// the Soa's [`Kernel`] (every kernel decides the same). The side is a constant, so each
-/// instance is a branch-free loop (but for the rare point within the f32 margin).
+/// The one-sided compaction: drops the points proven strictly above the line (`ABOVE`) or
+/// strictly below it (`!ABOVE`), by the two filters of the module doc, and weighs them. Always
+/// the portable loop: the search classifies through [`Soa::split`], with the Soa's kernel; this
+/// runs only on a root's points, twice per search.
 #[inline(always)]
 fn keep_undecided<const ABOVE: bool>(
     soa: &mut Soa,
@@ -391,13 +392,7 @@ fn keep_undecided<const ABOVE: bool>(
     }
     let table = &*soa.table;
     let arrays = (&mut soa.xs[..], &mut soa.ys[..], &mut soa.ids[..]);
-    match soa.kernel {
-        Kernel::Scalar => scalar::keep_undecided::<ABOVE>(arrays, (src, len, dst), line, table),
-        #[cfg(target_arch = "x86_64")]
-        Kernel::Avx2 => avx2::keep_undecided::<ABOVE>(arrays, (src, len, dst), line, table),
-        #[cfg(not(target_arch = "x86_64"))]
-        Kernel::Avx2 => unreachable!("bug: the AVX2 kernel off x86-64"),
-    }
+    scalar::keep_undecided::<ABOVE>(arrays, (src, len, dst), line, table)
 }
 
 #[cfg(test)]
@@ -416,29 +411,31 @@ mod tests {
         (y - (a + s * x) > MARGIN, (a + s * x) - y > MARGIN)
     }
 
-    /// Classifies every point of `points` against `line` with `kernel`, both ways: the ids kept
-    /// by `keep_not_above` and `keep_not_below` and the weights dropped (checking that in
-    /// place gives the same).
+    /// Classifies every point of `points` against `line` with `kernel`, both ways (a split with
+    /// `line` as both halves' line): the ids kept not above and not below it and the weights
+    /// dropped, checking that the one-sided compactions give the same.
     fn run(kernel: Kernel, points: &[(f64, f64, u32)], line: Line) -> [(Vec<u32>, u64); 2] {
         let mut soa = Soa::from_points(kernel, points.iter().copied());
         let n = soa.len();
-        soa.resize(2 * n);
-        let (ka, wa) = soa.keep_not_above(0..n, n, line);
-        let above = (soa.ids[n..n + ka].to_vec(), wa);
-        let (kb, wb) = soa.keep_not_below(0..n, n, line);
-        let below = (soa.ids[n..n + kb].to_vec(), wb);
-        // In place, each way: the same points and weights.
-        for (side, expect) in [(true, &above), (false, &below)] {
+        let [(ka, wa), (kb, wb)] = soa.split(0..n, (line, line), n + PAD);
+        let above = (soa.ids[..ka].to_vec(), wa);
+        let below = (soa.ids[n + PAD..n + PAD + kb].to_vec(), wb);
+        // The one-sided compactions (the portable loop), in place and above: the same.
+        for in_place in [true, false] {
             let mut soa = Soa::from_points(kernel, points.iter().copied());
-            let (k, w) = if side {
-                soa.keep_not_above(0..n, 0, line)
-            } else {
-                soa.keep_not_below(0..n, 0, line)
-            };
+            let dst = if in_place { 0 } else { n };
+            let (k, w) = soa.keep_not_above(0..n, dst, line);
             assert_eq!(
-                (&soa.ids[..k], w),
-                (&expect.0[..], expect.1),
-                "{kernel} in place"
+                (&soa.ids[dst..dst + k], w),
+                (&above.0[..], above.1),
+                "{kernel}"
+            );
+            let mut soa = Soa::from_points(kernel, points.iter().copied());
+            let (k, w) = soa.keep_not_below(0..n, dst, line);
+            assert_eq!(
+                (&soa.ids[dst..dst + k], w),
+                (&below.0[..], below.1),
+                "{kernel}"
             );
         }
         [above, below]
