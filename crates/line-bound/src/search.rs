@@ -47,7 +47,7 @@ use geom_predicates::filtered_max::FilteredMax;
 use geom_predicates::{Enclosure, Point};
 use primal_sweep::threads::map_in_order;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 /// The depth (halvings of both sides together) at which the first search hands out tasks:
@@ -65,6 +65,9 @@ impl std::fmt::Debug for ProgressFn {
         f.write_str("ProgressFn(..)")
     }
 }
+
+/// The fewest points of a cell a search hands to a waiting worker ([`Search::run`]).
+pub const LEND_POINTS: usize = 64;
 
 /// The cells a search pops before a passed deadline stops it, if it evaluates no leaf first
 /// (a dive to a leaf is at most `2 * 44` halvings; see `Shared::stopped_from_outside`).
@@ -253,6 +256,13 @@ pub struct Shared {
     pub(crate) give_up: AtomicBool,
     /// [`Options::collect_above`].
     collect_above: Option<f64>,
+    /// The second phase's workers (0 outside it: no search hands work out) and its counts:
+    /// searches running, tasks not yet started, cells handed out and not yet started
+    /// ([`Search::run`], "Sharing").
+    pub(crate) workers: usize,
+    running: AtomicUsize,
+    pub(crate) unstarted: AtomicUsize,
+    offered: AtomicUsize,
 }
 
 impl Shared {
@@ -290,6 +300,10 @@ impl Shared {
             task_weight_done: AtomicU64::new(0),
             give_up: AtomicBool::new(false),
             collect_above: opts.collect_above,
+            workers: 0,
+            running: AtomicUsize::new(0),
+            unstarted: AtomicUsize::new(0),
+            offered: AtomicUsize::new(0),
         }
     }
 
@@ -312,6 +326,15 @@ impl Shared {
             self.best_lo.fetch_max(lo.to_bits(), Ordering::Relaxed);
             self.found_lo.fetch_max(lo.to_bits(), Ordering::Relaxed);
         }
+    }
+
+    /// Whether a worker waits for work: every task started, and fewer searches running (or
+    /// about to run a cell handed out) than workers.
+    fn wants_work(&self) -> bool {
+        self.workers > 1
+            && self.unstarted.load(Ordering::Relaxed) == 0
+            && self.running.load(Ordering::Relaxed) + self.offered.load(Ordering::Relaxed)
+                < self.workers
     }
 
     /// Whether a cell of proven bound `ub` is within the gap of [`Options::gap`] or
@@ -647,6 +670,13 @@ pub(crate) struct Search<'a, 's> {
     /// The largest bound of a cell dropped within the gap ([`Shared::within_gap`]), 0 when
     /// none was: part of the open bound, and a search that dropped one has not finished.
     gap_open: f64,
+    /// The bounds of the cells handed to other workers and not yet merged back (one per
+    /// nested hand-out), and the largest open bound of those merged back unfinished: both part
+    /// of the open bound.
+    lent: Vec<f64>,
+    lent_open: f64,
+    /// A search handed a cell by another: it reports no open bound of its own.
+    lent_search: bool,
 }
 
 impl<'a, 's> Search<'a, 's> {
@@ -667,6 +697,9 @@ impl<'a, 's> Search<'a, 's> {
             terminals: opts.proof.then(Vec::new),
             flushed: 0,
             gap_open: 0.0,
+            lent: Vec::new(),
+            lent_open: 0.0,
+            lent_search: false,
         }
     }
 
@@ -698,15 +731,23 @@ impl<'a, 's> Search<'a, 's> {
     }
 
     pub(crate) fn open_bound(&self) -> f64 {
-        self.stack
-            .iter()
-            .map(|f| f.ub)
-            .fold(self.gap_open, f64::max)
+        let lent = self.lent.iter().copied().fold(self.lent_open, f64::max);
+        let outside = self.gap_open.max(lent);
+        self.stack.iter().map(|f| f.ub).fold(outside, f64::max)
     }
 
     /// Runs until the stack is empty (returns `true`, or `false` when it dropped cells within
-    /// the gap, whose bound `open_bound` keeps) or a stop rule fires (`false`, with every
-    /// unfinished frame still on the stack, so that `open_bound` bounds them).
+    /// the gap or was merged with an unfinished search, whose bounds `open_bound` keeps) or a
+    /// stop rule fires (`false`, with every unfinished frame still on the stack, so that
+    /// `open_bound` bounds them).
+    ///
+    /// # Sharing
+    /// In the second phase, once every task has started, a worker that waits gets work: a
+    /// search that sees one waiting ([`Shared::wants_work`]) hands the bottom cell of its stack
+    /// (the shallowest, the largest it holds) with a copy of its points to a search of its
+    /// own, run beside the rest of this one by `rayon::join` (so an idle worker takes it), and
+    /// merges its tracker, counters and terminal cells back. Until then the cell's bound stays
+    /// part of this search's open bound, so every interval reported holds.
     pub(crate) fn run(&mut self) -> bool {
         let mut since_check = u32::MAX - 1;
         while let Some(f) = self.stack.pop() {
@@ -723,21 +764,79 @@ impl<'a, 's> Search<'a, 's> {
                 if self.should_stop() {
                     return false;
                 }
+                if self.slot.is_some() && self.tracker.shared.wants_work() && self.lends() {
+                    return self.run_beside_lent();
+                }
                 self.stack.pop();
             }
             self.tracker.stats.cells += 1;
             self.step(f);
         }
         // Cells dropped within the gap stay open: their bound is the search's.
-        if let Some(s) = self.slot {
-            self.tracker.shared.open[s].store(self.gap_open.to_bits(), Ordering::Relaxed);
+        if let Some(s) = self.slot.filter(|_| !self.lent_search) {
+            let open = self.open_bound();
+            self.tracker.shared.open[s].store(open.to_bits(), Ordering::Relaxed);
         }
-        self.gap_open == 0.0
+        self.gap_open == 0.0 && self.lent_open == 0.0
+    }
+
+    /// Whether the stack holds a cell worth handing out: at least two cells, the bottom one
+    /// with at least [`LEND_POINTS`] points, inside a pool's worker.
+    fn lends(&self) -> bool {
+        self.stack.len() >= 2
+            && self.stack[0].len >= LEND_POINTS
+            && rayon::current_thread_index().is_some()
+    }
+
+    /// Hands the bottom cell of the stack to a search of its own, runs both (the rest of this
+    /// one on this thread, the other wherever a worker is free), merges the other back, and
+    /// returns whether both finished.
+    fn run_beside_lent(&mut self) -> bool {
+        let f = self.stack.remove(0);
+        let shared = self.tracker.shared;
+        let mut other = Search::new(self.tracker.n, self.opts, shared);
+        // It takes part in the stop rules of the second phase; its open bound is reported
+        // through this search's slot (as `lent`), not by it.
+        other.slot = self.slot;
+        other.lent_search = true;
+        other.push_root(
+            f.cell,
+            &self.arena.slice(f.off..f.off + f.len),
+            f.below,
+            f.und,
+            f.stall,
+        );
+        self.lent.push(f.ub);
+        shared.offered.fetch_add(1, Ordering::Relaxed);
+        let (mine, (theirs, other)) = rayon::join(
+            || self.run(),
+            move || {
+                shared.offered.fetch_sub(1, Ordering::Relaxed);
+                shared.running.fetch_add(1, Ordering::Relaxed);
+                let done = other.run();
+                shared.running.fetch_sub(1, Ordering::Relaxed);
+                (done, other)
+            },
+        );
+        if !theirs {
+            self.lent_open = self.lent_open.max(other.open_bound());
+        }
+        // After the merge: the bound of what it did not finish is in `lent_open`.
+        self.lent.pop();
+        self.tracker.merge(other.tracker);
+        if let (Some(all), Some(cells)) = (&mut self.terminals, other.terminals) {
+            all.extend(cells);
+        }
+        if let Some(s) = self.slot.filter(|_| !self.lent_search) {
+            let open = self.open_bound();
+            shared.open[s].store(open.to_bits(), Ordering::Relaxed);
+        }
+        mine && theirs
     }
 
     fn should_stop(&self) -> bool {
         let shared = self.tracker.shared;
-        if let Some(s) = self.slot {
+        if let Some(s) = self.slot.filter(|_| !self.lent_search) {
             shared.open[s].store(self.open_bound().to_bits(), Ordering::Relaxed);
             shared.report();
         }
@@ -902,6 +1001,8 @@ pub fn search(
         .map(|t| AtomicU64::new(t.ub.to_bits()))
         .collect();
     shared.task_weight = tasks.iter().map(Task::weight).sum();
+    shared.workers = primal_sweep::threads::workers(opts.threads).min(tasks.len());
+    shared.unstarted = AtomicUsize::new(tasks.len());
     let merged = second_phase(first, tasks, n, opts, &shared);
     let whole = opts.separating.is_none() && roots == Family::BOTH.map(Cell::root).as_slice();
     if shared.give_up.load(Ordering::Relaxed) {
@@ -1063,7 +1164,10 @@ fn second_phase<'s>(
         s.push_root(t.cell, &t.points, t.below, t.und, t.stall);
         let weight = t.weight();
         drop(t);
+        shared.running.fetch_add(1, Ordering::Relaxed);
+        shared.unstarted.fetch_sub(1, Ordering::Relaxed);
         let done = s.run();
+        shared.running.fetch_sub(1, Ordering::Relaxed);
         if done {
             shared.task_weight_done.fetch_add(weight, Ordering::Relaxed);
         }

@@ -482,3 +482,41 @@ fn a_gap_drops_the_cells_within_it_and_returns_a_proven_interval() {
         );
     }
 }
+
+/// On a flat pattern the threads run out of tasks at different times, and a search hands the
+/// bottom cell of its stack to a waiting worker (`Search::run`, "Sharing"): the value and the
+/// certificate are still the single thread's, every interval reported along the way holds
+/// the value, and a proof is still recorded.
+#[test]
+fn a_search_that_hands_out_cells_gives_the_single_threads_answer() {
+    use geom_predicates::exact::to_f64;
+    use std::sync::{Arc, Mutex};
+    let pts = sampling_patterns::halton(20000);
+    let one = bound_with(
+        &pts,
+        &Options {
+            threads: 1,
+            ..Options::default()
+        },
+    )
+    .unwrap();
+    let d = to_f64(&one.result.certificate.value);
+    for threads in [2, 3] {
+        let seen = Arc::new(Mutex::new(Vec::new()));
+        let sink = Arc::clone(&seen);
+        let opts = Options {
+            threads,
+            proof: true,
+            progress: Some(crate::search::ProgressFn(Arc::new(move |lo, hi| {
+                sink.lock().unwrap().push((lo, hi));
+            }))),
+            ..Options::default()
+        };
+        let many = bound_with(&pts, &opts).unwrap();
+        assert_eq!(many.result.certificate, one.result.certificate, "{threads}");
+        assert!(many.upper.is_none() && many.proof.is_some(), "{threads}");
+        for &(lo, hi) in seen.lock().unwrap().iter() {
+            assert!(lo <= d.next_up() && d.next_down() <= hi, "{lo} {d} {hi}");
+        }
+    }
+}
