@@ -18,7 +18,10 @@
 //! reaches as [`Task`]s, each with a copy of its points; a rayon pool
 //! ([`primal_sweep::threads::map_in_order`]) runs one search per task (work stealing), all
 //! sharing the proven lower bound through an atomic. Each search keeps its own [`Tracker`];
-//! they are merged at the end, in task order.
+//! they are merged at the end, in task order. Once every task has started, a search that sees
+//! a worker waiting hands it the bottom cell of its stack (with at least [`LEND_POINTS`]
+//! points, and a copy of them) by `rayon::join`, keeping the cell's bound in its own open bound
+//! until the other search is merged back into it.
 //!
 //! # The canonical line
 //! The value is the exact maximum whatever the order. The certificate is made independent of
@@ -66,7 +69,7 @@ impl std::fmt::Debug for ProgressFn {
     }
 }
 
-/// The fewest points of a cell a search hands to a waiting worker ([`Search::run`]).
+/// The fewest points of a cell a search hands to a waiting worker (the search module doc, "Threads").
 pub const LEND_POINTS: usize = 64;
 
 /// The cells a search pops before a passed deadline stops it, if it evaluates no leaf first
