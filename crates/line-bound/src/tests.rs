@@ -50,6 +50,15 @@ fn no_dropping_gives_the_same_value() {
     }
 }
 
+/// The default search on the calling thread alone.
+fn on_one_thread(pts: &[Point]) -> crate::BoundOutcome {
+    let opts = Options {
+        threads: 1,
+        ..Options::default()
+    };
+    bound_with(pts, &opts).unwrap()
+}
+
 #[test]
 fn threads_change_neither_the_value_nor_the_certificate() {
     // A grid has many lines of equal value: the canonical choice must pick the same one.
@@ -60,14 +69,7 @@ fn threads_change_neither_the_value_nor_the_certificate() {
         }
     }
     for pts in [random(1500, 21), grid] {
-        let one = bound_with(
-            &pts,
-            &Options {
-                threads: 1,
-                ..Options::default()
-            },
-        )
-        .unwrap();
+        let one = on_one_thread(&pts);
         for threads in [2, 3, 5] {
             let many = bound_with(
                 &pts,
@@ -492,14 +494,7 @@ fn a_search_that_hands_out_cells_gives_the_single_threads_answer() {
     use geom_predicates::exact::to_f64;
     use std::sync::{Arc, Mutex};
     let pts = sampling_patterns::halton(20000);
-    let one = bound_with(
-        &pts,
-        &Options {
-            threads: 1,
-            ..Options::default()
-        },
-    )
-    .unwrap();
+    let one = on_one_thread(&pts);
     let d = to_f64(&one.result.certificate.value);
     for threads in [2, 3] {
         let seen = Arc::new(Mutex::new(Vec::new()));
