@@ -234,7 +234,12 @@ fn a_proof_of_one_leaf_per_root_replays_as_a_sweep_within_its_budget() {
     match verify_proof_within(&pts, &d, &proof.to_bytes(), leaf_work(2000) - 1).unwrap_err() {
         ProofError::OverBudget { points, work, .. } => {
             assert_eq!(points, 2000);
-            assert_eq!(work, leaf_work(2000));
+            // The replay's total when refused: this leaf's work, plus the other root's when
+            // the two roots' replays (on two threads) claimed theirs at the same time.
+            assert!(
+                work == leaf_work(2000) || work == 2 * leaf_work(2000),
+                "{work}"
+            );
         }
         e => panic!("not refused for its cost: {e}"),
     }
