@@ -339,7 +339,7 @@ pub fn check_kernels(points: &[Point]) -> Result<(), CheckFailure> {
         })
     };
     let reference = run(Kernel::Scalar);
-    for kernel in Kernel::ALL.into_iter().filter(|k| k.available()) {
+    for kernel in Kernel::runnable() {
         let other = run(kernel);
         if other != reference {
             return Err(CheckFailure(format!(

@@ -14,15 +14,18 @@ use proptest::prelude::*;
 
 #[test]
 fn a_vector_kernel_is_compared_where_the_cpu_has_one() {
-    let wide: Vec<Kernel> = Kernel::ALL
-        .into_iter()
-        .filter(|k| *k != Kernel::Scalar && k.available())
+    let wide: Vec<Kernel> = Kernel::runnable()
+        .filter(|k| *k != Kernel::Scalar)
         .collect();
     eprintln!("vector kernels compared with the scalar loop: {wide:?}");
+    assert_eq!(Kernel::runnable().next(), Some(Kernel::Scalar));
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        assert!(wide.contains(&Kernel::Avx2));
-    }
+    let avx2 = std::arch::is_x86_feature_detected!("avx2")
+        && std::arch::is_x86_feature_detected!("popcnt")
+        && std::arch::is_x86_feature_detected!("bmi1");
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx2 = false;
+    assert_eq!(wide.contains(&Kernel::Avx2), avx2);
 }
 
 #[test]

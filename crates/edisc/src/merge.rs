@@ -241,7 +241,7 @@ fn add_work(out: &mut EdgeJson, shards: &[Shard]) {
 /// The narrowest of the shards' kernels (by `line_bound::classify::Kernel`'s order; a name it
 /// does not know counts as narrowest), or `None` when no shard names one.
 fn narrowest_kernel<'a>(names: impl Iterator<Item = &'a str>) -> Option<String> {
-    use line_bound::classify::Kernel;
-    let rank = |n: &str| Kernel::ALL.iter().position(|k| k.name() == n);
-    names.min_by_key(|n| rank(n)).map(str::to_string)
+    names
+        .min_by_key(|n| line_bound::classify::Kernel::from_name(n))
+        .map(str::to_string)
 }

@@ -33,7 +33,7 @@ fn main() {
         let lines: Vec<(f64, f64)> = (0..64)
             .map(|_| (0.25 + next() / 2.0, next() - 0.5))
             .collect();
-        for kernel in Kernel::ALL.into_iter().filter(|k| k.available()) {
+        for kernel in Kernel::runnable() {
             let fresh = Soa::from_points(kernel, pts.iter().copied());
             let rounds = (100_000_000 / n).max(1);
             let (t, mut kept) = (Instant::now(), 0usize);

@@ -171,9 +171,7 @@ impl TaskRecord {
                 kernel: match &s.kernel {
                     None => None,
                     Some(name) => Some(
-                        line_bound::classify::Kernel::ALL
-                            .into_iter()
-                            .find(|k| k.name() == name)
+                        line_bound::classify::Kernel::from_name(name)
                             .ok_or_else(|| bad(format!("unknown kernel {name:?}")))?,
                     ),
                 },

@@ -72,13 +72,20 @@ impl Kernel {
         }
     }
 
+    /// Every kernel this CPU can run, narrowest first (the scalar loop always).
+    pub fn runnable() -> impl DoubleEndedIterator<Item = Kernel> {
+        Kernel::ALL.into_iter().filter(|k| k.available())
+    }
+
     /// The widest kernel this CPU can run.
     pub fn widest() -> Kernel {
-        Kernel::ALL
-            .into_iter()
-            .rev()
-            .find(|k| k.available())
-            .unwrap_or(Kernel::Scalar)
+        Kernel::runnable().next_back().unwrap_or(Kernel::Scalar)
+    }
+
+    /// The kernel of this [`name`](Kernel::name), whether or not this CPU can run it (a record
+    /// written on another machine may name one it cannot).
+    pub fn from_name(name: &str) -> Option<Kernel> {
+        Kernel::ALL.into_iter().find(|k| k.name() == name)
     }
 
     /// The kernel named by `value` (`auto`, `scalar`, `avx2`; surrounding space and case are
@@ -91,7 +98,7 @@ impl Kernel {
         if v.is_empty() || v == "auto" {
             return Ok(Kernel::widest());
         }
-        let Some(k) = Kernel::ALL.into_iter().find(|k| k.name() == v) else {
+        let Some(k) = Kernel::from_name(&v) else {
             return Err(KernelError(format!(
                 "{ENV}={value:?} names no classification kernel: use auto, scalar or avx2"
             )));

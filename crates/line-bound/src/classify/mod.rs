@@ -457,7 +457,7 @@ mod tests {
                 }
             }
         }
-        for kernel in Kernel::ALL.into_iter().filter(|k| k.available()) {
+        for kernel in Kernel::runnable() {
             assert_eq!(run(kernel, points, line), expect, "{kernel} on {line:?}");
         }
     }
@@ -620,7 +620,7 @@ mod tests {
                         (x, y.clamp(0.0, 1.0), 1 + (i % 3) as u32)
                     })
                     .collect();
-                for kernel in Kernel::ALL.into_iter().filter(|k| k.available()) {
+                for kernel in Kernel::runnable() {
                     let mut two = Soa::from_points(kernel, pts.iter().copied());
                     let hi_dst = n + PAD;
                     let (k_hi, w_hi) = two.keep_not_below(0..n, hi_dst, hi);
