@@ -2,6 +2,9 @@
 //! certified interval of a run stopped by its deadline, and the answer to a lower bound that
 //! may be wrong (`line_bound::Options::lower_bound`).
 //!
+//! The gap runs (`Options::gap`, `Options::gap_relative`) are held to the same contract, and
+//! their intervals to the width asked.
+//!
 //! Contract checked by [`check_claims`] on every run:
 //! - the certificate verifies and its value is a lower bound of `D`;
 //! - `upper = None` means the value is `D`; `upper = Some(u)` means `D <= u <= 1`;
@@ -136,6 +139,54 @@ pub fn check_claims(points: &[Point], d: &BigRational) -> Result<(), CheckFailur
                 Some(&t),
                 true,
             )?;
+        }
+        check_gaps(points, d, threads)?;
+    }
+    Ok(())
+}
+
+/// The gap runs (`Options::gap` at half of `D`, `Options::gap_relative` at 10%, and the first
+/// with a lower bound far above `D`) on `threads` threads: each holds the contract, and an
+/// interval without a lower bound is at most the gap wide (the cells dropped within the gap
+/// of the best line found are its upper end).
+fn check_gaps(points: &[Point], d: &BigRational, threads: usize) -> Result<(), CheckFailure> {
+    use geom_predicates::exact::to_f64;
+    let input = PointSet(points.to_vec());
+    let half = to_f64(d) / 2.0;
+    let far = lower_bounds_around(d)
+        .into_iter()
+        .find(|(w, _, _)| *w == "far above D");
+    let runs = [
+        (Some(half), None, None),
+        (None, Some(0.1), None),
+        (Some(half), None, far.map(|(_, t, _)| t)),
+    ];
+    for (gap, gap_relative, lower_bound) in runs {
+        let what = format!(
+            "gap {gap:?} / {gap_relative:?}, lower bound {lower_bound:?}, {threads} threads"
+        );
+        let opts = Options {
+            threads,
+            gap,
+            gap_relative,
+            lower_bound: lower_bound.clone(),
+            ..Options::default()
+        };
+        let o = bound_with(points, &opts)
+            .map_err(|e| CheckFailure(format!("{what}: failed with {e:?}\npoints: {input:?}")))?;
+        check_outcome(points, d, &o, lower_bound.as_ref(), true)
+            .map_err(|m| CheckFailure(format!("{what}: {m}\npoints: {input:?}")))?;
+        if let (Some(u), None) = (&o.upper, &lower_bound) {
+            let lo = to_f64(&o.result.certificate.value);
+            let width = to_f64(u) - lo;
+            let asked = gap.unwrap_or_else(|| gap_relative.unwrap_or(0.0) * lo);
+            // The width is computed from two rounded ends; the rule compares proven f64 bounds.
+            if width > asked * (1.0 + 1e-9) + 1e-15 {
+                return Err(CheckFailure(format!(
+                    "{what}: the interval [{lo}, {}] is wider than {asked}\npoints: {input:?}",
+                    to_f64(u)
+                )));
+            }
         }
     }
     Ok(())
